@@ -1,0 +1,376 @@
+//! Batch kernels over flat `&[f64]` / `&[f32]` arrays, shared by Rust and JavaScript.
+//!
+//! Every kernel reads each element into the scalar core ([`Rotation`]) and
+//! writes it back out, so there is one copy of each formula. `f32` data is
+//! widened to `f64` for the computation and rounded once on output.
+//!
+//! ```
+//! use rotations::batch::{convert, ConvertOptions, Format};
+//! let quaternions = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0]; // x,y,z,w: identity, then 180° about x
+//! let vectors = convert(&quaternions, Format::parse("quaternion")?, Format::parse("rotation-vector")?,
+//!                       &ConvertOptions::default())?;
+//! assert_eq!(vectors, vec![0.0, 0.0, 0.0, std::f64::consts::PI, 0.0, 0.0]);
+//! # Ok::<(), rotations::Error>(())
+//! ```
+
+use crate::angle::AngleUnit;
+use crate::error::{finite, Error};
+use crate::euler::EulerSequence;
+use crate::interpolate::slerp_unit;
+use crate::matrix::{MatrixLayout, MatrixOptions};
+use crate::rotation::{QuaternionOrder, Rotation};
+
+/// The layout of one rotation in a flat array.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// 4 numbers; `"quaternion"` is x,y,z,w, `"quaternion-wxyz"` is w,x,y,z.
+    Quaternion(QuaternionOrder),
+    /// 9 numbers; `"matrix"` is row-major, `"matrix-column-major"` column-major.
+    Matrix(MatrixLayout),
+    /// 3 numbers, `"rotation-vector"`: axis × angle.
+    RotationVector,
+    /// 4 numbers, `"axis-angle"`: x, y, z of the axis, then the angle.
+    AxisAngle,
+    /// 3 numbers, `"euler-ZYX"`, `"euler-zyz"`, …: the angles of a sequence.
+    Euler(EulerSequence),
+}
+
+impl Format {
+    /// Parses a format name: `"quaternion"` (also `"quaternion-xyzw"`),
+    /// `"quaternion-wxyz"`, `"matrix"` (also `"matrix-row-major"`),
+    /// `"matrix-column-major"`, `"rotation-vector"`, `"axis-angle"`, or
+    /// `"euler-"` followed by any of the 24 sequences.
+    ///
+    /// ```
+    /// use rotations::batch::Format;
+    /// assert_eq!(Format::parse("euler-zyz")?.stride(), 3);
+    /// assert!(Format::parse("quat").is_err());
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn parse(name: &str) -> Result<Format, Error> {
+        Ok(match name {
+            "quaternion" | "quaternion-xyzw" => Format::Quaternion(QuaternionOrder::Xyzw),
+            "quaternion-wxyz" => Format::Quaternion(QuaternionOrder::Wxyz),
+            "matrix" | "matrix-row-major" => Format::Matrix(MatrixLayout::RowMajor),
+            "matrix-column-major" => Format::Matrix(MatrixLayout::ColumnMajor),
+            "rotation-vector" => Format::RotationVector,
+            "axis-angle" => Format::AxisAngle,
+            _ => match name.strip_prefix("euler-") {
+                Some(sequence) => Format::Euler(EulerSequence::parse(sequence)?),
+                None => return Err(Error::UnknownFormat { format: name.to_owned() }),
+            },
+        })
+    }
+
+    /// The canonical name of the format (what `parse` accepts).
+    pub fn name(&self) -> String {
+        match self {
+            Format::Quaternion(QuaternionOrder::Xyzw) => "quaternion".to_owned(),
+            Format::Quaternion(QuaternionOrder::Wxyz) => "quaternion-wxyz".to_owned(),
+            Format::Matrix(MatrixLayout::RowMajor) => "matrix".to_owned(),
+            Format::Matrix(MatrixLayout::ColumnMajor) => "matrix-column-major".to_owned(),
+            Format::RotationVector => "rotation-vector".to_owned(),
+            Format::AxisAngle => "axis-angle".to_owned(),
+            Format::Euler(sequence) => format!("euler-{sequence}"),
+        }
+    }
+
+    /// Numbers per rotation.
+    pub fn stride(&self) -> usize {
+        match self {
+            Format::Quaternion(_) | Format::AxisAngle => 4,
+            Format::Matrix(_) => 9,
+            Format::RotationVector | Format::Euler(_) => 3,
+        }
+    }
+
+    /// Reads one rotation from exactly `stride()` numbers.
+    pub fn read(&self, values: &[f64], options: &ConvertOptions) -> Result<Rotation, Error> {
+        if values.len() != self.stride() {
+            return Err(Error::WrongLength { argument: "rotation", expected: self.stride(), actual: values.len() });
+        }
+        let unit = options.unit;
+        match *self {
+            Format::Quaternion(order) => {
+                Rotation::from_quaternion_array([values[0], values[1], values[2], values[3]], order)
+            }
+            Format::Matrix(layout) => {
+                let mut flat = [0.0; 9];
+                flat.copy_from_slice(values);
+                Rotation::from_matrix_array(&flat, layout, options.matrix)
+            }
+            Format::RotationVector => Rotation::from_rotation_vector(
+                [values[0], values[1], values[2]].map(|v| unit.to_radians_unreduced(v)),
+            ),
+            Format::AxisAngle => {
+                Rotation::from_axis_angle([values[0], values[1], values[2]], unit.to_radians(values[3]))
+            }
+            Format::Euler(sequence) => {
+                Rotation::from_euler(sequence, [values[0], values[1], values[2]].map(|v| unit.to_radians(v)))
+            }
+        }
+    }
+
+    /// Writes one rotation into exactly `stride()` numbers.
+    pub fn write(&self, rotation: &Rotation, options: &ConvertOptions, out: &mut [f64]) {
+        let unit = options.unit;
+        match *self {
+            Format::Quaternion(order) => out.copy_from_slice(&rotation.to_quaternion_array(order)),
+            Format::Matrix(layout) => out.copy_from_slice(&rotation.to_matrix_array(layout)),
+            Format::RotationVector => {
+                out.copy_from_slice(&rotation.to_rotation_vector().map(|v| unit.from_radians(v)))
+            }
+            Format::AxisAngle => {
+                let a = rotation.to_axis_angle();
+                out.copy_from_slice(&[a.axis[0], a.axis[1], a.axis[2], unit.from_radians(a.angle)]);
+            }
+            Format::Euler(sequence) => {
+                out.copy_from_slice(&rotation.to_euler(sequence).angles.map(|v| unit.from_radians(v)))
+            }
+        }
+    }
+}
+
+/// Options of [`convert`]: the angle unit (for axis-angle, rotation vectors
+/// and Euler angles) and how matrices are checked.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ConvertOptions {
+    /// Radians (default) or degrees, on input and output alike.
+    pub unit: AngleUnit,
+    /// Tolerance and orthonormalisation of matrix input.
+    pub matrix: MatrixOptions,
+}
+
+/// A number type the kernels read and write: `f64` or `f32`.
+pub trait Element: Copy + Default + sealed::Sealed {
+    /// Widens to `f64` (exact).
+    fn to_f64(self) -> f64;
+    /// Rounds from `f64`.
+    fn from_f64(value: f64) -> Self;
+}
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+impl Element for f64 {
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self
+    }
+    #[inline]
+    fn from_f64(value: f64) -> Self {
+        value
+    }
+}
+
+impl Element for f32 {
+    #[inline]
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+    #[inline]
+    fn from_f64(value: f64) -> Self {
+        value as f32
+    }
+}
+
+/// Number of elements of `stride` numbers in an array of `len`.
+pub fn element_count(argument: &'static str, len: usize, stride: usize, what: impl FnOnce() -> String) -> Result<usize, Error> {
+    if len % stride == 0 {
+        Ok(len / stride)
+    } else {
+        Err(Error::NotMultiple { argument, stride, actual: len, what: what() })
+    }
+}
+
+/// The element count of a pairwise operation: equal counts, or one side
+/// with exactly one element that is used for every element of the other.
+fn paired_count(first: &'static str, a: usize, second: &'static str, b: usize) -> Result<usize, Error> {
+    if a == b || b == 1 {
+        Ok(a)
+    } else if a == 1 {
+        Ok(b)
+    } else {
+        Err(Error::LengthMismatch { first, first_count: a, second, second_count: b })
+    }
+}
+
+/// Element counts `(na, nb, n)` of two x,y,z,w quaternion arrays.
+fn quaternion_pair_counts<T>(a: &[T], b: &[T]) -> Result<(usize, usize, usize), Error> {
+    let na = element_count("a", a.len(), 4, || "a quaternion (x,y,z,w)".to_owned())?;
+    let nb = element_count("b", b.len(), 4, || "a quaternion (x,y,z,w)".to_owned())?;
+    Ok((na, nb, paired_count("a", na, "b", nb)?))
+}
+
+/// Element counts `(nq, nv, n)` of quaternions and vectors to rotate.
+fn rotation_counts<T>(quaternions: &[T], vectors: &[T]) -> Result<(usize, usize, usize), Error> {
+    let nq = element_count("quaternions", quaternions.len(), 4, || "a quaternion (x,y,z,w)".to_owned())?;
+    let nv = element_count("vectors", vectors.len(), 3, || "a vector (x,y,z)".to_owned())?;
+    Ok((nq, nv, paired_count("quaternions", nq, "vectors", nv)?))
+}
+
+fn check_output_length(len: usize, expected: usize) -> Result<(), Error> {
+    if len == expected {
+        Ok(())
+    } else {
+        Err(Error::WrongLength { argument: "output", expected, actual: len })
+    }
+}
+
+/// Widens `N` numbers starting at `start` into an `f64` array.
+#[inline]
+fn widen<T: Element, const N: usize>(values: &[T], start: usize) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (o, v) in out.iter_mut().zip(&values[start..start + N]) {
+        *o = v.to_f64();
+    }
+    out
+}
+
+/// Rounds `values` into `out` starting at `start`.
+#[inline]
+fn narrow<T: Element>(values: &[f64], out: &mut [T], start: usize) {
+    for (o, v) in out[start..start + values.len()].iter_mut().zip(values) {
+        *o = T::from_f64(*v);
+    }
+}
+
+fn quaternion_at<T: Element>(values: &[T], element: usize) -> Result<Rotation, Error> {
+    Rotation::from_quaternion_array(widen(values, 4 * element), QuaternionOrder::Xyzw)
+        .map_err(|e| e.at_index(element))
+}
+
+/// Converts N rotations from one format to another, into `output` (which
+/// must hold exactly N × `to.stride()` numbers). An invalid element stops the
+/// conversion with an [`Error::AtIndex`] naming it.
+pub fn convert_into<T: Element>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    output: &mut [T],
+) -> Result<(), Error> {
+    let (in_stride, out_stride) = (from.stride(), to.stride());
+    let n = element_count("input", input.len(), in_stride, || format!("format {:?}", from.name()))?;
+    check_output_length(output.len(), n * out_stride)?;
+    let mut values = [0.0; 9];
+    let mut written = [0.0; 9];
+    for i in 0..n {
+        for (v, x) in values.iter_mut().zip(&input[i * in_stride..(i + 1) * in_stride]) {
+            *v = x.to_f64();
+        }
+        let rotation = from.read(&values[..in_stride], options).map_err(|e| e.at_index(i))?;
+        to.write(&rotation, options, &mut written[..out_stride]);
+        narrow(&written[..out_stride], output, i * out_stride);
+    }
+    Ok(())
+}
+
+/// Converts N rotations from one format to another.
+///
+/// ```
+/// use rotations::batch::{convert, ConvertOptions, Format};
+/// use rotations::AngleUnit;
+/// let degrees = ConvertOptions { unit: AngleUnit::Degrees, ..ConvertOptions::default() };
+/// let q = convert(&[90.0f32, 0.0, 0.0], Format::parse("euler-ZYX")?, Format::parse("quaternion")?, &degrees)?;
+/// assert!((q[2] - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-7);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+pub fn convert<T: Element>(input: &[T], from: Format, to: Format, options: &ConvertOptions) -> Result<Vec<T>, Error> {
+    let n = element_count("input", input.len(), from.stride(), || format!("format {:?}", from.name()))?;
+    let mut output = vec![T::default(); n * to.stride()];
+    convert_into(input, from, to, options, &mut output)?;
+    Ok(output)
+}
+
+/// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions into `output`.
+/// Either side may hold a single quaternion, used for every element.
+pub fn compose_quaternions_into<T: Element>(a: &[T], b: &[T], output: &mut [T]) -> Result<(), Error> {
+    let (na, nb, n) = quaternion_pair_counts(a, b)?;
+    check_output_length(output.len(), 4 * n)?;
+    for i in 0..n {
+        let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
+        let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
+        narrow(&ra.compose(&rb).to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
+    }
+    Ok(())
+}
+
+/// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (canonical output).
+///
+/// ```
+/// use rotations::batch::compose_quaternions;
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// let q = compose_quaternions(&[0.0, 0.0, h, h], &[0.0, 0.0, h, h])?; // 90° + 90° about z
+/// assert!((q[2] - 1.0).abs() < 1e-15);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+pub fn compose_quaternions<T: Element>(a: &[T], b: &[T]) -> Result<Vec<T>, Error> {
+    let (_, _, n) = quaternion_pair_counts(a, b)?;
+    let mut output = vec![T::default(); 4 * n];
+    compose_quaternions_into(a, b, &mut output)?;
+    Ok(output)
+}
+
+/// Rotates vectors (x,y,z, 3 per vector) by x,y,z,w quaternions into
+/// `output`. Either side may hold a single element, used for all.
+pub fn rotate_vectors_into<T: Element>(quaternions: &[T], vectors: &[T], output: &mut [T]) -> Result<(), Error> {
+    let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
+    check_output_length(output.len(), 3 * n)?;
+    for i in 0..n {
+        let r = quaternion_at(quaternions, if nq == 1 { 0 } else { i })?;
+        let v: [f64; 3] = widen(vectors, 3 * if nv == 1 { 0 } else { i });
+        let rotated = r.apply(v).map_err(|e| e.at_index(i))?;
+        narrow(&rotated, output, 3 * i);
+    }
+    Ok(())
+}
+
+/// Rotates vectors (x,y,z) by x,y,z,w quaternions, element by element.
+///
+/// ```
+/// use rotations::batch::rotate_vectors;
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// let v = rotate_vectors(&[0.0, h, 0.0, h], &[1.0, 0.0, 0.0])?; // 90° about y
+/// assert!((v[2] + 1.0).abs() < 1e-15);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+pub fn rotate_vectors<T: Element>(quaternions: &[T], vectors: &[T]) -> Result<Vec<T>, Error> {
+    let (_, _, n) = rotation_counts(quaternions, vectors)?;
+    let mut output = vec![T::default(); 3 * n];
+    rotate_vectors_into(quaternions, vectors, &mut output)?;
+    Ok(output)
+}
+
+/// Slerps `a[i]` towards `b[i]` (x,y,z,w) by `t` into `output`. Either side
+/// may hold a single quaternion.
+pub fn slerp_quaternions_into<T: Element>(a: &[T], b: &[T], t: f64, output: &mut [T]) -> Result<(), Error> {
+    finite(|| "t".to_owned(), t)?;
+    let (na, nb, n) = quaternion_pair_counts(a, b)?;
+    check_output_length(output.len(), 4 * n)?;
+    for i in 0..n {
+        let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
+        let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
+        let q = Rotation::from_unit(slerp_unit(ra.unit(), rb.unit(), t));
+        narrow(&q.to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
+    }
+    Ok(())
+}
+
+/// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t`, shortest path.
+///
+/// ```
+/// use rotations::batch::slerp_quaternions;
+/// let q = slerp_quaternions(&[0.0f64, 0.0, 0.0, 1.0], &[0.0, 0.0, 1.0, 0.0], 0.5)?;
+/// assert!((q[2] - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+pub fn slerp_quaternions<T: Element>(a: &[T], b: &[T], t: f64) -> Result<Vec<T>, Error> {
+    let (_, _, n) = quaternion_pair_counts(a, b)?;
+    let mut output = vec![T::default(); 4 * n];
+    slerp_quaternions_into(a, b, t, &mut output)?;
+    Ok(output)
+}

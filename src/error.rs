@@ -1,0 +1,265 @@
+//! The one error type of the crate.
+//!
+//! Every fallible function returns [`Result<T, Error>`](Result). The message
+//! ([`Display`](std::fmt::Display)) says which argument was wrong, what was
+//! wrong with it and what to do instead. It does not name the function: the
+//! JavaScript layer prefixes its own function name (`fromMatrix: …`), a Rust
+//! caller knows which function it called.
+
+use std::fmt;
+
+/// Which JavaScript error class an [`Error`] becomes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorClass {
+    /// Wrong type, wrong length, unknown name (sequence, format, option).
+    Type,
+    /// A value of the right type but outside what is allowed (non-finite,
+    /// zero length, a matrix that is not a rotation, a bad tolerance).
+    Range,
+}
+
+/// Everything that can go wrong in `rotations`.
+///
+/// ```
+/// use rotations::{Error, Quaternion, Rotation};
+/// let err = Rotation::from_quaternion(Quaternion { w: 0.0, x: 0.0, y: 0.0, z: 0.0 }).unwrap_err();
+/// assert_eq!(err, Error::ZeroLength { argument: "quaternion" });
+/// assert!(err.to_string().contains("zero length"));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// A number that must be finite is NaN or ±infinity.
+    NonFinite {
+        /// The argument and component, e.g. `"quaternion.w"` or `"angles[1]"`.
+        argument: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A quaternion or an axis of length zero, which has no direction.
+    ZeroLength {
+        /// `"quaternion"`, `"axis"`, …
+        argument: &'static str,
+    },
+    /// A finite input whose result does not fit in an `f64`.
+    Overflow {
+        /// What overflowed, e.g. `"rotation vector length"`.
+        argument: &'static str,
+    },
+    /// A matrix whose determinant is not positive: a reflection or singular.
+    BadDeterminant {
+        /// The determinant of the given matrix.
+        determinant: f64,
+    },
+    /// A matrix that is further from orthogonal than the tolerance allows.
+    NotOrthogonal {
+        /// `max |R Rᵀ − I|` over the nine entries.
+        error: f64,
+        /// The tolerance it was checked against.
+        tolerance: f64,
+    },
+    /// A tolerance that is negative or not finite.
+    InvalidTolerance {
+        /// The tolerance given.
+        value: f64,
+    },
+    /// A string that is not one of the 24 Euler sequences.
+    UnknownSequence {
+        /// What was given.
+        sequence: String,
+        /// Why it is not a sequence.
+        reason: &'static str,
+    },
+    /// A batch format name that is not known.
+    UnknownFormat {
+        /// What was given.
+        format: String,
+    },
+    /// An option whose value is not one of the allowed names.
+    UnknownOption {
+        /// The option, e.g. `"order"`.
+        option: &'static str,
+        /// What was given.
+        value: String,
+        /// The allowed values, written out for the message.
+        allowed: &'static str,
+    },
+    /// A fixed-size argument with the wrong number of elements.
+    WrongLength {
+        /// The argument, e.g. `"quaternion"`.
+        argument: &'static str,
+        /// How many numbers it needs.
+        expected: usize,
+        /// How many it had.
+        actual: usize,
+    },
+    /// A flat array whose length is not a whole number of elements.
+    NotMultiple {
+        /// The argument, e.g. `"input"`.
+        argument: &'static str,
+        /// Numbers per element.
+        stride: usize,
+        /// The array's length.
+        actual: usize,
+        /// What one element is, e.g. `"format \"quaternion\""`.
+        what: String,
+    },
+    /// Two batch arguments with different element counts (neither is 1).
+    LengthMismatch {
+        /// First argument name.
+        first: &'static str,
+        /// Its element count.
+        first_count: usize,
+        /// Second argument name.
+        second: &'static str,
+        /// Its element count.
+        second_count: usize,
+    },
+    /// A JavaScript value of the wrong type (raised by the JS layer).
+    WrongType {
+        /// The argument, e.g. `"quaternion"`.
+        argument: String,
+        /// What it must be, e.g. `"an object {w, x, y, z} or an array of 4 numbers"`.
+        expected: &'static str,
+        /// What it was, e.g. `"a string"`.
+        actual: String,
+    },
+    /// An error in one element of a batch.
+    AtIndex {
+        /// The element (rotation) index, from 0.
+        index: usize,
+        /// What was wrong with it.
+        error: Box<Error>,
+    },
+}
+
+impl Error {
+    /// The JavaScript error class this error maps to (`TypeError` or `RangeError`).
+    ///
+    /// ```
+    /// use rotations::{Error, ErrorClass};
+    /// assert_eq!(Error::InvalidTolerance { value: -1.0 }.class(), ErrorClass::Range);
+    /// ```
+    pub fn class(&self) -> ErrorClass {
+        match self {
+            Error::NonFinite { .. }
+            | Error::ZeroLength { .. }
+            | Error::Overflow { .. }
+            | Error::BadDeterminant { .. }
+            | Error::NotOrthogonal { .. }
+            | Error::InvalidTolerance { .. } => ErrorClass::Range,
+            Error::UnknownSequence { .. }
+            | Error::UnknownFormat { .. }
+            | Error::UnknownOption { .. }
+            | Error::WrongLength { .. }
+            | Error::NotMultiple { .. }
+            | Error::LengthMismatch { .. }
+            | Error::WrongType { .. } => ErrorClass::Type,
+            Error::AtIndex { error, .. } => error.class(),
+        }
+    }
+
+    /// Wraps this error as the error of batch element `index`.
+    pub fn at_index(self, index: usize) -> Error {
+        Error::AtIndex { index, error: Box::new(self) }
+    }
+}
+
+/// Writes a number the way JavaScript prints it (`NaN`, `Infinity`).
+pub(crate) fn js_number(value: f64) -> String {
+    if value.is_nan() {
+        "NaN".to_owned()
+    } else if value.is_infinite() {
+        if value > 0.0 { "Infinity" } else { "-Infinity" }.to_owned()
+    } else {
+        format!("{value}")
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NonFinite { argument, value } => write!(
+                f,
+                "{argument} is {}; every number must be finite",
+                js_number(*value)
+            ),
+            Error::ZeroLength { argument } => write!(
+                f,
+                "{argument} has zero length; give a non-zero {argument} (it is normalised)"
+            ),
+            Error::Overflow { argument } => write!(
+                f,
+                "{argument} overflows a 64-bit float (above 1.8e308); give smaller numbers"
+            ),
+            Error::BadDeterminant { determinant } => {
+                let kind = if *determinant < 0.0 { "a reflection" } else { "singular" };
+                write!(
+                    f,
+                    "not a rotation: det = {determinant:.3} ({kind}); rotations have det = +1"
+                )
+            }
+            Error::NotOrthogonal { error, tolerance } => write!(
+                f,
+                "not orthogonal (max |RRᵀ - I| = {error:.1e} > tolerance {tolerance:e}); \
+                 pass {{ orthonormalize: true }} for the nearest rotation"
+            ),
+            Error::InvalidTolerance { value } => write!(
+                f,
+                "tolerance is {}; give a finite number >= 0",
+                js_number(*value)
+            ),
+            Error::UnknownSequence { sequence, reason } => write!(
+                f,
+                "unknown sequence {sequence:?} ({reason}); use three axes like \"ZYX\" (intrinsic) \
+                 or \"zyx\" (extrinsic), no axis twice in a row"
+            ),
+            Error::UnknownFormat { format } => write!(
+                f,
+                "unknown format {format:?}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
+                 \"matrix\" (row-major), \"matrix-column-major\", \"rotation-vector\", \
+                 \"axis-angle\" or \"euler-<SEQ>\" such as \"euler-ZYX\""
+            ),
+            Error::UnknownOption { option, value, allowed } => {
+                write!(f, "{option} {value:?} is not known; use {allowed}")
+            }
+            Error::WrongLength { argument, expected, actual } => write!(
+                f,
+                "{argument} needs {expected} numbers, got {actual}"
+            ),
+            Error::NotMultiple { argument, stride, actual, what } => write!(
+                f,
+                "{argument} has {actual} numbers, not a multiple of {stride} ({what} uses {stride} per element)"
+            ),
+            Error::LengthMismatch { first, first_count, second, second_count } => write!(
+                f,
+                "{first} has {first_count} elements but {second} has {second_count}; \
+                 give the same number, or exactly one to use for all"
+            ),
+            Error::WrongType { argument, expected, actual } => {
+                write!(f, "{argument} must be {expected}, got {actual}")
+            }
+            Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Checks that `value` is finite, naming it `argument` in the error.
+pub(crate) fn finite(argument: impl FnOnce() -> String, value: f64) -> Result<f64, Error> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NonFinite { argument: argument(), value })
+    }
+}
+
+/// Checks a tolerance: finite and `>= 0`.
+pub(crate) fn check_tolerance(value: f64) -> Result<f64, Error> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidTolerance { value })
+    }
+}

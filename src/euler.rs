@@ -1,0 +1,326 @@
+//! Euler angles: all 24 sequences, to and from rotations, gimbal lock.
+//!
+//! Sequences follow scipy: upper case is intrinsic (`"ZYX"`: about z, then
+//! the new y, then the new x: `R = Rz(a) Ry(b) Rx(c)`), lower case is
+//! extrinsic (`"xyz"`: about the fixed x, then fixed y, then fixed z:
+//! `R = Rz(c) Ry(b) Rx(a)`).
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::fmt;
+use std::str::FromStr;
+
+use glam::DQuat;
+
+use crate::angle::{positive_zero, wrap_to_pi};
+use crate::error::{finite, Error};
+use crate::rotation::Rotation;
+
+/// A coordinate axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// The x axis.
+    X,
+    /// The y axis.
+    Y,
+    /// The z axis.
+    Z,
+}
+
+impl Axis {
+    /// 0 for x, 1 for y, 2 for z.
+    pub fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+
+    fn letter(self, upper: bool) -> char {
+        let lower = ['x', 'y', 'z'][self.index()];
+        if upper {
+            lower.to_ascii_uppercase()
+        } else {
+            lower
+        }
+    }
+}
+
+/// Whether the axes of a sequence move with the body or stay fixed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum EulerKind {
+    /// Rotating axes, written in upper case (`"ZYX"`).
+    Intrinsic,
+    /// Fixed axes, written in lower case (`"xyz"`).
+    Extrinsic,
+}
+
+/// One of the 24 Euler-angle sequences: three axes, no axis twice in a row,
+/// intrinsic or extrinsic.
+///
+/// ```
+/// use rotations::{EulerKind, EulerSequence};
+/// let zyx: EulerSequence = "ZYX".parse()?;
+/// assert_eq!(zyx.kind(), EulerKind::Intrinsic);
+/// assert!(!zyx.is_proper());
+/// assert!(EulerSequence::parse("zyz")?.is_proper());
+/// assert_eq!(EulerSequence::ALL.len(), 24);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EulerSequence {
+    axes: [Axis; 3],
+    kind: EulerKind,
+}
+
+/// Middle angles this close (radians) to a singular value count as gimbal
+/// lock: a few ε, so that only rounding-level distances are snapped.
+pub const GIMBAL_LOCK_TOLERANCE: f64 = 4.0 * f64::EPSILON;
+
+const fn sequence(a: Axis, b: Axis, c: Axis, kind: EulerKind) -> EulerSequence {
+    EulerSequence { axes: [a, b, c], kind }
+}
+
+macro_rules! all_sequences {
+    ($($a:ident $b:ident $c:ident),*) => {
+        [
+            $(sequence(Axis::$a, Axis::$b, Axis::$c, EulerKind::Intrinsic),)*
+            $(sequence(Axis::$a, Axis::$b, Axis::$c, EulerKind::Extrinsic),)*
+        ]
+    };
+}
+
+impl EulerSequence {
+    /// All 24 sequences: the 12 intrinsic ones, then the 12 extrinsic ones.
+    pub const ALL: [EulerSequence; 24] = all_sequences!(
+        X Y Z, X Z Y, Y X Z, Y Z X, Z X Y, Z Y X, X Y X, X Z X, Y X Y, Y Z Y, Z X Z, Z Y Z
+    );
+
+    /// A sequence from its axes; `None` if an axis repeats in a row.
+    pub fn new(axes: [Axis; 3], kind: EulerKind) -> Option<EulerSequence> {
+        (axes[0] != axes[1] && axes[1] != axes[2]).then_some(EulerSequence { axes, kind })
+    }
+
+    /// Parses `"ZYX"` (intrinsic, upper case) or `"zyx"` (extrinsic, lower case).
+    pub fn parse(text: &str) -> Result<EulerSequence, Error> {
+        let fail = |reason| Err(Error::UnknownSequence { sequence: text.to_owned(), reason });
+        let chars: Vec<char> = text.chars().collect();
+        if chars.len() != 3 {
+            return fail("it needs exactly three letters");
+        }
+        let mut axes = [Axis::X; 3];
+        for (slot, c) in axes.iter_mut().zip(&chars) {
+            *slot = match c.to_ascii_lowercase() {
+                'x' => Axis::X,
+                'y' => Axis::Y,
+                'z' => Axis::Z,
+                _ => return fail("only x, y and z are axes"),
+            };
+        }
+        let kind = if chars.iter().all(|c| c.is_ascii_uppercase()) {
+            EulerKind::Intrinsic
+        } else if chars.iter().all(|c| c.is_ascii_lowercase()) {
+            EulerKind::Extrinsic
+        } else {
+            return fail("it mixes upper case (intrinsic) and lower case (extrinsic)");
+        };
+        match EulerSequence::new(axes, kind) {
+            Some(s) => Ok(s),
+            None => fail("an axis repeats in a row"),
+        }
+    }
+
+    /// The three axes in the order the sequence names them.
+    pub fn axes(&self) -> [Axis; 3] {
+        self.axes
+    }
+
+    /// Intrinsic or extrinsic.
+    pub fn kind(&self) -> EulerKind {
+        self.kind
+    }
+
+    /// Proper Euler (first axis = third, e.g. ZYZ; lock at middle 0 or π) or
+    /// Tait-Bryan (three different axes, e.g. ZYX; lock at middle ±π/2).
+    pub fn is_proper(&self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+
+    /// The middle angles at which this sequence is in gimbal lock.
+    pub fn singular_middle_angles(&self) -> [f64; 2] {
+        if self.is_proper() {
+            [0.0, PI]
+        } else {
+            [-FRAC_PI_2, FRAC_PI_2]
+        }
+    }
+}
+
+impl fmt::Display for EulerSequence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let upper = self.kind == EulerKind::Intrinsic;
+        for axis in self.axes {
+            write!(f, "{}", axis.letter(upper))?;
+        }
+        Ok(())
+    }
+}
+
+impl FromStr for EulerSequence {
+    type Err = Error;
+    fn from_str(text: &str) -> Result<Self, Error> {
+        EulerSequence::parse(text)
+    }
+}
+
+/// Euler angles of a rotation in a sequence, with the gimbal-lock flag.
+///
+/// ```
+/// use rotations::{EulerSequence, Rotation};
+/// let zyx = EulerSequence::parse("ZYX")?;
+/// let e = Rotation::from_euler(zyx, [0.0, std::f64::consts::FRAC_PI_2, 0.3])?.to_euler(zyx);
+/// assert!(e.gimbal_lock);
+/// assert_eq!(e.angles[2], 0.0); // at lock the third angle is 0 ...
+/// assert!((e.angles[0] + 0.3).abs() < 1e-15); // ... and the first carries the rotation
+/// # Ok::<(), rotations::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerAngles {
+    /// The sequence the angles are for.
+    pub sequence: EulerSequence,
+    /// The three angles in radians, in the sequence's order.
+    pub angles: [f64; 3],
+    /// True when the middle angle is within [`GIMBAL_LOCK_TOLERANCE`] of a
+    /// singular value; the third angle is then exactly 0.
+    pub gimbal_lock: bool,
+}
+
+/// Half-angle quaternion of a rotation by `angle` about a coordinate axis.
+fn elementary(axis: Axis, angle: f64) -> DQuat {
+    let (s, c) = (0.5 * angle).sin_cos();
+    let mut v = [0.0; 3];
+    v[axis.index()] = s;
+    DQuat::from_xyzw(v[0], v[1], v[2], c)
+}
+
+/// Which of the outer angles is set to zero at gimbal lock, in the order of
+/// the intrinsic sequence being solved.
+#[derive(Clone, Copy, PartialEq)]
+enum ZeroAtLock {
+    First,
+    Third,
+}
+
+/// Angles `(α, β, γ)` with `q = q_i(α) q_j(β) q_k(γ)` (intrinsic order),
+/// by Bernardes & Viollet (2022): permute the quaternion so that the
+/// sequence reads as a proper one, then atan2 only.
+fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], bool) {
+    let (i, j, k) = (axes[0].index(), axes[1].index(), axes[2].index());
+    let proper = i == k;
+    let other = 3 - i - j; // the axis not in {i, j}
+    // e_i × e_j = sign · e_other
+    let sign = if j == (i + 1) % 3 { 1.0 } else { -1.0 };
+    let v = [q.x, q.y, q.z];
+    // For a proper sequence (a, b) = cos(β/2)(cos σ, sin σ) and
+    // (c, d) = sin(β/2)(cos δ, sin δ) with σ = (α+γ)/2, δ = (α−γ)/2.
+    // For Tait-Bryan the same holds with β + π/2 for β, g = sign·γ for γ
+    // and the roles of σ and δ swapped.
+    let (a, b, c, d) = if proper {
+        (q.w, v[i], v[j], sign * v[other])
+    } else {
+        (q.w - v[j], v[i] - sign * v[k], q.w + v[j], v[i] + sign * v[k])
+    };
+    let outer = a.hypot(b);
+    let inner = c.hypot(d);
+    let middle = 2.0 * inner.atan2(outer); // in [0, π]
+    let p = b.atan2(a);
+    let m = d.atan2(c);
+    let near_zero_middle = inner <= outer; // β near 0 (proper) or −π/2 (Tait-Bryan)
+    let distance = 2.0 * outer.min(inner).atan2(outer.max(inner));
+    let lock = distance <= GIMBAL_LOCK_TOLERANCE;
+    // In σ/δ terms: first + third = 2σ, first − third = 2δ (proper);
+    // first − g = 2p, first + g = 2m (Tait-Bryan).
+    let (first, third) = if !lock {
+        if proper {
+            (p + m, p - m)
+        } else {
+            (p + m, sign * (m - p))
+        }
+    } else {
+        match (zero, near_zero_middle) {
+            (ZeroAtLock::Third, true) => (2.0 * p, 0.0),
+            (ZeroAtLock::Third, false) => (2.0 * m, 0.0),
+            (ZeroAtLock::First, true) => (0.0, if proper { 2.0 * p } else { -2.0 * sign * p }),
+            (ZeroAtLock::First, false) => (0.0, if proper { -2.0 * m } else { 2.0 * sign * m }),
+        }
+    };
+    let middle = if proper { middle } else { middle - FRAC_PI_2 };
+    let angles = [wrap_to_pi(first), middle, wrap_to_pi(third)].map(positive_zero);
+    (angles, lock)
+}
+
+impl Rotation {
+    /// The rotation of Euler angles (radians) in a sequence: intrinsic
+    /// `"ZYX"` is `Rz(a) Ry(b) Rx(c)`, extrinsic `"xyz"` is `Rz(c) Ry(b) Rx(a)`.
+    /// Any finite angles are accepted.
+    ///
+    /// ```
+    /// use rotations::{EulerSequence, Rotation};
+    /// use std::f64::consts::FRAC_PI_2;
+    /// let a = Rotation::from_euler(EulerSequence::parse("ZYX")?, [0.1, 0.2, 0.3])?;
+    /// let b = Rotation::from_euler(EulerSequence::parse("xyz")?, [0.3, 0.2, 0.1])?;
+    /// assert!(a.equals(&b, 1e-15)?);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_euler(sequence: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
+        for (i, value) in angles.iter().enumerate() {
+            finite(|| format!("angles[{i}]"), *value)?;
+        }
+        let [a, b, c] = sequence.axes;
+        let qa = elementary(a, angles[0]);
+        let qb = elementary(b, angles[1]);
+        let qc = elementary(c, angles[2]);
+        let q = match sequence.kind {
+            EulerKind::Intrinsic => qa * qb * qc,
+            EulerKind::Extrinsic => qc * qb * qa,
+        };
+        Ok(Rotation::from_unit(crate::rotation::renormalize(q)))
+    }
+
+    /// Euler angles in a sequence: first and third in [−π, π], the middle in
+    /// [−π/2, π/2] (Tait-Bryan) or [0, π] (proper). At gimbal lock the third
+    /// angle is exactly 0 and the first carries the combined rotation.
+    ///
+    /// ```
+    /// use rotations::{EulerSequence, Rotation};
+    /// let zyz = EulerSequence::parse("ZYZ")?;
+    /// let e = Rotation::from_euler(zyz, [0.5, 1.0, -0.25])?.to_euler(zyz);
+    /// assert!((e.angles[1] - 1.0).abs() < 1e-15 && !e.gimbal_lock);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn to_euler(&self, sequence: EulerSequence) -> EulerAngles {
+        let q = self.unit();
+        let [a, b, c] = sequence.axes;
+        let (angles, gimbal_lock) = match sequence.kind {
+            EulerKind::Intrinsic => intrinsic_angles(q, [a, b, c], ZeroAtLock::Third),
+            EulerKind::Extrinsic => {
+                // Extrinsic "abc" with angles (α, β, γ) is intrinsic "CBA" with (γ, β, α).
+                let ([g, m, f], lock) = intrinsic_angles(q, [c, b, a], ZeroAtLock::First);
+                ([f, m, g], lock)
+            }
+        };
+        EulerAngles { sequence, angles, gimbal_lock }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parse_and_display_round_trip_for_all_24() {
+        for s in EulerSequence::ALL {
+            assert_eq!(EulerSequence::parse(&s.to_string()).unwrap(), s);
+        }
+    }
+}

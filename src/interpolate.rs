@@ -1,0 +1,46 @@
+//! Interpolation between rotations.
+
+use glam::DQuat;
+
+use crate::error::{finite, Error};
+use crate::norm;
+use crate::rotation::{quaternion_angle, Rotation};
+
+/// Spherical linear interpolation of two unit quaternions along the shorter
+/// arc (`b` is negated when `a·b < 0`; at exactly 0 it is kept as given).
+/// `Ω = 2·atan2(|a−b|, |a+b|)`; weights `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω`,
+/// or `1−t`, `t` at `Ω = 0`. `t` outside [0, 1] extrapolates.
+pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64) -> DQuat {
+    let b = if a.dot(b) < 0.0 { -b } else { b };
+    let omega = quaternion_angle(a, b);
+    let (wa, wb) = if omega == 0.0 {
+        (1.0 - t, t)
+    } else {
+        let s = omega.sin();
+        (((1.0 - t) * omega).sin() / s, (t * omega).sin() / s)
+    };
+    let q = a * wa + b * wb;
+    let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).unwrap_or([a.w, a.x, a.y, a.z]);
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+impl Rotation {
+    /// Spherical linear interpolation: constant angular speed along the
+    /// shortest path from `self` (t = 0) to `other` (t = 1). `t` must be
+    /// finite; outside [0, 1] it extrapolates along the same great circle.
+    /// When the two are exactly 180° apart the path is the one through the
+    /// quaternions as stored.
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let a = Rotation::identity();
+    /// let b = Rotation::from_rotation_vector([0.0, 0.0, 1.0])?;
+    /// let half = a.slerp(&b, 0.5)?;
+    /// assert!((half.angle_to(&a) - 0.5).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn slerp(&self, other: &Rotation, t: f64) -> Result<Rotation, Error> {
+        finite(|| "t".to_owned(), t)?;
+        Ok(Rotation::from_unit(slerp_unit(self.unit(), other.unit(), t)))
+    }
+}

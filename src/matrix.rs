@@ -1,0 +1,349 @@
+//! Rotation matrices: SO(3) checks, matrix ↔ quaternion, the nearest rotation.
+//!
+//! Matrices act on column vectors (`v' = R v`) and are written as rows,
+//! `m[row][column]`. Flat arrays say their layout ([`MatrixLayout`]).
+
+use glam::DQuat;
+
+use crate::eigen::dominant_eigenvector;
+use crate::error::{check_tolerance, finite, Error};
+use crate::norm;
+use crate::rotation::Rotation;
+
+/// A 3×3 matrix as three rows.
+pub type Matrix3 = [[f64; 3]; 3];
+
+/// The default orthogonality tolerance of [`MatrixOptions`]: `max |R Rᵀ − I| <= 1e-6`.
+pub const DEFAULT_MATRIX_TOLERANCE: f64 = 1e-6;
+
+/// How nine flat numbers are laid out. `RowMajor` is the default;
+/// `ColumnMajor` is what WebGL, three.js (`elements`) and gl-matrix store.
+///
+/// ```
+/// use rotations::MatrixLayout;
+/// assert_eq!(MatrixLayout::parse("column-major").unwrap(), MatrixLayout::ColumnMajor);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum MatrixLayout {
+    /// `[m00, m01, m02, m10, …]`.
+    #[default]
+    RowMajor,
+    /// `[m00, m10, m20, m01, …]`.
+    ColumnMajor,
+}
+
+impl MatrixLayout {
+    /// Parses `"row-major"` or `"column-major"`.
+    pub fn parse(name: &str) -> Result<MatrixLayout, Error> {
+        match name {
+            "row-major" => Ok(MatrixLayout::RowMajor),
+            "column-major" => Ok(MatrixLayout::ColumnMajor),
+            _ => Err(Error::UnknownOption {
+                option: "layout",
+                value: name.to_owned(),
+                allowed: "\"row-major\" (the default) or \"column-major\"",
+            }),
+        }
+    }
+
+    /// The name `parse` accepts.
+    pub fn name(self) -> &'static str {
+        match self {
+            MatrixLayout::RowMajor => "row-major",
+            MatrixLayout::ColumnMajor => "column-major",
+        }
+    }
+
+    /// Reads nine numbers in this layout.
+    pub fn read(self, values: &[f64; 9]) -> Matrix3 {
+        let mut m = [[0.0; 3]; 3];
+        for (r, row) in m.iter_mut().enumerate() {
+            for (c, entry) in row.iter_mut().enumerate() {
+                *entry = values[self.index(r, c)];
+            }
+        }
+        m
+    }
+
+    /// Writes a matrix as nine numbers in this layout.
+    pub fn write(self, m: &Matrix3) -> [f64; 9] {
+        let mut out = [0.0; 9];
+        for (r, row) in m.iter().enumerate() {
+            for (c, entry) in row.iter().enumerate() {
+                out[self.index(r, c)] = *entry;
+            }
+        }
+        out
+    }
+
+    fn index(self, row: usize, column: usize) -> usize {
+        match self {
+            MatrixLayout::RowMajor => 3 * row + column,
+            MatrixLayout::ColumnMajor => 3 * column + row,
+        }
+    }
+}
+
+/// How [`Rotation::from_matrix_with`] treats a matrix that is not exactly in SO(3).
+///
+/// ```
+/// use rotations::MatrixOptions;
+/// let strict = MatrixOptions::default();
+/// assert_eq!(strict.tolerance, 1e-6);
+/// let cleaning = MatrixOptions { orthonormalize: true, ..MatrixOptions::default() };
+/// assert!(cleaning.orthonormalize);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MatrixOptions {
+    /// Use the nearest rotation (Frobenius norm) instead of refusing a matrix
+    /// beyond `tolerance`. Matrices with `det <= 0` are refused either way.
+    pub orthonormalize: bool,
+    /// Largest accepted `max |R Rᵀ − I|` (finite, `>= 0`).
+    pub tolerance: f64,
+}
+
+impl Default for MatrixOptions {
+    fn default() -> Self {
+        MatrixOptions { orthonormalize: false, tolerance: DEFAULT_MATRIX_TOLERANCE }
+    }
+}
+
+/// How far a matrix is from SO(3).
+///
+/// ```
+/// use rotations::matrix::{check_matrix, MatrixCheck};
+/// let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+/// let check = check_matrix(&reflection)?;
+/// assert_eq!(check, MatrixCheck { orthogonality_error: 0.0, determinant: -1.0 });
+/// # Ok::<(), rotations::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MatrixCheck {
+    /// `max |R Rᵀ − I|` over the nine entries.
+    pub orthogonality_error: f64,
+    /// `det R`.
+    pub determinant: f64,
+}
+
+fn determinant(m: &Matrix3) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+fn check_finite(m: &Matrix3) -> Result<(), Error> {
+    for (r, row) in m.iter().enumerate() {
+        for (c, value) in row.iter().enumerate() {
+            finite(|| format!("matrix[{r}][{c}]"), *value)?;
+        }
+    }
+    Ok(())
+}
+
+/// Measures the orthogonality error and the determinant of a finite matrix.
+/// Errors only for a non-finite entry.
+pub fn check_matrix(m: &Matrix3) -> Result<MatrixCheck, Error> {
+    check_finite(m)?;
+    let mut orthogonality_error = 0.0_f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            let dot: f64 = (0..3).map(|k| m[i][k] * m[j][k]).sum();
+            let expected = if i == j { 1.0 } else { 0.0 };
+            orthogonality_error = orthogonality_error.max((dot - expected).abs());
+        }
+    }
+    Ok(MatrixCheck { orthogonality_error, determinant: determinant(m) })
+}
+
+/// The largest absolute entry.
+fn max_abs(m: &Matrix3) -> f64 {
+    m.iter().flatten().fold(0.0_f64, |a, v| a.max(v.abs()))
+}
+
+/// Normalised Shepperd: build the largest of 4w², 4x², 4y², 4z² from the
+/// trace or a diagonal entry, take that column of `4 q qᵀ`, normalise.
+/// Exact at θ = π; no small divisors. `m` must be (close to) a rotation.
+pub(crate) fn quaternion_from_rotation_matrix(m: &Matrix3) -> DQuat {
+    let trace = m[0][0] + m[1][1] + m[2][2];
+    let (w, x, y, z) = if trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2] {
+        (1.0 + trace, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1])
+    } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
+        (m[2][1] - m[1][2], 1.0 + m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0])
+    } else if m[1][1] >= m[2][2] {
+        (m[0][2] - m[2][0], m[0][1] + m[1][0], 1.0 - m[0][0] + m[1][1] - m[2][2], m[1][2] + m[2][1])
+    } else {
+        (m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], 1.0 - m[0][0] - m[1][1] + m[2][2])
+    };
+    let [w, x, y, z] = norm::normalize([w, x, y, z]).unwrap_or([1.0, 0.0, 0.0, 0.0]);
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+/// The rotation nearest to `m` in the Frobenius norm (the solution of
+/// Wahba's problem with `B = m`): the dominant eigenvector of the symmetric
+/// 4×4 Davenport / Bar-Itzhack matrix. `m` must be finite with `det > 0`.
+fn nearest_quaternion(m: &Matrix3) -> DQuat {
+    // The answer does not change under positive scaling; scale to avoid overflow.
+    let s = max_abs(m);
+    let m = m.map(|row| row.map(|v| v / s));
+    let k = [
+        [m[0][0] + m[1][1] + m[2][2], m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]],
+        [m[2][1] - m[1][2], m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0]],
+        [m[0][2] - m[2][0], m[0][1] + m[1][0], m[1][1] - m[0][0] - m[2][2], m[1][2] + m[2][1]],
+        [m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], m[2][2] - m[0][0] - m[1][1]],
+    ];
+    let [w, x, y, z] = dominant_eigenvector(&k);
+    let [w, x, y, z] = norm::normalize([w, x, y, z]).unwrap_or([1.0, 0.0, 0.0, 0.0]);
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+/// Orthogonality errors up to this are rounding of an exact rotation:
+/// Shepperd alone is then exact to a few ulp.
+const ROUNDING_ORTHOGONALITY_ERROR: f64 = 32.0 * f64::EPSILON;
+
+/// Up to this orthogonality error, Newton's polar iteration converges in a
+/// few steps (the error squares each step); beyond it the eigenvector
+/// method is used.
+const NEWTON_ORTHOGONALITY_ERROR: f64 = 1e-2;
+
+/// One step of Newton's iteration for the orthogonal polar factor:
+/// `(M + M⁻ᵀ) / 2`. `M⁻ᵀ` is the cofactor matrix over the determinant.
+fn polar_newton_step(m: &Matrix3) -> Matrix3 {
+    let cofactor = |r: usize, c: usize| {
+        let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
+        let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
+        m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]
+    };
+    let det = determinant(m);
+    let mut out = [[0.0; 3]; 3];
+    for (r, row) in out.iter_mut().enumerate() {
+        for (c, entry) in row.iter_mut().enumerate() {
+            *entry = 0.5 * (m[r][c] + cofactor(r, c) / det);
+        }
+    }
+    out
+}
+
+/// The quaternion of the rotation nearest to `m` (finite, `det > 0`), given
+/// its orthogonality error: Shepperd directly for rounding-level errors,
+/// after Newton polar steps for small errors, the eigenvector otherwise.
+fn quaternion_of_nearest_rotation(m: &Matrix3, orthogonality_error: f64) -> DQuat {
+    if orthogonality_error <= ROUNDING_ORTHOGONALITY_ERROR {
+        return quaternion_from_rotation_matrix(m);
+    }
+    if orthogonality_error <= NEWTON_ORTHOGONALITY_ERROR {
+        let mut polar = *m;
+        for _ in 0..8 {
+            polar = polar_newton_step(&polar);
+            let error = check_matrix(&polar).map_or(f64::INFINITY, |c| c.orthogonality_error);
+            if error <= ROUNDING_ORTHOGONALITY_ERROR {
+                return quaternion_from_rotation_matrix(&polar);
+            }
+        }
+    }
+    nearest_quaternion(m)
+}
+
+/// The rotation matrix nearest to `m` (Frobenius norm): cleans a drifted
+/// matrix back onto SO(3). Refuses non-finite entries and `det <= 0`.
+///
+/// ```
+/// use rotations::matrix::{check_matrix, nearest_rotation_matrix};
+/// let drifted = [[1.0, 1e-3, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// let clean = nearest_rotation_matrix(&drifted)?;
+/// assert!(check_matrix(&clean)?.orthogonality_error < 1e-15);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+pub fn nearest_rotation_matrix(m: &Matrix3) -> Result<Matrix3, Error> {
+    let options = MatrixOptions { orthonormalize: true, tolerance: 0.0 };
+    Ok(Rotation::from_matrix_with(m, options)?.to_matrix())
+}
+
+impl Rotation {
+    /// The rotation of a rotation matrix (rows; `v' = R v`), checked with
+    /// [`MatrixOptions::default`]: refused when `det <= 0` or
+    /// `max |R Rᵀ − I| > 1e-6`.
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let r = Rotation::from_matrix(&[[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// assert!((r.to_rotation_vector()[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_matrix(m: &Matrix3) -> Result<Rotation, Error> {
+        Rotation::from_matrix_with(m, MatrixOptions::default())
+    }
+
+    /// The rotation of a matrix, with a chosen tolerance, or the nearest
+    /// rotation when `options.orthonormalize` is set. The answer is always
+    /// the rotation nearest to `m` (Frobenius norm): normalised Shepperd for
+    /// an exact rotation rounded to `f64`, Newton polar steps then Shepperd
+    /// for slightly drifted matrices, the Davenport eigenvector beyond that.
+    ///
+    /// ```
+    /// use rotations::{MatrixOptions, Rotation};
+    /// let noisy = [[1.0, 0.01, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    /// assert!(Rotation::from_matrix(&noisy).is_err());
+    /// let options = MatrixOptions { orthonormalize: true, ..MatrixOptions::default() };
+    /// let r = Rotation::from_matrix_with(&noisy, options)?;
+    /// assert!(r.to_axis_angle().angle < 0.01);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_matrix_with(m: &Matrix3, options: MatrixOptions) -> Result<Rotation, Error> {
+        let tolerance = check_tolerance(options.tolerance)?;
+        let check = check_matrix(m)?;
+        // The sign of the determinant is scale-free; decide on a scaled copy so
+        // that huge or tiny matrices neither overflow nor underflow.
+        let scale = max_abs(m);
+        let scaled_determinant =
+            if scale > 0.0 { determinant(&m.map(|row| row.map(|v| v / scale))) } else { 0.0 };
+        if !(scaled_determinant > 0.0) {
+            return Err(Error::BadDeterminant { determinant: check.determinant });
+        }
+        if check.orthogonality_error > tolerance && !options.orthonormalize {
+            return Err(Error::NotOrthogonal { error: check.orthogonality_error, tolerance });
+        }
+        Ok(Rotation::from_unit(quaternion_of_nearest_rotation(m, check.orthogonality_error)))
+    }
+
+    /// The rotation of nine flat numbers in the given layout.
+    ///
+    /// ```
+    /// use rotations::{MatrixLayout, MatrixOptions, Rotation};
+    /// let column_major = [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    /// let r = Rotation::from_matrix_array(&column_major, MatrixLayout::ColumnMajor, MatrixOptions::default())?;
+    /// assert!((r.to_rotation_vector()[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_matrix_array(
+        values: &[f64; 9],
+        layout: MatrixLayout,
+        options: MatrixOptions,
+    ) -> Result<Rotation, Error> {
+        Rotation::from_matrix_with(&layout.read(values), options)
+    }
+
+    /// The rotation matrix, as rows (`v' = R v`).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let m = Rotation::identity().to_matrix();
+    /// assert_eq!(m, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    /// ```
+    pub fn to_matrix(&self) -> Matrix3 {
+        let q = self.unit();
+        let (w, x, y, z) = (q.w, q.x, q.y, q.z);
+        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (xy, xz, yz) = (x * y, x * z, y * z);
+        let (wx, wy, wz) = (w * x, w * y, w * z);
+        let m = [
+            [1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy)],
+            [2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx)],
+            [2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy)],
+        ];
+        m.map(|row| row.map(crate::angle::positive_zero))
+    }
+
+    /// The rotation matrix as nine flat numbers in the given layout.
+    pub fn to_matrix_array(&self, layout: MatrixLayout) -> [f64; 9] {
+        layout.write(&self.to_matrix())
+    }
+}

@@ -1,0 +1,71 @@
+//! Euclidean norms that neither overflow nor underflow.
+
+/// Sums of squares inside this range are computed directly; outside it the
+/// vector is scaled by its largest component first.
+const SAFE_MIN: f64 = 1e-290;
+const SAFE_MAX: f64 = 1e290;
+
+/// The largest absolute value of `values`.
+fn max_abs(values: &[f64]) -> f64 {
+    values.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+fn sum_of_squares(values: &[f64]) -> f64 {
+    values.iter().map(|v| v * v).sum()
+}
+
+/// `|values|`, exact to about one ulp for every finite input. Returns
+/// infinity only when the true norm exceeds `f64::MAX`.
+pub(crate) fn norm(values: &[f64]) -> f64 {
+    let s = sum_of_squares(values);
+    if s > SAFE_MIN && s < SAFE_MAX {
+        return s.sqrt();
+    }
+    let m = max_abs(values);
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    let scaled: f64 = values.iter().map(|v| (v / m) * (v / m)).sum();
+    m * scaled.sqrt()
+}
+
+/// `values / |values|`, or `None` when every component is zero.
+/// Inputs must be finite.
+pub(crate) fn normalize<const N: usize>(values: [f64; N]) -> Option<[f64; N]> {
+    let s = sum_of_squares(&values);
+    if s > SAFE_MIN && s < SAFE_MAX {
+        let n = s.sqrt();
+        return Some(values.map(|v| v / n));
+    }
+    let m = max_abs(&values);
+    if m == 0.0 || !m.is_finite() {
+        return None;
+    }
+    let scaled = values.map(|v| v / m);
+    let n = sum_of_squares(&scaled).sqrt();
+    Some(scaled.map(|v| v / n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn norm_survives_extreme_magnitudes() {
+        assert_eq!(norm(&[3e200, 4e200, 0.0]), 5e200);
+        assert_eq!(norm(&[3e-200, 4e-200, 0.0]), 5e-200);
+        assert_eq!(norm(&[f64::MAX, 0.0, 0.0]), f64::MAX);
+        assert!(norm(&[f64::MAX, f64::MAX, 0.0]).is_infinite());
+        assert_eq!(norm(&[0.0, 0.0, 0.0]), 0.0);
+        let tiny = f64::from_bits(1); // the smallest subnormal
+        assert_eq!(norm(&[tiny, 0.0, 0.0]), tiny);
+    }
+
+    #[test]
+    fn normalize_extremes() {
+        assert_eq!(normalize([0.0, 1e300, 0.0, 0.0]), Some([0.0, 1.0, 0.0, 0.0]));
+        let tiny = f64::from_bits(3);
+        assert_eq!(normalize([tiny, 0.0, 0.0, 0.0]), Some([1.0, 0.0, 0.0, 0.0]));
+        assert_eq!(normalize([0.0; 4]), None);
+    }
+}

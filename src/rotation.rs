@@ -1,0 +1,350 @@
+//! [`Rotation`], the one core type, and its quaternion form.
+
+use glam::{DQuat, DVec3};
+use serde::{Deserialize, Serialize};
+use std::ops::Mul;
+
+use crate::angle::positive_zero;
+use crate::error::{check_tolerance, finite, Error};
+use crate::norm;
+
+/// A quaternion with named components, Hamilton convention (`ij = k`), `w` the scalar part.
+///
+/// ```
+/// use rotations::Quaternion;
+/// let q = Quaternion { w: 1.0, x: 0.0, y: 0.0, z: 0.0 };
+/// assert_eq!(q.w, 1.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Quaternion {
+    /// Scalar part, `cos(θ/2)`.
+    pub w: f64,
+    /// Vector part along x, `axis.x · sin(θ/2)`.
+    pub x: f64,
+    /// Vector part along y.
+    pub y: f64,
+    /// Vector part along z.
+    pub z: f64,
+}
+
+/// The order of a flat quaternion array. `Xyzw` (three.js, gl-matrix, glam,
+/// scipy) is the default; `Wxyz` is the lecture's `(q0, q)`.
+///
+/// ```
+/// use rotations::QuaternionOrder;
+/// assert_eq!(QuaternionOrder::parse("wxyz").unwrap(), QuaternionOrder::Wxyz);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum QuaternionOrder {
+    /// `[x, y, z, w]`.
+    #[default]
+    Xyzw,
+    /// `[w, x, y, z]`.
+    Wxyz,
+}
+
+impl QuaternionOrder {
+    /// Parses `"xyzw"` or `"wxyz"`.
+    pub fn parse(name: &str) -> Result<QuaternionOrder, Error> {
+        match name {
+            "xyzw" => Ok(QuaternionOrder::Xyzw),
+            "wxyz" => Ok(QuaternionOrder::Wxyz),
+            _ => Err(Error::UnknownOption {
+                option: "order",
+                value: name.to_owned(),
+                allowed: "\"xyzw\" (the default) or \"wxyz\"",
+            }),
+        }
+    }
+
+    /// The name `parse` accepts.
+    pub fn name(self) -> &'static str {
+        match self {
+            QuaternionOrder::Xyzw => "xyzw",
+            QuaternionOrder::Wxyz => "wxyz",
+        }
+    }
+
+    /// Reads four numbers in this order.
+    pub fn read(self, values: [f64; 4]) -> Quaternion {
+        let [a, b, c, d] = values;
+        match self {
+            QuaternionOrder::Xyzw => Quaternion { w: d, x: a, y: b, z: c },
+            QuaternionOrder::Wxyz => Quaternion { w: a, x: b, y: c, z: d },
+        }
+    }
+
+    /// Writes a quaternion as four numbers in this order.
+    pub fn write(self, q: Quaternion) -> [f64; 4] {
+        match self {
+            QuaternionOrder::Xyzw => [q.x, q.y, q.z, q.w],
+            QuaternionOrder::Wxyz => [q.w, q.x, q.y, q.z],
+        }
+    }
+}
+
+/// The default tolerance of [`Rotation::equals`], in radians.
+pub const DEFAULT_EQUALS_TOLERANCE: f64 = 1e-12;
+
+/// A rotation in 3D: active, right-handed, acting on column vectors (`v' = R v`).
+///
+/// Stored as a unit quaternion (`glam::DQuat`); every constructor validates
+/// its input and returns a [`Result`]. Outputs are canonical (`w >= 0`).
+///
+/// ```
+/// use rotations::{Rotation, EulerSequence};
+/// use std::f64::consts::FRAC_PI_2;
+/// let r = Rotation::from_rotation_vector([0.0, 0.0, FRAC_PI_2])?;
+/// let v = r.apply([1.0, 0.0, 0.0])?;
+/// assert!((v[1] - 1.0).abs() < 1e-15);
+/// let euler = r.to_euler(EulerSequence::parse("ZYX")?);
+/// assert!((euler.angles[0] - FRAC_PI_2).abs() < 1e-15);
+/// # Ok::<(), rotations::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Rotation {
+    /// Unit norm (to rounding); either sign.
+    quaternion: DQuat,
+}
+
+impl Default for Rotation {
+    fn default() -> Self {
+        Rotation::IDENTITY
+    }
+}
+
+/// Negates `q` when needed so that `w > 0`, or for `w == 0` the first
+/// non-zero of x, y, z is positive. No component is −0.0 afterwards.
+pub(crate) fn canonical(q: DQuat) -> DQuat {
+    let flip = if q.w != 0.0 {
+        q.w < 0.0
+    } else if q.x != 0.0 {
+        q.x < 0.0
+    } else if q.y != 0.0 {
+        q.y < 0.0
+    } else {
+        q.z < 0.0
+    };
+    let q = if flip { -q } else { q };
+    DQuat::from_xyzw(positive_zero(q.x), positive_zero(q.y), positive_zero(q.z), positive_zero(q.w))
+}
+
+impl Rotation {
+    /// The identity rotation.
+    pub const IDENTITY: Rotation = Rotation { quaternion: DQuat::IDENTITY };
+
+    /// The identity rotation.
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// assert_eq!(Rotation::identity().to_quaternion().w, 1.0);
+    /// ```
+    pub fn identity() -> Rotation {
+        Rotation::IDENTITY
+    }
+
+    /// Wraps a quaternion already known to have unit norm (crate use only).
+    pub(crate) fn from_unit(quaternion: DQuat) -> Rotation {
+        Rotation { quaternion }
+    }
+
+    /// The stored unit quaternion, either sign (crate use only).
+    pub(crate) fn unit(&self) -> DQuat {
+        self.quaternion
+    }
+
+    /// The rotation of a quaternion `{w, x, y, z}` (Hamilton). Any non-zero
+    /// finite quaternion is accepted and normalised; `q` and `−q` give the same rotation.
+    ///
+    /// ```
+    /// use rotations::{Quaternion, Rotation};
+    /// let r = Rotation::from_quaternion(Quaternion { w: 2.0, x: 0.0, y: 0.0, z: 0.0 })?;
+    /// assert_eq!(r.to_quaternion(), Quaternion { w: 1.0, x: 0.0, y: 0.0, z: 0.0 });
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_quaternion(q: Quaternion) -> Result<Rotation, Error> {
+        let names = ["quaternion.w", "quaternion.x", "quaternion.y", "quaternion.z"];
+        let values = [q.w, q.x, q.y, q.z];
+        for (name, value) in names.iter().zip(values) {
+            finite(|| (*name).to_owned(), value)?;
+        }
+        let [w, x, y, z] =
+            norm::normalize(values).ok_or(Error::ZeroLength { argument: "quaternion" })?;
+        Ok(Rotation { quaternion: DQuat::from_xyzw(x, y, z, w) })
+    }
+
+    /// The rotation of four numbers in the given order (`Xyzw` or `Wxyz`).
+    ///
+    /// ```
+    /// use rotations::{QuaternionOrder, Rotation};
+    /// let a = Rotation::from_quaternion_array([0.0, 0.0, 0.0, 1.0], QuaternionOrder::Xyzw)?;
+    /// let b = Rotation::from_quaternion_array([1.0, 0.0, 0.0, 0.0], QuaternionOrder::Wxyz)?;
+    /// assert!(a.equals(&b, 0.0)?);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_quaternion_array(values: [f64; 4], order: QuaternionOrder) -> Result<Rotation, Error> {
+        Rotation::from_quaternion(order.read(values))
+    }
+
+    /// The rotation of a glam quaternion (normalised; must be finite and non-zero).
+    pub fn from_dquat(q: DQuat) -> Result<Rotation, Error> {
+        Rotation::from_quaternion(Quaternion { w: q.w, x: q.x, y: q.y, z: q.z })
+    }
+
+    /// The canonical unit quaternion: `w >= 0`, and for `w == 0` the first
+    /// non-zero of x, y, z positive.
+    ///
+    /// ```
+    /// use rotations::{Quaternion, Rotation};
+    /// let r = Rotation::from_quaternion(Quaternion { w: -1.0, x: 0.0, y: 0.0, z: 0.0 })?;
+    /// assert_eq!(r.to_quaternion(), Quaternion { w: 1.0, x: 0.0, y: 0.0, z: 0.0 });
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn to_quaternion(&self) -> Quaternion {
+        let q = canonical(self.quaternion);
+        Quaternion { w: q.w, x: q.x, y: q.y, z: q.z }
+    }
+
+    /// The canonical unit quaternion as four numbers in the given order.
+    pub fn to_quaternion_array(&self, order: QuaternionOrder) -> [f64; 4] {
+        order.write(self.to_quaternion())
+    }
+
+    /// The canonical unit quaternion as a glam `DQuat`.
+    pub fn to_dquat(&self) -> DQuat {
+        canonical(self.quaternion)
+    }
+
+    /// `self · other`: `other` acts first, then `self` (like matrix products `R1 R2`).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let a = Rotation::from_rotation_vector([0.3, 0.0, 0.0])?;
+    /// let b = Rotation::from_rotation_vector([0.4, 0.0, 0.0])?;
+    /// assert!((a.compose(&b).angle_to(&Rotation::identity()) - 0.7).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn compose(&self, other: &Rotation) -> Rotation {
+        Rotation { quaternion: renormalize(self.quaternion * other.quaternion) }
+    }
+
+    /// The inverse rotation (the conjugate quaternion, the transposed matrix).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let r = Rotation::from_rotation_vector([0.1, 0.2, 0.3])?;
+    /// assert!(r.compose(&r.inverse()).equals(&Rotation::identity(), 1e-15)?);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn inverse(&self) -> Rotation {
+        Rotation { quaternion: self.quaternion.conjugate() }
+    }
+
+    /// `self⁻¹ · other`: the rotation from `self` to `other`, expressed in
+    /// `self`'s frame (the lecture's `¹R₂ = ᴮR₁ᵀ ᴮR₂`).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// use std::f64::consts::FRAC_PI_2;
+    /// let r1 = Rotation::from_rotation_vector([FRAC_PI_2, 0.0, 0.0])?;
+    /// let r2 = Rotation::from_rotation_vector([0.0, FRAC_PI_2, 0.0])?;
+    /// let d = r1.difference(&r2).to_axis_angle();
+    /// assert!((d.angle - 2.0 * std::f64::consts::PI / 3.0).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn difference(&self, other: &Rotation) -> Rotation {
+        self.inverse().compose(other)
+    }
+
+    /// Rotates a vector: `R v`. The vector must be finite; the result is
+    /// exact to rounding for every magnitude up to `f64::MAX`.
+    ///
+    /// ```
+    /// use rotations::{Quaternion, Rotation};
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let r = Rotation::from_quaternion(Quaternion { w: h, x: 0.0, y: h, z: 0.0 })?;
+    /// let v = r.apply([1.0, 0.0, 0.0])?;
+    /// assert!(v[0].abs() < 1e-15 && (v[2] + 1.0).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn apply(&self, vector: [f64; 3]) -> Result<[f64; 3], Error> {
+        for (i, value) in vector.iter().enumerate() {
+            finite(|| format!("vector[{i}]"), *value)?;
+        }
+        let largest = vector.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        // Scale huge and tiny vectors by a power of two (exact) so that no
+        // intermediate overflows or loses bits to underflow.
+        let scale = if largest > 1e150 {
+            2f64.powi(-600)
+        } else if largest < 1e-150 && largest > 0.0 {
+            2f64.powi(600)
+        } else {
+            1.0
+        };
+        let v = DVec3::from_array(vector) * scale;
+        let rotated = (self.quaternion * v) / scale;
+        let out = rotated.to_array().map(positive_zero);
+        if out.iter().all(|x| x.is_finite()) {
+            Ok(out)
+        } else {
+            Err(Error::Overflow { argument: "rotated vector" })
+        }
+    }
+
+    /// The geodesic angle between two rotations, in [0, π] radians: the angle
+    /// of `self⁻¹ · other`. Exact near 0 and near π (`4·atan2(|a−b|, |a+b|)`).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let a = Rotation::from_rotation_vector([0.0, 0.0, 179f64.to_radians()])?;
+    /// let b = Rotation::from_rotation_vector([0.0, 0.0, -179f64.to_radians()])?;
+    /// assert!((a.angle_to(&b).to_degrees() - 2.0).abs() < 1e-12);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn angle_to(&self, other: &Rotation) -> f64 {
+        quaternion_angle(self.quaternion, other.quaternion) * 2.0
+    }
+
+    /// True when the two rotations are within `tolerance` radians of each
+    /// other (geodesic angle); `q` and `−q` are equal. The tolerance must be
+    /// finite and `>= 0`; [`DEFAULT_EQUALS_TOLERANCE`] is a good default.
+    ///
+    /// ```
+    /// use rotations::{Quaternion, Rotation};
+    /// let a = Rotation::from_quaternion(Quaternion { w: 0.0, x: 1.0, y: 0.0, z: 0.0 })?;
+    /// let b = Rotation::from_quaternion(Quaternion { w: 0.0, x: -1.0, y: 0.0, z: 0.0 })?;
+    /// assert!(a.equals(&b, 0.0)?);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn equals(&self, other: &Rotation, tolerance: f64) -> Result<bool, Error> {
+        let tolerance = check_tolerance(tolerance)?;
+        Ok(self.angle_to(other) <= tolerance)
+    }
+}
+
+impl Mul for Rotation {
+    type Output = Rotation;
+    /// `a * b` is [`a.compose(&b)`](Rotation::compose).
+    fn mul(self, rhs: Rotation) -> Rotation {
+        self.compose(&rhs)
+    }
+}
+
+/// The angle between two unit quaternions on S³ after aligning their signs,
+/// in [0, π/2]: `2·atan2(|a−b|, |a+b|)`. Half the rotation angle between them.
+pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
+    let b = if a.dot(b) < 0.0 { -b } else { b };
+    let difference = norm::norm(&(a - b).to_array());
+    let sum = norm::norm(&(a + b).to_array());
+    2.0 * difference.atan2(sum)
+}
+
+/// Restores unit norm after a product (rounding drift only, never zero).
+pub(crate) fn renormalize(q: DQuat) -> DQuat {
+    let n = q.length();
+    if n.is_finite() && n > 0.0 {
+        q / n
+    } else {
+        q
+    }
+}
