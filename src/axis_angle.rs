@@ -91,9 +91,11 @@ impl Rotation {
     /// positive); at angle 0 the axis is (1, 0, 0).
     ///
     /// ```
-    /// use rotations::Rotation;
-    /// let a = Rotation::from_axis_angle([0.0, -1.0, 0.0], std::f64::consts::PI)?.to_axis_angle();
-    /// assert_eq!(a.axis, [0.0, 1.0, 0.0]);
+    /// use rotations::{Quaternion, Rotation};
+    /// // Exactly 180° about −y (w = 0) is reported about +y.
+    /// let half_turn = Quaternion { w: 0.0, x: 0.0, y: -1.0, z: 0.0 };
+    /// let a = Rotation::from_quaternion(half_turn)?.to_axis_angle();
+    /// assert_eq!((a.axis, a.angle), ([0.0, 1.0, 0.0], std::f64::consts::PI));
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn to_axis_angle(&self) -> AxisAngle {

@@ -5,13 +5,18 @@
 const SAFE_MIN: f64 = 1e-290;
 const SAFE_MAX: f64 = 1e290;
 
-/// The largest absolute value of `values`.
-fn max_abs(values: &[f64]) -> f64 {
-    values.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
-}
-
 fn sum_of_squares(values: &[f64]) -> f64 {
     values.iter().map(|v| v * v).sum()
+}
+
+/// A power of two that brings the sum of squares `s` of a finite, non-zero
+/// vector into the safe range (scaling by it is exact).
+fn safe_scale(s: f64) -> f64 {
+    if s <= SAFE_MIN {
+        2f64.powi(600)
+    } else {
+        2f64.powi(-600)
+    }
 }
 
 /// `|values|`, exact to about one ulp for every finite input. Returns
@@ -21,12 +26,12 @@ pub(crate) fn norm(values: &[f64]) -> f64 {
     if s > SAFE_MIN && s < SAFE_MAX {
         return s.sqrt();
     }
-    let m = max_abs(values);
-    if m == 0.0 || !m.is_finite() {
-        return m;
+    if values.iter().all(|v| *v == 0.0) {
+        return 0.0;
     }
-    let scaled: f64 = values.iter().map(|v| (v / m) * (v / m)).sum();
-    m * scaled.sqrt()
+    let scale = safe_scale(s);
+    let scaled: f64 = values.iter().map(|v| (v * scale) * (v * scale)).sum();
+    scaled.sqrt() / scale
 }
 
 /// `values / |values|`, or `None` when every component is zero.
@@ -37,11 +42,11 @@ pub(crate) fn normalize<const N: usize>(values: [f64; N]) -> Option<[f64; N]> {
         let n = s.sqrt();
         return Some(values.map(|v| v / n));
     }
-    let m = max_abs(&values);
-    if m == 0.0 || !m.is_finite() {
+    if values.iter().all(|v| *v == 0.0) {
         return None;
     }
-    let scaled = values.map(|v| v / m);
+    let scale = safe_scale(s);
+    let scaled = values.map(|v| v * scale);
     let n = sum_of_squares(&scaled).sqrt();
     Some(scaled.map(|v| v / n))
 }
@@ -52,8 +57,9 @@ mod tests {
 
     #[test]
     fn norm_survives_extreme_magnitudes() {
-        assert_eq!(norm(&[3e200, 4e200, 0.0]), 5e200);
-        assert_eq!(norm(&[3e-200, 4e-200, 0.0]), 5e-200);
+        let (big, small) = (2f64.powi(700), 2f64.powi(-700));
+        assert_eq!(norm(&[3.0 * big, 4.0 * big, 0.0]), 5.0 * big);
+        assert_eq!(norm(&[3.0 * small, 4.0 * small, 0.0]), 5.0 * small);
         assert_eq!(norm(&[f64::MAX, 0.0, 0.0]), f64::MAX);
         assert!(norm(&[f64::MAX, f64::MAX, 0.0]).is_infinite());
         assert_eq!(norm(&[0.0, 0.0, 0.0]), 0.0);
