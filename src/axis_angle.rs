@@ -53,7 +53,12 @@ impl Rotation {
         finite(|| "angle".to_owned(), angle)?;
         let [x, y, z] = norm::normalize(axis).ok_or(Error::ZeroLength { argument: "axis" })?;
         let (s, c) = (0.5 * angle).sin_cos();
-        Ok(Rotation::from_unit(DQuat::from_xyzw(x * s, y * s, z * s, c)))
+        Ok(Rotation::from_unit(DQuat::from_xyzw(
+            x * s,
+            y * s,
+            z * s,
+            c,
+        )))
     }
 
     /// The rotation of a rotation vector `θ·axis` (the exponential map):
@@ -71,7 +76,9 @@ impl Rotation {
         }
         let theta = norm::norm(&vector);
         if !theta.is_finite() {
-            return Err(Error::Overflow { argument: "rotation vector length" });
+            return Err(Error::Overflow {
+                argument: "rotation vector length",
+            });
         }
         if theta > 1e300 {
             // sin(θ/2)/θ would underflow; go through the unit axis instead.
@@ -103,9 +110,15 @@ impl Rotation {
         let v = [q.x, q.y, q.z];
         let s = norm::norm(&v);
         if s == 0.0 {
-            return AxisAngle { axis: [1.0, 0.0, 0.0], angle: 0.0 };
+            return AxisAngle {
+                axis: [1.0, 0.0, 0.0],
+                angle: 0.0,
+            };
         }
-        AxisAngle { axis: v.map(|c| c / s), angle: 2.0 * s.atan2(q.w) }
+        AxisAngle {
+            axis: v.map(|c| c / s),
+            angle: 2.0 * s.atan2(q.w),
+        }
     }
 
     /// The rotation vector `θ·axis` (the logarithm map), θ in [0, π].

@@ -57,7 +57,11 @@ impl Format {
             "axis-angle" => Format::AxisAngle,
             _ => match name.strip_prefix("euler-") {
                 Some(sequence) => Format::Euler(EulerSequence::parse(sequence)?),
-                None => return Err(Error::UnknownFormat { format: name.to_owned() }),
+                None => {
+                    return Err(Error::UnknownFormat {
+                        format: name.to_owned(),
+                    })
+                }
             },
         })
     }
@@ -87,7 +91,11 @@ impl Format {
     /// Reads one rotation from exactly `stride()` numbers.
     pub fn read(&self, values: &[f64], options: &ConvertOptions) -> Result<Rotation, Error> {
         if values.len() != self.stride() {
-            return Err(Error::WrongLength { argument: "rotation", expected: self.stride(), actual: values.len() });
+            return Err(Error::WrongLength {
+                argument: "rotation",
+                expected: self.stride(),
+                actual: values.len(),
+            });
         }
         let unit = options.unit;
         match *self {
@@ -102,12 +110,14 @@ impl Format {
             Format::RotationVector => Rotation::from_rotation_vector(
                 [values[0], values[1], values[2]].map(|v| unit.to_radians_unreduced(v)),
             ),
-            Format::AxisAngle => {
-                Rotation::from_axis_angle([values[0], values[1], values[2]], unit.to_radians(values[3]))
-            }
-            Format::Euler(sequence) => {
-                Rotation::from_euler(sequence, [values[0], values[1], values[2]].map(|v| unit.to_radians(v)))
-            }
+            Format::AxisAngle => Rotation::from_axis_angle(
+                [values[0], values[1], values[2]],
+                unit.to_radians(values[3]),
+            ),
+            Format::Euler(sequence) => Rotation::from_euler(
+                sequence,
+                [values[0], values[1], values[2]].map(|v| unit.to_radians(v)),
+            ),
         }
     }
 
@@ -124,9 +134,12 @@ impl Format {
                 let a = rotation.to_axis_angle();
                 out.copy_from_slice(&[a.axis[0], a.axis[1], a.axis[2], unit.from_radians(a.angle)]);
             }
-            Format::Euler(sequence) => {
-                out.copy_from_slice(&rotation.to_euler(sequence).angles.map(|v| unit.from_radians(v)))
-            }
+            Format::Euler(sequence) => out.copy_from_slice(
+                &rotation
+                    .to_euler(sequence)
+                    .angles
+                    .map(|v| unit.from_radians(v)),
+            ),
         }
     }
 }
@@ -178,23 +191,43 @@ impl Element for f32 {
 }
 
 /// Number of elements of `stride` numbers in an array of `len`.
-pub fn element_count(argument: &'static str, len: usize, stride: usize, what: impl FnOnce() -> String) -> Result<usize, Error> {
+pub fn element_count(
+    argument: &'static str,
+    len: usize,
+    stride: usize,
+    what: impl FnOnce() -> String,
+) -> Result<usize, Error> {
     if len % stride == 0 {
         Ok(len / stride)
     } else {
-        Err(Error::NotMultiple { argument, stride, actual: len, what: what() })
+        Err(Error::NotMultiple {
+            argument,
+            stride,
+            actual: len,
+            what: what(),
+        })
     }
 }
 
 /// The element count of a pairwise operation: equal counts, or one side
 /// with exactly one element that is used for every element of the other.
-fn paired_count(first: &'static str, a: usize, second: &'static str, b: usize) -> Result<usize, Error> {
+fn paired_count(
+    first: &'static str,
+    a: usize,
+    second: &'static str,
+    b: usize,
+) -> Result<usize, Error> {
     if a == b || b == 1 {
         Ok(a)
     } else if a == 1 {
         Ok(b)
     } else {
-        Err(Error::LengthMismatch { first, first_count: a, second, second_count: b })
+        Err(Error::LengthMismatch {
+            first,
+            first_count: a,
+            second,
+            second_count: b,
+        })
     }
 }
 
@@ -207,8 +240,12 @@ fn quaternion_pair_counts<T>(a: &[T], b: &[T]) -> Result<(usize, usize, usize), 
 
 /// Element counts `(nq, nv, n)` of quaternions and vectors to rotate.
 fn rotation_counts<T>(quaternions: &[T], vectors: &[T]) -> Result<(usize, usize, usize), Error> {
-    let nq = element_count("quaternions", quaternions.len(), 4, || "a quaternion (x,y,z,w)".to_owned())?;
-    let nv = element_count("vectors", vectors.len(), 3, || "a vector (x,y,z)".to_owned())?;
+    let nq = element_count("quaternions", quaternions.len(), 4, || {
+        "a quaternion (x,y,z,w)".to_owned()
+    })?;
+    let nv = element_count("vectors", vectors.len(), 3, || {
+        "a vector (x,y,z)".to_owned()
+    })?;
     Ok((nq, nv, paired_count("quaternions", nq, "vectors", nv)?))
 }
 
@@ -216,7 +253,11 @@ fn check_output_length(len: usize, expected: usize) -> Result<(), Error> {
     if len == expected {
         Ok(())
     } else {
-        Err(Error::WrongLength { argument: "output", expected, actual: len })
+        Err(Error::WrongLength {
+            argument: "output",
+            expected,
+            actual: len,
+        })
     }
 }
 
@@ -254,15 +295,22 @@ pub fn convert_into<T: Element>(
     output: &mut [T],
 ) -> Result<(), Error> {
     let (in_stride, out_stride) = (from.stride(), to.stride());
-    let n = element_count("input", input.len(), in_stride, || format!("format {:?}", from.name()))?;
+    let n = element_count("input", input.len(), in_stride, || {
+        format!("format {:?}", from.name())
+    })?;
     check_output_length(output.len(), n * out_stride)?;
     let mut values = [0.0; 9];
     let mut written = [0.0; 9];
     for i in 0..n {
-        for (v, x) in values.iter_mut().zip(&input[i * in_stride..(i + 1) * in_stride]) {
+        for (v, x) in values
+            .iter_mut()
+            .zip(&input[i * in_stride..(i + 1) * in_stride])
+        {
             *v = x.to_f64();
         }
-        let rotation = from.read(&values[..in_stride], options).map_err(|e| e.at_index(i))?;
+        let rotation = from
+            .read(&values[..in_stride], options)
+            .map_err(|e| e.at_index(i))?;
         to.write(&rotation, options, &mut written[..out_stride]);
         narrow(&written[..out_stride], output, i * out_stride);
     }
@@ -279,8 +327,15 @@ pub fn convert_into<T: Element>(
 /// assert!((q[2] - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-7);
 /// # Ok::<(), rotations::Error>(())
 /// ```
-pub fn convert<T: Element>(input: &[T], from: Format, to: Format, options: &ConvertOptions) -> Result<Vec<T>, Error> {
-    let n = element_count("input", input.len(), from.stride(), || format!("format {:?}", from.name()))?;
+pub fn convert<T: Element>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+) -> Result<Vec<T>, Error> {
+    let n = element_count("input", input.len(), from.stride(), || {
+        format!("format {:?}", from.name())
+    })?;
     let mut output = vec![T::default(); n * to.stride()];
     convert_into(input, from, to, options, &mut output)?;
     Ok(output)
@@ -288,13 +343,21 @@ pub fn convert<T: Element>(input: &[T], from: Format, to: Format, options: &Conv
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions into `output`.
 /// Either side may hold a single quaternion, used for every element.
-pub fn compose_quaternions_into<T: Element>(a: &[T], b: &[T], output: &mut [T]) -> Result<(), Error> {
+pub fn compose_quaternions_into<T: Element>(
+    a: &[T],
+    b: &[T],
+    output: &mut [T],
+) -> Result<(), Error> {
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
     for i in 0..n {
         let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
         let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
-        narrow(&ra.compose(&rb).to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
+        narrow(
+            &ra.compose(&rb).to_quaternion_array(QuaternionOrder::Xyzw),
+            output,
+            4 * i,
+        );
     }
     Ok(())
 }
@@ -317,7 +380,11 @@ pub fn compose_quaternions<T: Element>(a: &[T], b: &[T]) -> Result<Vec<T>, Error
 
 /// Rotates vectors (x,y,z, 3 per vector) by x,y,z,w quaternions into
 /// `output`. Either side may hold a single element, used for all.
-pub fn rotate_vectors_into<T: Element>(quaternions: &[T], vectors: &[T], output: &mut [T]) -> Result<(), Error> {
+pub fn rotate_vectors_into<T: Element>(
+    quaternions: &[T],
+    vectors: &[T],
+    output: &mut [T],
+) -> Result<(), Error> {
     let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
     check_output_length(output.len(), 3 * n)?;
     for i in 0..n {
@@ -347,14 +414,20 @@ pub fn rotate_vectors<T: Element>(quaternions: &[T], vectors: &[T]) -> Result<Ve
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w) by `t` into `output`. Either side
 /// may hold a single quaternion.
-pub fn slerp_quaternions_into<T: Element>(a: &[T], b: &[T], t: f64, output: &mut [T]) -> Result<(), Error> {
+pub fn slerp_quaternions_into<T: Element>(
+    a: &[T],
+    b: &[T],
+    t: f64,
+    output: &mut [T],
+) -> Result<(), Error> {
     finite(|| "t".to_owned(), t)?;
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
     for i in 0..n {
         let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
         let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
-        let q = Rotation::from_unit(slerp_unit(ra.unit(), rb.unit(), t));
+        let q =
+            Rotation::from_unit(slerp_unit(ra.unit(), rb.unit(), t).map_err(|e| e.at_index(i))?);
         narrow(&q.to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
     }
     Ok(())

@@ -13,7 +13,10 @@ pub(crate) fn dominant_eigenvector(a: &[[f64; 4]; 4]) -> [f64; 4] {
         row[i] = 1.0;
     }
     for _sweep in 0..32 {
-        let off: f64 = (0..4).flat_map(|p| (p + 1..4).map(move |q| (p, q))).map(|(p, q)| a[p][q] * a[p][q]).sum();
+        let off: f64 = (0..4)
+            .flat_map(|p| (p + 1..4).map(move |q| (p, q)))
+            .map(|(p, q)| a[p][q] * a[p][q])
+            .sum();
         let diagonal: f64 = (0..4).map(|i| a[i][i] * a[i][i]).sum();
         if off == 0.0 || off <= diagonal * 1e-40 || !off.is_finite() {
             break;
@@ -60,7 +63,12 @@ mod tests {
 
     #[test]
     fn finds_the_largest_eigenvalue_of_a_diagonal_matrix() {
-        let a = [[1.0, 0.0, 0.0, 0.0], [0.0, 5.0, 0.0, 0.0], [0.0, 0.0, -7.0, 0.0], [0.0, 0.0, 0.0, 2.0]];
+        let a = [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 5.0, 0.0, 0.0],
+            [0.0, 0.0, -7.0, 0.0],
+            [0.0, 0.0, 0.0, 2.0],
+        ];
         assert_eq!(dominant_eigenvector(&a).map(f64::abs), [0.0, 1.0, 0.0, 0.0]);
     }
 

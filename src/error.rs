@@ -161,7 +161,10 @@ impl Error {
 
     /// Wraps this error as the error of batch element `index`.
     pub fn at_index(self, index: usize) -> Error {
-        Error::AtIndex { index, error: Box::new(self) }
+        Error::AtIndex {
+            index,
+            error: Box::new(self),
+        }
     }
 }
 
@@ -251,7 +254,10 @@ pub(crate) fn finite(argument: impl FnOnce() -> String, value: f64) -> Result<f6
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(Error::NonFinite { argument: argument(), value })
+        Err(Error::NonFinite {
+            argument: argument(),
+            value,
+        })
     }
 }
 

@@ -78,7 +78,10 @@ pub struct EulerSequence {
 pub const GIMBAL_LOCK_TOLERANCE: f64 = 4.0 * f64::EPSILON;
 
 const fn sequence(a: Axis, b: Axis, c: Axis, kind: EulerKind) -> EulerSequence {
-    EulerSequence { axes: [a, b, c], kind }
+    EulerSequence {
+        axes: [a, b, c],
+        kind,
+    }
 }
 
 macro_rules! all_sequences {
@@ -103,7 +106,12 @@ impl EulerSequence {
 
     /// Parses `"ZYX"` (intrinsic, upper case) or `"zyx"` (extrinsic, lower case).
     pub fn parse(text: &str) -> Result<EulerSequence, Error> {
-        let fail = |reason| Err(Error::UnknownSequence { sequence: text.to_owned(), reason });
+        let fail = |reason| {
+            Err(Error::UnknownSequence {
+                sequence: text.to_owned(),
+                reason,
+            })
+        };
         let chars: Vec<char> = text.chars().collect();
         if chars.len() != 3 {
             return fail("it needs exactly three letters");
@@ -218,7 +226,7 @@ fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], b
     let (i, j, k) = (axes[0].index(), axes[1].index(), axes[2].index());
     let proper = i == k;
     let other = 3 - i - j; // the axis not in {i, j}
-    // e_i × e_j = sign · e_other
+                           // e_i × e_j = sign · e_other
     let sign = if j == (i + 1) % 3 { 1.0 } else { -1.0 };
     let v = [q.x, q.y, q.z];
     // For a proper sequence (a, b) = cos(β/2)(cos σ, sin σ) and
@@ -228,7 +236,12 @@ fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], b
     let (a, b, c, d) = if proper {
         (q.w, v[i], v[j], sign * v[other])
     } else {
-        (q.w - v[j], v[i] - sign * v[k], q.w + v[j], v[i] + sign * v[k])
+        (
+            q.w - v[j],
+            v[i] - sign * v[k],
+            q.w + v[j],
+            v[i] + sign * v[k],
+        )
     };
     let outer = a.hypot(b);
     let inner = c.hypot(d);
@@ -309,7 +322,11 @@ impl Rotation {
                 ([f, m, g], lock)
             }
         };
-        EulerAngles { sequence, angles, gimbal_lock }
+        EulerAngles {
+            sequence,
+            angles,
+            gimbal_lock,
+        }
     }
 }
 

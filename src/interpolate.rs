@@ -8,20 +8,40 @@ use crate::rotation::{quaternion_angle, Rotation};
 
 /// Spherical linear interpolation of two unit quaternions along the shorter
 /// arc (`b` is negated when `a·b < 0`; at exactly 0 it is kept as given).
-/// `Ω = 2·atan2(|a−b|, |a+b|)`; weights `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω`,
-/// or `1−t`, `t` at `Ω = 0`. `t` outside [0, 1] extrapolates.
-pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64) -> DQuat {
+/// `Ω = 2·atan2(|a−b|, |a+b|)`; for t in [0, 1] the weights are
+/// `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω` (or `1−t`, `t` at `Ω = 0`). Outside
+/// [0, 1] it extrapolates as `a cos(tΩ) + u sin(tΩ)`, with `u` the unit
+/// direction from `a` towards `b`, which keeps full accuracy for large |t|.
+/// Fails only when `t·Ω` overflows.
+pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64) -> Result<DQuat, Error> {
     let b = if a.dot(b) < 0.0 { -b } else { b };
     let omega = quaternion_angle(a, b);
-    let (wa, wb) = if omega == 0.0 {
-        (1.0 - t, t)
+    let q = if (0.0..=1.0).contains(&t) || omega == 0.0 {
+        let (wa, wb) = if omega == 0.0 {
+            (1.0 - t, t)
+        } else {
+            let s = omega.sin();
+            (((1.0 - t) * omega).sin() / s, (t * omega).sin() / s)
+        };
+        a * wa + b * wb
     } else {
-        let s = omega.sin();
-        (((1.0 - t) * omega).sin() / s, (t * omega).sin() / s)
+        let angle = t * omega;
+        if !angle.is_finite() {
+            return Err(Error::Overflow {
+                argument: "t × the angle between the rotations",
+            });
+        }
+        let towards = b - a * a.dot(b);
+        match norm::normalize(towards.to_array()) {
+            Some(u) => {
+                let (s, c) = angle.sin_cos();
+                a * c + DQuat::from_array(u) * s
+            }
+            None => a,
+        }
     };
-    let q = a * wa + b * wb;
     let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).unwrap_or([a.w, a.x, a.y, a.z]);
-    DQuat::from_xyzw(x, y, z, w)
+    Ok(DQuat::from_xyzw(x, y, z, w))
 }
 
 impl Rotation {
@@ -41,6 +61,10 @@ impl Rotation {
     /// ```
     pub fn slerp(&self, other: &Rotation, t: f64) -> Result<Rotation, Error> {
         finite(|| "t".to_owned(), t)?;
-        Ok(Rotation::from_unit(slerp_unit(self.unit(), other.unit(), t)))
+        Ok(Rotation::from_unit(slerp_unit(
+            self.unit(),
+            other.unit(),
+            t,
+        )?))
     }
 }

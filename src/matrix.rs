@@ -104,7 +104,10 @@ pub struct MatrixOptions {
 
 impl Default for MatrixOptions {
     fn default() -> Self {
-        MatrixOptions { orthonormalize: false, tolerance: DEFAULT_MATRIX_TOLERANCE }
+        MatrixOptions {
+            orthonormalize: false,
+            tolerance: DEFAULT_MATRIX_TOLERANCE,
+        }
     }
 }
 
@@ -126,7 +129,8 @@ pub struct MatrixCheck {
 }
 
 fn determinant(m: &Matrix3) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
@@ -151,7 +155,10 @@ pub fn check_matrix(m: &Matrix3) -> Result<MatrixCheck, Error> {
             orthogonality_error = orthogonality_error.max((dot - expected).abs());
         }
     }
-    Ok(MatrixCheck { orthogonality_error, determinant: determinant(m) })
+    Ok(MatrixCheck {
+        orthogonality_error,
+        determinant: determinant(m),
+    })
 }
 
 /// The largest absolute entry.
@@ -165,13 +172,33 @@ fn max_abs(m: &Matrix3) -> f64 {
 pub(crate) fn quaternion_from_rotation_matrix(m: &Matrix3) -> DQuat {
     let trace = m[0][0] + m[1][1] + m[2][2];
     let (w, x, y, z) = if trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2] {
-        (1.0 + trace, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1])
+        (
+            1.0 + trace,
+            m[2][1] - m[1][2],
+            m[0][2] - m[2][0],
+            m[1][0] - m[0][1],
+        )
     } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
-        (m[2][1] - m[1][2], 1.0 + m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0])
+        (
+            m[2][1] - m[1][2],
+            1.0 + m[0][0] - m[1][1] - m[2][2],
+            m[0][1] + m[1][0],
+            m[0][2] + m[2][0],
+        )
     } else if m[1][1] >= m[2][2] {
-        (m[0][2] - m[2][0], m[0][1] + m[1][0], 1.0 - m[0][0] + m[1][1] - m[2][2], m[1][2] + m[2][1])
+        (
+            m[0][2] - m[2][0],
+            m[0][1] + m[1][0],
+            1.0 - m[0][0] + m[1][1] - m[2][2],
+            m[1][2] + m[2][1],
+        )
     } else {
-        (m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], 1.0 - m[0][0] - m[1][1] + m[2][2])
+        (
+            m[1][0] - m[0][1],
+            m[0][2] + m[2][0],
+            m[1][2] + m[2][1],
+            1.0 - m[0][0] - m[1][1] + m[2][2],
+        )
     };
     let [w, x, y, z] = norm::normalize([w, x, y, z]).unwrap_or([1.0, 0.0, 0.0, 0.0]);
     DQuat::from_xyzw(x, y, z, w)
@@ -185,10 +212,30 @@ fn nearest_quaternion(m: &Matrix3) -> DQuat {
     let s = max_abs(m);
     let m = m.map(|row| row.map(|v| v / s));
     let k = [
-        [m[0][0] + m[1][1] + m[2][2], m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]],
-        [m[2][1] - m[1][2], m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0]],
-        [m[0][2] - m[2][0], m[0][1] + m[1][0], m[1][1] - m[0][0] - m[2][2], m[1][2] + m[2][1]],
-        [m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], m[2][2] - m[0][0] - m[1][1]],
+        [
+            m[0][0] + m[1][1] + m[2][2],
+            m[2][1] - m[1][2],
+            m[0][2] - m[2][0],
+            m[1][0] - m[0][1],
+        ],
+        [
+            m[2][1] - m[1][2],
+            m[0][0] - m[1][1] - m[2][2],
+            m[0][1] + m[1][0],
+            m[0][2] + m[2][0],
+        ],
+        [
+            m[0][2] - m[2][0],
+            m[0][1] + m[1][0],
+            m[1][1] - m[0][0] - m[2][2],
+            m[1][2] + m[2][1],
+        ],
+        [
+            m[1][0] - m[0][1],
+            m[0][2] + m[2][0],
+            m[1][2] + m[2][1],
+            m[2][2] - m[0][0] - m[1][1],
+        ],
     ];
     let [w, x, y, z] = dominant_eigenvector(&k);
     let [w, x, y, z] = norm::normalize([w, x, y, z]).unwrap_or([1.0, 0.0, 0.0, 0.0]);
@@ -253,7 +300,10 @@ fn quaternion_of_nearest_rotation(m: &Matrix3, orthogonality_error: f64) -> DQua
 /// # Ok::<(), rotations::Error>(())
 /// ```
 pub fn nearest_rotation_matrix(m: &Matrix3) -> Result<Matrix3, Error> {
-    let options = MatrixOptions { orthonormalize: true, tolerance: 0.0 };
+    let options = MatrixOptions {
+        orthonormalize: true,
+        tolerance: 0.0,
+    };
     Ok(Rotation::from_matrix_with(m, options)?.to_matrix())
 }
 
@@ -293,15 +343,26 @@ impl Rotation {
         // The sign of the determinant is scale-free; decide on a scaled copy so
         // that huge or tiny matrices neither overflow nor underflow.
         let scale = max_abs(m);
-        let scaled_determinant =
-            if scale > 0.0 { determinant(&m.map(|row| row.map(|v| v / scale))) } else { 0.0 };
-        if !(scaled_determinant > 0.0) {
-            return Err(Error::BadDeterminant { determinant: check.determinant });
+        let scaled_determinant = if scale > 0.0 {
+            determinant(&m.map(|row| row.map(|v| v / scale)))
+        } else {
+            0.0
+        };
+        if scaled_determinant.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            return Err(Error::BadDeterminant {
+                determinant: check.determinant,
+            });
         }
         if check.orthogonality_error > tolerance && !options.orthonormalize {
-            return Err(Error::NotOrthogonal { error: check.orthogonality_error, tolerance });
+            return Err(Error::NotOrthogonal {
+                error: check.orthogonality_error,
+                tolerance,
+            });
         }
-        Ok(Rotation::from_unit(quaternion_of_nearest_rotation(m, check.orthogonality_error)))
+        Ok(Rotation::from_unit(quaternion_of_nearest_rotation(
+            m,
+            check.orthogonality_error,
+        )))
     }
 
     /// The rotation of nine flat numbers in the given layout.

@@ -69,7 +69,10 @@ mod tests {
 
     #[test]
     fn normalize_extremes() {
-        assert_eq!(normalize([0.0, 1e300, 0.0, 0.0]), Some([0.0, 1.0, 0.0, 0.0]));
+        assert_eq!(
+            normalize([0.0, 1e300, 0.0, 0.0]),
+            Some([0.0, 1.0, 0.0, 0.0])
+        );
         let tiny = f64::from_bits(3);
         assert_eq!(normalize([tiny, 0.0, 0.0, 0.0]), Some([1.0, 0.0, 0.0, 0.0]));
         assert_eq!(normalize([0.0; 4]), None);

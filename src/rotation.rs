@@ -69,8 +69,18 @@ impl QuaternionOrder {
     pub fn read(self, values: [f64; 4]) -> Quaternion {
         let [a, b, c, d] = values;
         match self {
-            QuaternionOrder::Xyzw => Quaternion { w: d, x: a, y: b, z: c },
-            QuaternionOrder::Wxyz => Quaternion { w: a, x: b, y: c, z: d },
+            QuaternionOrder::Xyzw => Quaternion {
+                w: d,
+                x: a,
+                y: b,
+                z: c,
+            },
+            QuaternionOrder::Wxyz => Quaternion {
+                w: a,
+                x: b,
+                y: c,
+                z: d,
+            },
         }
     }
 
@@ -126,12 +136,19 @@ pub(crate) fn canonical(q: DQuat) -> DQuat {
         q.z < 0.0
     };
     let q = if flip { -q } else { q };
-    DQuat::from_xyzw(positive_zero(q.x), positive_zero(q.y), positive_zero(q.z), positive_zero(q.w))
+    DQuat::from_xyzw(
+        positive_zero(q.x),
+        positive_zero(q.y),
+        positive_zero(q.z),
+        positive_zero(q.w),
+    )
 }
 
 impl Rotation {
     /// The identity rotation.
-    pub const IDENTITY: Rotation = Rotation { quaternion: DQuat::IDENTITY };
+    pub const IDENTITY: Rotation = Rotation {
+        quaternion: DQuat::IDENTITY,
+    };
 
     /// The identity rotation.
     ///
@@ -163,14 +180,22 @@ impl Rotation {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn from_quaternion(q: Quaternion) -> Result<Rotation, Error> {
-        let names = ["quaternion.w", "quaternion.x", "quaternion.y", "quaternion.z"];
+        let names = [
+            "quaternion.w",
+            "quaternion.x",
+            "quaternion.y",
+            "quaternion.z",
+        ];
         let values = [q.w, q.x, q.y, q.z];
         for (name, value) in names.iter().zip(values) {
             finite(|| (*name).to_owned(), value)?;
         }
-        let [w, x, y, z] =
-            norm::normalize(values).ok_or(Error::ZeroLength { argument: "quaternion" })?;
-        Ok(Rotation { quaternion: DQuat::from_xyzw(x, y, z, w) })
+        let [w, x, y, z] = norm::normalize(values).ok_or(Error::ZeroLength {
+            argument: "quaternion",
+        })?;
+        Ok(Rotation {
+            quaternion: DQuat::from_xyzw(x, y, z, w),
+        })
     }
 
     /// The rotation of four numbers in the given order (`Xyzw` or `Wxyz`).
@@ -182,13 +207,21 @@ impl Rotation {
     /// assert!(a.equals(&b, 0.0)?);
     /// # Ok::<(), rotations::Error>(())
     /// ```
-    pub fn from_quaternion_array(values: [f64; 4], order: QuaternionOrder) -> Result<Rotation, Error> {
+    pub fn from_quaternion_array(
+        values: [f64; 4],
+        order: QuaternionOrder,
+    ) -> Result<Rotation, Error> {
         Rotation::from_quaternion(order.read(values))
     }
 
     /// The rotation of a glam quaternion (normalised; must be finite and non-zero).
     pub fn from_dquat(q: DQuat) -> Result<Rotation, Error> {
-        Rotation::from_quaternion(Quaternion { w: q.w, x: q.x, y: q.y, z: q.z })
+        Rotation::from_quaternion(Quaternion {
+            w: q.w,
+            x: q.x,
+            y: q.y,
+            z: q.z,
+        })
     }
 
     /// The canonical unit quaternion: `w >= 0`, and for `w == 0` the first
@@ -202,7 +235,12 @@ impl Rotation {
     /// ```
     pub fn to_quaternion(&self) -> Quaternion {
         let q = canonical(self.quaternion);
-        Quaternion { w: q.w, x: q.x, y: q.y, z: q.z }
+        Quaternion {
+            w: q.w,
+            x: q.x,
+            y: q.y,
+            z: q.z,
+        }
     }
 
     /// The canonical unit quaternion as four numbers in the given order.
@@ -225,7 +263,9 @@ impl Rotation {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn compose(&self, other: &Rotation) -> Rotation {
-        Rotation { quaternion: renormalize(self.quaternion * other.quaternion) }
+        Rotation {
+            quaternion: renormalize(self.quaternion * other.quaternion),
+        }
     }
 
     /// The inverse rotation (the conjugate quaternion, the transposed matrix).
@@ -237,7 +277,9 @@ impl Rotation {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn inverse(&self) -> Rotation {
-        Rotation { quaternion: self.quaternion.conjugate() }
+        Rotation {
+            quaternion: self.quaternion.conjugate(),
+        }
     }
 
     /// `self⁻¹ · other`: the rotation from `self` to `other`, expressed in
@@ -287,7 +329,9 @@ impl Rotation {
         if out.iter().all(|x| x.is_finite()) {
             Ok(out)
         } else {
-            Err(Error::Overflow { argument: "rotated vector" })
+            Err(Error::Overflow {
+                argument: "rotated vector",
+            })
         }
     }
 

@@ -41,7 +41,13 @@ fn load() -> Fixture {
 }
 
 fn quaternion(w: &[f64]) -> Rotation {
-    Rotation::from_quaternion(Quaternion { w: w[0], x: w[1], y: w[2], z: w[3] }).unwrap()
+    Rotation::from_quaternion(Quaternion {
+        w: w[0],
+        x: w[1],
+        y: w[2],
+        z: w[3],
+    })
+    .unwrap()
 }
 
 fn matrix(m: &[f64]) -> [[f64; 3]; 3] {
@@ -50,7 +56,14 @@ fn matrix(m: &[f64]) -> [[f64; 3]; 3] {
 
 /// The rotation a matrix output stands for: the nearest rotation to it.
 fn rotation_of_matrix(m: &[[f64; 3]; 3]) -> Rotation {
-    Rotation::from_matrix_with(m, MatrixOptions { orthonormalize: true, tolerance: 0.0 }).unwrap()
+    Rotation::from_matrix_with(
+        m,
+        MatrixOptions {
+            orthonormalize: true,
+            tolerance: 0.0,
+        },
+    )
+    .unwrap()
 }
 
 /// Geodesic angle between `r` and the double-double truth.
@@ -61,8 +74,14 @@ fn geodesic_error(r: &Rotation, hi: &[f64; 4], lo: &[f64; 4]) -> f64 {
     if dot < 0.0 {
         o = o.map(|v| -v);
     }
-    let difference: f64 = (0..4).map(|i| ((o[i] - hi[i]) - lo[i]).powi(2)).sum::<f64>().sqrt();
-    let sum: f64 = (0..4).map(|i| ((o[i] + hi[i]) + lo[i]).powi(2)).sum::<f64>().sqrt();
+    let difference: f64 = (0..4)
+        .map(|i| ((o[i] - hi[i]) - lo[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let sum: f64 = (0..4)
+        .map(|i| ((o[i] + hi[i]) + lo[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
     4.0 * difference.atan2(sum)
 }
 
@@ -76,32 +95,58 @@ fn run(case: &Case) -> (Rotation, Option<bool>) {
             let a = quaternion(x).to_axis_angle();
             (Rotation::from_axis_angle(a.axis, a.angle).unwrap(), None)
         }
-        "quaternion_to_rotation_vector" => {
-            (Rotation::from_rotation_vector(quaternion(x).to_rotation_vector()).unwrap(), None)
-        }
+        "quaternion_to_rotation_vector" => (
+            Rotation::from_rotation_vector(quaternion(x).to_rotation_vector()).unwrap(),
+            None,
+        ),
         "matrix_to_quaternion" => {
             let r = Rotation::from_matrix(&matrix(x)).unwrap();
-            (quaternion(&{
-                let q = r.to_quaternion();
-                [q.w, q.x, q.y, q.z]
-            }), None)
+            (
+                quaternion(&{
+                    let q = r.to_quaternion();
+                    [q.w, q.x, q.y, q.z]
+                }),
+                None,
+            )
         }
         "matrix_to_axis_angle" => {
             let a = Rotation::from_matrix(&matrix(x)).unwrap().to_axis_angle();
             (Rotation::from_axis_angle(a.axis, a.angle).unwrap(), None)
         }
-        "axis_angle_to_quaternion" => (Rotation::from_axis_angle([x[0], x[1], x[2]], x[3]).unwrap(), None),
-        "rotation_vector_to_quaternion" => (Rotation::from_rotation_vector([x[0], x[1], x[2]]).unwrap(), None),
-        "euler_to_quaternion" => (Rotation::from_euler(sequence(), [x[0], x[1], x[2]]).unwrap(), None),
+        "axis_angle_to_quaternion" => (
+            Rotation::from_axis_angle([x[0], x[1], x[2]], x[3]).unwrap(),
+            None,
+        ),
+        "rotation_vector_to_quaternion" => (
+            Rotation::from_rotation_vector([x[0], x[1], x[2]]).unwrap(),
+            None,
+        ),
+        "euler_to_quaternion" => (
+            Rotation::from_euler(sequence(), [x[0], x[1], x[2]]).unwrap(),
+            None,
+        ),
         "quaternion_to_euler" => {
             let e = quaternion(x).to_euler(sequence());
-            (Rotation::from_euler(e.sequence, e.angles).unwrap(), Some(e.gimbal_lock))
+            (
+                Rotation::from_euler(e.sequence, e.angles).unwrap(),
+                Some(e.gimbal_lock),
+            )
         }
         "matrix_to_euler" => {
-            let e = Rotation::from_matrix(&matrix(x)).unwrap().to_euler(sequence());
-            (Rotation::from_euler(e.sequence, e.angles).unwrap(), Some(e.gimbal_lock))
+            let e = Rotation::from_matrix(&matrix(x))
+                .unwrap()
+                .to_euler(sequence());
+            (
+                Rotation::from_euler(e.sequence, e.angles).unwrap(),
+                Some(e.gimbal_lock),
+            )
         }
-        "slerp" => (quaternion(&x[0..4]).slerp(&quaternion(&x[4..8]), x[8]).unwrap(), None),
+        "slerp" => (
+            quaternion(&x[0..4])
+                .slerp(&quaternion(&x[4..8]), x[8])
+                .unwrap(),
+            None,
+        ),
         other => panic!("unknown operation {other}"),
     }
 }
@@ -110,26 +155,41 @@ fn run(case: &Case) -> (Rotation, Option<bool>) {
 fn every_fixture_case_is_within_2e_15_radians() {
     let fixture = load();
     assert!(fixture.digits >= 40);
-    assert!(fixture.cases.len() > 1000, "the fixture has {} cases", fixture.cases.len());
+    assert!(
+        fixture.cases.len() > 1000,
+        "the fixture has {} cases",
+        fixture.cases.len()
+    );
     let mut worst: BTreeMap<(String, String), (f64, usize)> = BTreeMap::new();
     let mut failures = Vec::new();
     for (index, case) in fixture.cases.iter().enumerate() {
         let (rotation, lock) = run(case);
         let error = geodesic_error(&rotation, &case.truth_hi, &case.truth_lo);
-        let entry = worst.entry((case.category.clone(), case.operation.clone())).or_insert((0.0, 0));
+        let entry = worst
+            .entry((case.category.clone(), case.operation.clone()))
+            .or_insert((0.0, 0));
         entry.0 = entry.0.max(error);
         entry.1 += 1;
-        if !(error <= BUDGET) {
-            failures.push(format!("case {index} ({} {}): error {error:e} rad, input {:?}", case.category, case.operation, case.input));
+        if error.is_nan() || error > BUDGET {
+            failures.push(format!(
+                "case {index} ({} {}): error {error:e} rad, input {:?}",
+                case.category, case.operation, case.input
+            ));
         }
         if let (Some(expected), Some(got)) = (case.gimbal_lock, lock) {
             if expected != got {
-                failures.push(format!("case {index} ({} {} {:?}): gimbal_lock {got}, expected {expected}", case.category, case.operation, case.sequence));
+                failures.push(format!(
+                    "case {index} ({} {} {:?}): gimbal_lock {got}, expected {expected}",
+                    case.category, case.operation, case.sequence
+                ));
             }
         }
     }
     let mut by_category: BTreeMap<&str, f64> = BTreeMap::new();
-    println!("{:<24} {:<32} {:>6} {:>12}", "category", "operation", "cases", "max error");
+    println!(
+        "{:<24} {:<32} {:>6} {:>12}",
+        "category", "operation", "cases", "max error"
+    );
     for ((category, operation), (error, count)) in &worst {
         println!("{category:<24} {operation:<32} {count:>6} {error:>12.3e}");
         let e = by_category.entry(category).or_insert(0.0);
@@ -139,5 +199,10 @@ fn every_fixture_case_is_within_2e_15_radians() {
     for (category, error) in &by_category {
         println!("{category:<24} {error:.3e} rad");
     }
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }

@@ -4,7 +4,8 @@
 
 use proptest::prelude::*;
 use rotations::{
-    AxisAngle, EulerKind, EulerSequence, Matrix3, MatrixLayout, MatrixOptions, Quaternion, QuaternionOrder, Rotation,
+    AxisAngle, EulerKind, EulerSequence, Matrix3, MatrixLayout, MatrixOptions, Quaternion,
+    QuaternionOrder, Rotation,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -13,7 +14,9 @@ const ROUND_TRIP: f64 = 1e-14;
 /// Uniform-ish random rotations: a normalised Gaussian-like 4-vector.
 fn rotation() -> impl Strategy<Value = Rotation> {
     (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
-        .prop_filter("non-zero", |(w, x, y, z)| w * w + x * x + y * y + z * z > 1e-6)
+        .prop_filter("non-zero", |(w, x, y, z)| {
+            w * w + x * x + y * y + z * z > 1e-6
+        })
         .prop_map(|(w, x, y, z)| Rotation::from_quaternion(Quaternion { w, x, y, z }).unwrap())
 }
 
@@ -32,7 +35,9 @@ fn matrix_product(a: &Matrix3, b: &Matrix3) -> Matrix3 {
 }
 
 fn max_difference(a: &Matrix3, b: &Matrix3) -> f64 {
-    (0..9).map(|i| (a[i / 3][i % 3] - b[i / 3][i % 3]).abs()).fold(0.0, f64::max)
+    (0..9)
+        .map(|i| (a[i / 3][i % 3] - b[i / 3][i % 3]).abs())
+        .fold(0.0, f64::max)
 }
 
 proptest! {

@@ -38,9 +38,20 @@ fn subtracting_rotation_vectors_is_wrong() {
 
 #[test]
 fn rotating_x_by_a_quarter_turn_about_y_gives_minus_z() {
-    let q = Quaternion { w: FRAC_1_SQRT_2, x: 0.0, y: FRAC_1_SQRT_2, z: 0.0 };
-    let v = Rotation::from_quaternion(q).unwrap().apply([1.0, 0.0, 0.0]).unwrap();
-    assert!(v[0].abs() <= TIGHT && v[1].abs() <= TIGHT && (v[2] + 1.0).abs() <= TIGHT, "{v:?}");
+    let q = Quaternion {
+        w: FRAC_1_SQRT_2,
+        x: 0.0,
+        y: FRAC_1_SQRT_2,
+        z: 0.0,
+    };
+    let v = Rotation::from_quaternion(q)
+        .unwrap()
+        .apply([1.0, 0.0, 0.0])
+        .unwrap();
+    assert!(
+        v[0].abs() <= TIGHT && v[1].abs() <= TIGHT && (v[2] + 1.0).abs() <= TIGHT,
+        "{v:?}"
+    );
 }
 
 #[test]
@@ -70,14 +81,34 @@ fn the_same_numbers_in_zyz_are_far_apart() {
     assert!(a.angle_to(&b).to_degrees() > 90.0);
     assert!(!a.to_euler(zyz).gimbal_lock);
     // ZYZ locks at θ = 0 and 180°.
-    assert!(Rotation::from_euler(zyz, deg([30.0, 0.0, 0.0])).unwrap().to_euler(zyz).gimbal_lock);
-    assert!(Rotation::from_euler(zyz, deg([30.0, 180.0, 0.0])).unwrap().to_euler(zyz).gimbal_lock);
+    assert!(
+        Rotation::from_euler(zyz, deg([30.0, 0.0, 0.0]))
+            .unwrap()
+            .to_euler(zyz)
+            .gimbal_lock
+    );
+    assert!(
+        Rotation::from_euler(zyz, deg([30.0, 180.0, 0.0]))
+            .unwrap()
+            .to_euler(zyz)
+            .gimbal_lock
+    );
 }
 
 #[test]
 fn a_quaternion_and_its_negation_are_the_same_rotation() {
-    let q = Quaternion { w: 0.5, x: -0.5, y: 0.5, z: 0.5 };
-    let n = Quaternion { w: -0.5, x: 0.5, y: -0.5, z: -0.5 };
+    let q = Quaternion {
+        w: 0.5,
+        x: -0.5,
+        y: 0.5,
+        z: 0.5,
+    };
+    let n = Quaternion {
+        w: -0.5,
+        x: 0.5,
+        y: -0.5,
+        z: -0.5,
+    };
     let a = Rotation::from_quaternion(q).unwrap();
     let b = Rotation::from_quaternion(n).unwrap();
     assert_eq!(a.angle_to(&b), 0.0);

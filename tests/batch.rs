@@ -1,0 +1,178 @@
+//! Batch kernels: every format pair, both element types, broadcasting.
+
+use rotations::batch::{
+    compose_quaternions, convert, rotate_vectors, slerp_quaternions, ConvertOptions, Format,
+};
+use rotations::{AngleUnit, EulerSequence, Rotation};
+
+fn formats() -> Vec<Format> {
+    let mut f: Vec<Format> = [
+        "quaternion",
+        "quaternion-wxyz",
+        "matrix",
+        "matrix-column-major",
+        "rotation-vector",
+        "axis-angle",
+    ]
+    .iter()
+    .map(|n| Format::parse(n).unwrap())
+    .collect();
+    f.extend(EulerSequence::ALL.iter().map(|s| Format::Euler(*s)));
+    f
+}
+
+fn samples() -> Vec<Rotation> {
+    (0..20)
+        .map(|i| {
+            let t = i as f64;
+            Rotation::from_rotation_vector([0.3 * t.sin(), 0.2 * t - 1.5, 0.1 * t.cos() * t])
+                .unwrap()
+        })
+        .collect()
+}
+
+fn encode(format: Format, rotations: &[Rotation], options: &ConvertOptions) -> Vec<f64> {
+    let mut out = vec![0.0; format.stride() * rotations.len()];
+    for (i, r) in rotations.iter().enumerate() {
+        format.write(
+            r,
+            options,
+            &mut out[i * format.stride()..(i + 1) * format.stride()],
+        );
+    }
+    out
+}
+
+#[test]
+fn every_format_pair_agrees_with_the_scalar_api() {
+    let rotations = samples();
+    for unit in [AngleUnit::Radians, AngleUnit::Degrees] {
+        let options = ConvertOptions {
+            unit,
+            ..ConvertOptions::default()
+        };
+        for from in formats() {
+            let input = encode(from, &rotations, &options);
+            for to in formats() {
+                let out = convert(&input, from, to, &options).unwrap();
+                assert_eq!(out.len(), to.stride() * rotations.len());
+                for (i, r) in rotations.iter().enumerate() {
+                    let back = to
+                        .read(&out[i * to.stride()..(i + 1) * to.stride()], &options)
+                        .unwrap();
+                    assert!(
+                        back.angle_to(r) < 1e-14,
+                        "{} -> {} element {i}",
+                        from.name(),
+                        to.name()
+                    );
+                }
+                // f32 in, f32 out, about f32 precision.
+                let narrow: Vec<f32> = input.iter().map(|v| *v as f32).collect();
+                let out32 = convert(&narrow, from, to, &options).unwrap();
+                for (i, r) in rotations.iter().enumerate() {
+                    let wide: Vec<f64> = out32[i * to.stride()..(i + 1) * to.stride()]
+                        .iter()
+                        .map(|v| f64::from(*v))
+                        .collect();
+                    let options = ConvertOptions {
+                        matrix: rotations::MatrixOptions {
+                            tolerance: 1e-5,
+                            ..Default::default()
+                        },
+                        ..options
+                    };
+                    let back = to.read(&wide, &options).unwrap();
+                    assert!(
+                        back.angle_to(r) < 2e-6,
+                        "f32 {} -> {} element {i}",
+                        from.name(),
+                        to.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn format_names_round_trip() {
+    for f in formats() {
+        assert_eq!(Format::parse(&f.name()).unwrap(), f);
+    }
+    assert_eq!(
+        Format::parse("quaternion-xyzw").unwrap(),
+        Format::parse("quaternion").unwrap()
+    );
+}
+
+#[test]
+fn compose_rotate_and_slerp_match_the_scalar_api_and_broadcast() {
+    let rotations = samples();
+    let q = encode(
+        Format::parse("quaternion").unwrap(),
+        &rotations,
+        &ConvertOptions::default(),
+    );
+    let first = &q[..4];
+    let composed = compose_quaternions(&q, first).unwrap();
+    let vectors: Vec<f64> = (0..rotations.len() * 3).map(|i| (i as f64).sin()).collect();
+    let rotated = rotate_vectors(&q, &vectors).unwrap();
+    let slerped = slerp_quaternions(first, &q, 0.3).unwrap();
+    for (i, r) in rotations.iter().enumerate() {
+        let expected = r
+            .compose(&rotations[0])
+            .to_quaternion_array(rotations::QuaternionOrder::Xyzw);
+        assert_eq!(&composed[4 * i..4 * i + 4], &expected);
+        let v = r
+            .apply([vectors[3 * i], vectors[3 * i + 1], vectors[3 * i + 2]])
+            .unwrap();
+        assert_eq!(&rotated[3 * i..3 * i + 3], &v);
+        let s = rotations[0]
+            .slerp(r, 0.3)
+            .unwrap()
+            .to_quaternion_array(rotations::QuaternionOrder::Xyzw);
+        assert_eq!(&slerped[4 * i..4 * i + 4], &s);
+    }
+    // One vector rotated by many quaternions.
+    assert_eq!(
+        rotate_vectors(&q, &[1.0, 0.0, 0.0]).unwrap().len(),
+        3 * rotations.len()
+    );
+    // Empty in, empty out.
+    assert!(convert::<f64>(
+        &[],
+        Format::RotationVector,
+        Format::AxisAngle,
+        &ConvertOptions::default()
+    )
+    .unwrap()
+    .is_empty());
+}
+
+#[test]
+fn degrees_apply_to_angles_on_both_sides() {
+    let degrees = ConvertOptions {
+        unit: AngleUnit::Degrees,
+        ..ConvertOptions::default()
+    };
+    let out = convert(
+        &[0.0f64, 0.0, 1.0, 90.0],
+        Format::AxisAngle,
+        Format::parse("euler-ZYX").unwrap(),
+        &degrees,
+    )
+    .unwrap();
+    assert!(
+        (out[0] - 90.0).abs() < 1e-12 && out[1].abs() < 1e-12 && out[2].abs() < 1e-12,
+        "{out:?}"
+    );
+    let out = convert(
+        &[0.0, 0.0, 180.0],
+        Format::RotationVector,
+        Format::AxisAngle,
+        &degrees,
+    )
+    .unwrap();
+    assert_eq!(out, vec![0.0, 0.0, 1.0, 180.0]);
+}

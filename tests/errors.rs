@@ -1,0 +1,351 @@
+//! Bad input: every error variant is triggered through the public API and
+//! its message checked.
+
+use rotations::batch::{
+    compose_quaternions, convert, rotate_vectors, slerp_quaternions, ConvertOptions, Format,
+};
+use rotations::{
+    Error, ErrorClass, EulerSequence, MatrixLayout, MatrixOptions, Quaternion, QuaternionOrder,
+    Rotation,
+};
+
+fn q(w: f64, x: f64, y: f64, z: f64) -> Quaternion {
+    Quaternion { w, x, y, z }
+}
+
+#[test]
+fn non_finite_numbers_are_named() {
+    let e = Rotation::from_quaternion(q(f64::NAN, 0.0, 0.0, 1.0)).unwrap_err();
+    assert!(matches!(e, Error::NonFinite { .. }));
+    assert_eq!(e.class(), ErrorClass::Range);
+    assert_eq!(
+        e.to_string(),
+        "quaternion.w is NaN; every number must be finite"
+    );
+
+    let e = Rotation::from_euler(
+        EulerSequence::parse("ZYX").unwrap(),
+        [0.0, f64::INFINITY, 0.0],
+    )
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "angles[1] is Infinity; every number must be finite"
+    );
+
+    let e = Rotation::from_matrix(&[
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, f64::NEG_INFINITY],
+    ])
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "matrix[2][2] is -Infinity; every number must be finite"
+    );
+
+    let e = Rotation::from_axis_angle([1.0, 0.0, 0.0], f64::NAN).unwrap_err();
+    assert_eq!(e.to_string(), "angle is NaN; every number must be finite");
+
+    let e = Rotation::identity()
+        .apply([0.0, f64::NAN, 0.0])
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "vector[1] is NaN; every number must be finite"
+    );
+
+    let e = Rotation::identity()
+        .slerp(&Rotation::identity(), f64::NAN)
+        .unwrap_err();
+    assert_eq!(e.to_string(), "t is NaN; every number must be finite");
+}
+
+#[test]
+fn zero_length_quaternions_and_axes_are_refused() {
+    let e = Rotation::from_quaternion(q(0.0, 0.0, 0.0, 0.0)).unwrap_err();
+    assert_eq!(
+        e,
+        Error::ZeroLength {
+            argument: "quaternion"
+        }
+    );
+    assert_eq!(e.class(), ErrorClass::Range);
+    assert_eq!(
+        e.to_string(),
+        "quaternion has zero length; give a non-zero quaternion (it is normalised)"
+    );
+    let e = Rotation::from_axis_angle([0.0, 0.0, 0.0], 1.0).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "axis has zero length; give a non-zero axis (it is normalised)"
+    );
+}
+
+#[test]
+fn overflowing_results_are_refused() {
+    let e = Rotation::from_rotation_vector([f64::MAX, f64::MAX, 0.0]).unwrap_err();
+    assert_eq!(
+        e,
+        Error::Overflow {
+            argument: "rotation vector length"
+        }
+    );
+    assert_eq!(e.class(), ErrorClass::Range);
+    assert!(e
+        .to_string()
+        .starts_with("rotation vector length overflows a 64-bit float"));
+    // 45° about z turns (M, M, 0) into (0, √2·M, 0), which is not representable.
+    let r = Rotation::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_4).unwrap();
+    let e = r.apply([f64::MAX, f64::MAX, 0.0]).unwrap_err();
+    assert_eq!(
+        e,
+        Error::Overflow {
+            argument: "rotated vector"
+        }
+    );
+}
+
+#[test]
+fn reflections_and_singular_matrices_are_not_rotations() {
+    let reflection = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    let e = Rotation::from_matrix(&reflection).unwrap_err();
+    assert_eq!(e, Error::BadDeterminant { determinant: -1.0 });
+    assert_eq!(e.class(), ErrorClass::Range);
+    assert_eq!(
+        e.to_string(),
+        "not a rotation: det = -1.000 (a reflection); rotations have det = +1"
+    );
+    // orthonormalize does not turn a reflection into a rotation
+    let clean = MatrixOptions {
+        orthonormalize: true,
+        ..MatrixOptions::default()
+    };
+    assert!(matches!(
+        Rotation::from_matrix_with(&reflection, clean),
+        Err(Error::BadDeterminant { .. })
+    ));
+    let e = Rotation::from_matrix(&[[0.0; 3]; 3]).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "not a rotation: det = 0.000 (singular); rotations have det = +1"
+    );
+}
+
+#[test]
+fn non_orthogonal_matrices_name_the_error_and_the_fix() {
+    let m = [[1.0, 0.031, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let e = Rotation::from_matrix(&m).unwrap_err();
+    assert!(matches!(e, Error::NotOrthogonal { tolerance, .. } if tolerance == 1e-6));
+    assert_eq!(e.class(), ErrorClass::Range);
+    assert_eq!(
+        e.to_string(),
+        "not orthogonal (max |RRᵀ - I| = 3.1e-2 > tolerance 1e-6); pass { orthonormalize: true } for the nearest rotation"
+    );
+}
+
+#[test]
+fn bad_tolerances_are_refused() {
+    let m = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for tolerance in [-1.0, f64::NAN, f64::INFINITY] {
+        let e = Rotation::from_matrix_with(
+            &m,
+            MatrixOptions {
+                tolerance,
+                orthonormalize: false,
+            },
+        )
+        .unwrap_err();
+        assert!(matches!(e, Error::InvalidTolerance { .. }));
+        assert_eq!(e.class(), ErrorClass::Range);
+    }
+    let e = Rotation::identity()
+        .equals(&Rotation::identity(), -1.0)
+        .unwrap_err();
+    assert_eq!(e.to_string(), "tolerance is -1; give a finite number >= 0");
+}
+
+#[test]
+fn unknown_sequences_say_why_and_what_to_use() {
+    let cases = [
+        ("ZYY", "an axis repeats in a row"),
+        ("ZY", "it needs exactly three letters"),
+        ("ZYXZ", "it needs exactly three letters"),
+        (
+            "ZyX",
+            "it mixes upper case (intrinsic) and lower case (extrinsic)",
+        ),
+        ("ABC", "only x, y and z are axes"),
+        ("", "it needs exactly three letters"),
+    ];
+    for (text, reason) in cases {
+        let e = EulerSequence::parse(text).unwrap_err();
+        assert_eq!(e.class(), ErrorClass::Type);
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "unknown sequence {text:?} ({reason}); use three axes like \"ZYX\" (intrinsic) or \"zyx\" (extrinsic), no axis twice in a row"
+            )
+        );
+    }
+    assert!(matches!(
+        Format::parse("euler-XXY"),
+        Err(Error::UnknownSequence { .. })
+    ));
+}
+
+#[test]
+fn unknown_formats_list_the_known_ones() {
+    let e = Format::parse("quat").unwrap_err();
+    assert_eq!(
+        e,
+        Error::UnknownFormat {
+            format: "quat".to_owned()
+        }
+    );
+    assert_eq!(e.class(), ErrorClass::Type);
+    assert!(e
+        .to_string()
+        .starts_with("unknown format \"quat\"; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\""));
+    assert!(e
+        .to_string()
+        .contains("\"euler-<SEQ>\" such as \"euler-ZYX\""));
+}
+
+#[test]
+fn unknown_options_list_the_allowed_values() {
+    let e = QuaternionOrder::parse("zyxw").unwrap_err();
+    assert_eq!(e.class(), ErrorClass::Type);
+    assert_eq!(
+        e.to_string(),
+        "order \"zyxw\" is not known; use \"xyzw\" (the default) or \"wxyz\""
+    );
+    let e = MatrixLayout::parse("rows").unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "layout \"rows\" is not known; use \"row-major\" (the default) or \"column-major\""
+    );
+}
+
+#[test]
+fn batch_lengths_are_checked() {
+    let quaternion = Format::parse("quaternion").unwrap();
+    let matrix = Format::parse("matrix").unwrap();
+    let e = convert(
+        &[0.0f64; 10],
+        quaternion,
+        matrix,
+        &ConvertOptions::default(),
+    )
+    .unwrap_err();
+    assert!(matches!(
+        e,
+        Error::NotMultiple {
+            stride: 4,
+            actual: 10,
+            ..
+        }
+    ));
+    assert_eq!(e.class(), ErrorClass::Type);
+    assert_eq!(
+        e.to_string(),
+        "input has 10 numbers, not a multiple of 4 (format \"quaternion\" uses 4 per element)"
+    );
+
+    let e =
+        compose_quaternions(&[0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], &[0.0; 12]).unwrap_err();
+    assert!(matches!(
+        e,
+        Error::LengthMismatch {
+            first_count: 2,
+            second_count: 3,
+            ..
+        }
+    ));
+    assert_eq!(e.class(), ErrorClass::Type);
+    assert_eq!(
+        e.to_string(),
+        "a has 2 elements but b has 3; give the same number, or exactly one to use for all"
+    );
+
+    let e = rotate_vectors(&[0.0f64, 0.0, 0.0, 1.0], &[0.0; 4]).unwrap_err();
+    assert!(e
+        .to_string()
+        .starts_with("vectors has 4 numbers, not a multiple of 3"));
+
+    let e = rotations::batch::convert_into(
+        &[0.0f64, 0.0, 0.0, 1.0],
+        quaternion,
+        matrix,
+        &ConvertOptions::default(),
+        &mut [0.0; 4],
+    )
+    .unwrap_err();
+    assert_eq!(
+        e,
+        Error::WrongLength {
+            argument: "output",
+            expected: 9,
+            actual: 4
+        }
+    );
+    assert_eq!(e.to_string(), "output needs 9 numbers, got 4");
+    assert_eq!(e.class(), ErrorClass::Type);
+    let e = Format::RotationVector
+        .read(&[0.0; 2], &ConvertOptions::default())
+        .unwrap_err();
+    assert_eq!(e.to_string(), "rotation needs 3 numbers, got 2");
+}
+
+#[test]
+fn batch_errors_name_the_element() {
+    let quaternion = Format::parse("quaternion").unwrap();
+    let input = [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+    let e = convert(
+        &input,
+        quaternion,
+        Format::parse("matrix").unwrap(),
+        &ConvertOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(
+        e,
+        Error::ZeroLength {
+            argument: "quaternion"
+        }
+        .at_index(1)
+    );
+    assert_eq!(e.class(), ErrorClass::Range);
+    assert_eq!(
+        e.to_string(),
+        "element 1: quaternion has zero length; give a non-zero quaternion (it is normalised)"
+    );
+    let e =
+        slerp_quaternions(&[0.0f32, 0.0, 0.0, 1.0], &[f32::NAN, 0.0, 0.0, 1.0], 0.5).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "element 0: quaternion.x is NaN; every number must be finite"
+    );
+    let e = slerp_quaternions(
+        &[0.0f32, 0.0, 0.0, 1.0],
+        &[0.0, 0.0, 0.0, 1.0],
+        f64::INFINITY,
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "t is Infinity; every number must be finite");
+}
+
+#[test]
+fn wrong_types_read_well() {
+    // Raised by the JavaScript layer; the message is the core's.
+    let e = Error::WrongType {
+        argument: "quaternion".to_owned(),
+        expected: "an object {w, x, y, z} or an array of 4 numbers",
+        actual: "a string".to_owned(),
+    };
+    assert_eq!(e.class(), ErrorClass::Type);
+    assert_eq!(
+        e.to_string(),
+        "quaternion must be an object {w, x, y, z} or an array of 4 numbers, got a string"
+    );
+}

@@ -1,0 +1,67 @@
+//! Slerp: endpoints, shortest path, the 180° tie-break, extrapolation.
+
+use rotations::{Quaternion, Rotation};
+
+fn about_z(angle: f64) -> Rotation {
+    Rotation::from_rotation_vector([0.0, 0.0, angle]).unwrap()
+}
+
+#[test]
+fn slerp_takes_the_shortest_path() {
+    let a = about_z(170f64.to_radians());
+    let b = about_z(-170f64.to_radians());
+    let mid = a.slerp(&b, 0.5).unwrap();
+    assert!(mid.angle_to(&about_z(std::f64::consts::PI)) < 1e-15);
+    assert!((a.angle_to(&mid).to_degrees() - 10.0).abs() < 1e-12);
+}
+
+#[test]
+fn slerp_of_a_quaternion_and_its_negation_stays_put() {
+    let q = Quaternion {
+        w: 0.5,
+        x: 0.5,
+        y: 0.5,
+        z: 0.5,
+    };
+    let a = Rotation::from_quaternion(q).unwrap();
+    let b = Rotation::from_quaternion(Quaternion {
+        w: -0.5,
+        x: -0.5,
+        y: -0.5,
+        z: -0.5,
+    })
+    .unwrap();
+    for t in [0.0, 0.3, 1.0, 2.0] {
+        assert_eq!(a.slerp(&b, t).unwrap().angle_to(&a), 0.0);
+    }
+}
+
+#[test]
+fn rotations_exactly_180_degrees_apart_keep_the_given_signs() {
+    // dot = 0: both arcs are equally short; the stored signs decide.
+    let a = Rotation::identity();
+    let b = Rotation::from_quaternion(Quaternion {
+        w: 0.0,
+        x: 0.0,
+        y: 0.0,
+        z: 1.0,
+    })
+    .unwrap();
+    let mid = a.slerp(&b, 0.5).unwrap();
+    assert!(mid.angle_to(&about_z(std::f64::consts::FRAC_PI_2)) < 1e-15);
+}
+
+#[test]
+fn extrapolation_continues_along_the_great_circle() {
+    let a = about_z(0.0);
+    let b = about_z(0.2);
+    for (t, expected) in [
+        (1.5, 0.3),
+        (-0.5, -0.1),
+        (10.0, 2.0),
+        (1e6, (0.2e6_f64).rem_euclid(std::f64::consts::TAU)),
+    ] {
+        let r = a.slerp(&b, t).unwrap();
+        assert!(r.angle_to(&about_z(expected)) < 1e-9, "t = {t}");
+    }
+}
