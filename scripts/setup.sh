@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Idempotent set-up of everything the build and the tests need. Each step
+# checks first and installs only what is missing, so running it again is cheap.
+#
+#   scripts/setup.sh rust      the wasm32 target and wasm-bindgen-cli (matching Cargo.toml)
+#   scripts/setup.sh node      the npm dev tools of package.json (npm ci)
+#   scripts/setup.sh browser   Debian's chromium for the browser tests
+#   scripts/setup.sh all       all of the above (the default)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+
+# The CLI must match the wasm-bindgen crate exactly; read the pin from Cargo.toml.
+WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)"/\1/p' Cargo.toml)
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+setup_rust() {
+  if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+    echo "setup: adding the wasm32-unknown-unknown target"
+    rustup target add wasm32-unknown-unknown
+  fi
+  if ! wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $WASM_BINDGEN_VERSION"; then
+    echo "setup: installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (a few minutes, once)"
+    cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --no-default-features --force
+  fi
+}
+
+setup_node() {
+  # Reinstall when node_modules is missing or older than the lock file.
+  if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+    echo "setup: installing npm dev tools (npm ci)"
+    npm ci --no-audit --no-fund
+  fi
+}
+
+setup_browser() {
+  if [ ! -x /usr/bin/chromium ]; then
+    echo "setup: installing Debian's chromium"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  fi
+}
+
+case "${1:-all}" in
+  rust) setup_rust ;;
+  node) setup_node ;;
+  browser) setup_browser ;;
+  all) setup_rust; setup_node; setup_browser ;;
+  *) echo "usage: $0 [rust|node|browser|all]" >&2; exit 2 ;;
+esac
