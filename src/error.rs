@@ -84,6 +84,20 @@ pub enum Error {
         /// The allowed values, written out for the message.
         allowed: &'static str,
     },
+    /// An options object with a key that is not an option.
+    UnknownOptionName {
+        /// The key given.
+        name: String,
+        /// The known option names, written out for the message.
+        known: &'static str,
+    },
+    /// An option that does not apply to the form of the argument given.
+    InapplicableOption {
+        /// The option, e.g. `"order"`.
+        name: &'static str,
+        /// Why, and what to do instead.
+        reason: &'static str,
+    },
     /// A fixed-size argument with the wrong number of elements.
     WrongLength {
         /// The argument, e.g. `"quaternion"`.
@@ -124,6 +138,33 @@ pub enum Error {
         /// What it was, e.g. `"a string"`.
         actual: String,
     },
+    /// Keyframe interpolation with fewer than two keys.
+    TooFewKeys {
+        /// How many keys were given.
+        count: usize,
+    },
+    /// Key times that are not strictly increasing.
+    NotIncreasing {
+        /// The argument, e.g. `"times"`.
+        argument: &'static str,
+        /// The index of the first time not above its predecessor.
+        index: usize,
+        /// That time.
+        value: f64,
+        /// The time before it.
+        previous: f64,
+    },
+    /// A value outside the range it must lie in, e.g. a time outside the keys.
+    OutOfRange {
+        /// The argument, e.g. `"t"`.
+        argument: &'static str,
+        /// The value given.
+        value: f64,
+        /// Smallest allowed value.
+        min: f64,
+        /// Largest allowed value.
+        max: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -147,14 +188,19 @@ impl Error {
             | Error::Overflow { .. }
             | Error::BadDeterminant { .. }
             | Error::NotOrthogonal { .. }
-            | Error::InvalidTolerance { .. } => ErrorClass::Range,
+            | Error::InvalidTolerance { .. }
+            | Error::NotIncreasing { .. }
+            | Error::OutOfRange { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
+            | Error::UnknownOptionName { .. }
+            | Error::InapplicableOption { .. }
             | Error::WrongLength { .. }
             | Error::NotMultiple { .. }
             | Error::LengthMismatch { .. }
-            | Error::WrongType { .. } => ErrorClass::Type,
+            | Error::WrongType { .. }
+            | Error::TooFewKeys { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -226,6 +272,12 @@ impl fmt::Display for Error {
             Error::UnknownOption { option, value, allowed } => {
                 write!(f, "{option} {value:?} is not known; use {allowed}")
             }
+            Error::UnknownOptionName { name, known } => {
+                write!(f, "unknown option {name:?}; the options here are {known}")
+            }
+            Error::InapplicableOption { name, reason } => {
+                write!(f, "option {name:?} does not apply here: {reason}")
+            }
             Error::WrongLength { argument, expected, actual } => write!(
                 f,
                 "{argument} needs {expected} numbers, got {actual}"
@@ -242,6 +294,25 @@ impl fmt::Display for Error {
             Error::WrongType { argument, expected, actual } => {
                 write!(f, "{argument} must be {expected}, got {actual}")
             }
+            Error::TooFewKeys { count } => write!(
+                f,
+                "{count} key{} given; interpolation needs at least 2 keys",
+                if *count == 1 { " is" } else { "s are" }
+            ),
+            Error::NotIncreasing { argument, index, value, previous } => write!(
+                f,
+                "{argument}[{index}] = {} is not after {argument}[{}] = {}; times must be strictly increasing",
+                js_number(*value),
+                index - 1,
+                js_number(*previous)
+            ),
+            Error::OutOfRange { argument, value, min, max } => write!(
+                f,
+                "{argument} = {} is outside [{}, {}]; give a value in that range",
+                js_number(*value),
+                js_number(*min),
+                js_number(*max)
+            ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
     }

@@ -68,3 +68,75 @@ impl Rotation {
         )?))
     }
 }
+
+/// Piecewise slerp through keyframes at strictly increasing times, like
+/// scipy's `Slerp`. Between two keys it is [`Rotation::slerp`]; a time
+/// outside the keys is an error (scipy raises too).
+///
+/// ```
+/// use rotations::{KeyframeSlerp, Rotation};
+/// let keys = vec![Rotation::identity(), Rotation::from_rotation_vector([0.0, 0.0, 1.0])?];
+/// let slerp = KeyframeSlerp::new(vec![0.0, 2.0], keys)?;
+/// assert!((slerp.at(1.0)?.to_rotation_vector()[2] - 0.5).abs() < 1e-15);
+/// assert!(slerp.at(3.0).is_err());
+/// # Ok::<(), rotations::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct KeyframeSlerp {
+    times: Vec<f64>,
+    rotations: Vec<Rotation>,
+}
+
+impl KeyframeSlerp {
+    /// Keyframes: one rotation per time. Needs at least two keys, finite and
+    /// strictly increasing times, and as many rotations as times.
+    pub fn new(times: Vec<f64>, rotations: Vec<Rotation>) -> Result<KeyframeSlerp, Error> {
+        if times.len() != rotations.len() {
+            return Err(Error::LengthMismatch {
+                first: "times",
+                first_count: times.len(),
+                second: "rotations",
+                second_count: rotations.len(),
+            });
+        }
+        if times.len() < 2 {
+            return Err(Error::TooFewKeys { count: times.len() });
+        }
+        for (i, t) in times.iter().enumerate() {
+            finite(|| format!("times[{i}]"), *t)?;
+            if i > 0 && *t <= times[i - 1] {
+                return Err(Error::NotIncreasing { argument: "times", index: i, value: *t, previous: times[i - 1] });
+            }
+        }
+        Ok(KeyframeSlerp { times, rotations })
+    }
+
+    /// The key times.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// The key rotations.
+    pub fn rotations(&self) -> &[Rotation] {
+        &self.rotations
+    }
+
+    /// The rotation at time `t`, which must lie within the key times.
+    pub fn at(&self, t: f64) -> Result<Rotation, Error> {
+        finite(|| "t".to_owned(), t)?;
+        let (first, last) = (self.times[0], self.times[self.times.len() - 1]);
+        if !(first..=last).contains(&t) {
+            return Err(Error::OutOfRange { argument: "t", value: t, min: first, max: last });
+        }
+        // The segment [times[i], times[i + 1]] holding t.
+        let i = self.times.partition_point(|&key| key <= t).clamp(1, self.times.len() - 1) - 1;
+        let (t0, t1) = (self.times[i], self.times[i + 1]);
+        let mut u = (t - t0) / (t1 - t0);
+        if !u.is_finite() {
+            // The span overflowed (times near ±f64::MAX): halve everything.
+            u = (0.5 * t - 0.5 * t0) / (0.5 * t1 - 0.5 * t0);
+        }
+        let u = u.clamp(0.0, 1.0);
+        self.rotations[i].slerp(&self.rotations[i + 1], u)
+    }
+}

@@ -45,6 +45,10 @@ mod rotation;
 pub use angle::AngleUnit;
 pub use axis_angle::AxisAngle;
 pub use error::{Error, ErrorClass};
+pub use interpolate::KeyframeSlerp;
 pub use euler::{Axis, EulerAngles, EulerKind, EulerSequence, GIMBAL_LOCK_TOLERANCE};
 pub use matrix::{Matrix3, MatrixLayout, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 pub use rotation::{Quaternion, QuaternionOrder, Rotation, DEFAULT_EQUALS_TOLERANCE};
+
+#[cfg(target_arch = "wasm32")]
+pub mod js;

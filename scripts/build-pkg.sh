@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Builds the npm package into pkg/: a browser build (wasm-bindgen --target web,
+# call `await init()` first) and a Node build (ESM, ready on import), the
+# TypeScript declarations, package.json, README and LICENSE.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh rust
+scripts/setup.sh node
+export PATH="$HOME/.cargo/bin:$PATH"
+
+cargo build --release --lib --target wasm32-unknown-unknown
+wasm=target/wasm32-unknown-unknown/release/rotations.wasm
+version=$(sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
+
+rm -rf pkg
+for target in web node; do
+  case $target in
+    web) flag=web ;;
+    node) flag=experimental-nodejs-module ;;
+  esac
+  wasm-bindgen --target "$flag" --out-dir "pkg/$target" --out-name rotations "$wasm"
+  node_modules/.bin/wasm-opt -O3 "pkg/$target/rotations_bg.wasm" -o "pkg/$target/rotations_bg.wasm"
+  node scripts/patch-glue.mjs "pkg/$target/rotations.js"
+  rm -f "pkg/$target/package.json" "pkg/$target/.gitignore"
+done
+cp js/node-entry.js pkg/node/index.js
+cp js/node-entry.d.ts pkg/node/index.d.ts
+cp README.md LICENSE pkg/
+node scripts/write-package-json.mjs "$version" > pkg/package.json
+
+raw=$(( $(stat -c %s pkg/web/rotations_bg.wasm) + $(stat -c %s pkg/web/rotations.js) ))
+gz=$(( $(gzip -9c pkg/web/rotations_bg.wasm | wc -c) + $(gzip -9c pkg/web/rotations.js | wc -c) ))
+echo "pkg/ built: rotations $version; browser wasm + glue: $raw bytes raw, $gz bytes gzipped"

@@ -1,0 +1,95 @@
+// Post-processes the JS glue that wasm-bindgen (=0.2.130, pinned) writes, so
+// that misuse of a class instance throws the library's errors instead of a
+// plain `Error`:
+//   - a non-instance passed where a Rotation is expected: `TypeError`
+//     "compose: other must be a Rotation, got an object";
+//   - a freed instance (as `this` or as an argument): `TypeError`
+//     "toQuaternion: this Rotation was freed; ...";
+//   - free() twice is a no-op.
+// No math here, only argument checks. The script fails loudly if the glue
+// does not look as expected, so a wasm-bindgen upgrade cannot skip it silently.
+//
+// usage: node scripts/patch-glue.mjs path/to/rotations.js
+import { readFileSync, writeFileSync } from "node:fs";
+
+const path = process.argv[2];
+if (!path) {
+  console.error("usage: node scripts/patch-glue.mjs <glue.js>");
+  process.exit(2);
+}
+const source = readFileSync(path, "utf8");
+
+const ASSERT_ORIGINAL = `function _assertClass(instance, klass) {
+    if (!(instance instanceof klass)) {
+        throw new Error(\`expected instance of \${klass.name}\`);
+    }
+}`;
+const ASSERT_PATCHED = `function _describe(value) {
+    if (value === null) return "null";
+    if (Array.isArray(value)) return \`an array of \${value.length}\`;
+    const type = typeof value;
+    if (type === "object") {
+        const name = value.constructor && value.constructor.name;
+        return name && name !== "Object" ? \`a \${name}\` : "an object";
+    }
+    if (type === "undefined") return "undefined";
+    return type === "number" ? \`the number \${value}\` : \`a \${type}\`;
+}
+
+function _assertClass(instance, klass, method, argument) {
+    if (!(instance instanceof klass)) {
+        throw new TypeError(\`\${method}: \${argument} must be a \${klass.name}, got \${_describe(instance)}\`);
+    }
+    if (instance.__wbg_ptr === 0) {
+        throw new TypeError(\`\${method}: \${argument} was freed; use a \${klass.name} only before calling free()\`);
+    }
+}`;
+
+if (!source.includes(ASSERT_ORIGINAL)) {
+  throw new Error(`${path}: _assertClass is not the one this script patches (wasm-bindgen changed?)`);
+}
+
+const lines = source.replace(ASSERT_ORIGINAL, ASSERT_PATCHED).split("\n");
+const out = [];
+let className = null;
+let method = null;
+let patchedAsserts = 0;
+let patchedMethods = 0;
+for (const line of lines) {
+  const classMatch = line.match(/^export class (\w+) \{$/);
+  if (classMatch) className = classMatch[1];
+  if (line === "}") className = null;
+  const methodMatch = line.match(/^    (static )?(\w+)\(.*\) \{$/);
+  const functionMatch = line.match(/^export function (\w+)\(.*\) \{$/);
+  if (methodMatch) method = methodMatch[2];
+  if (functionMatch) method = functionMatch[1];
+
+  const call = line.match(/^(\s+)_assertClass\((\w+), (\w+)\);$/);
+  if (call) {
+    const where = className && method === "constructor" ? className : method;
+    out.push(`${call[1]}_assertClass(${call[2]}, ${call[3]}, ${JSON.stringify(where)}, ${JSON.stringify(call[2])});`);
+    patchedAsserts += 1;
+    continue;
+  }
+  out.push(line);
+  if (className && methodMatch && !methodMatch[1]) {
+    const name = methodMatch[2];
+    if (name === "free") {
+      out.push("        if (this.__wbg_ptr === 0) return;");
+      patchedMethods += 1;
+    } else if (name !== "constructor" && !name.startsWith("__")) {
+      const label = className === "Rotation" ? name : `${className}.${name}`;
+      out.push(
+        `        if (this.__wbg_ptr === 0) throw new TypeError(${JSON.stringify(
+          `${label}: this ${className} was freed; use it only before calling free()`,
+        )});`,
+      );
+      patchedMethods += 1;
+    }
+  }
+}
+if (patchedAsserts === 0 || patchedMethods === 0) {
+  throw new Error(`${path}: nothing patched (asserts ${patchedAsserts}, methods ${patchedMethods})`);
+}
+writeFileSync(path, out.join("\n"));
+console.log(`patched ${path}: ${patchedAsserts} class checks, ${patchedMethods} methods`);
