@@ -296,7 +296,7 @@ pub fn convert_into<T: Element>(
 ) -> Result<(), Error> {
     let (in_stride, out_stride) = (from.stride(), to.stride());
     let n = element_count("input", input.len(), in_stride, || {
-        format!("format {:?}", from.name())
+        format!("format \"{}\"", from.name())
     })?;
     check_output_length(output.len(), n * out_stride)?;
     let mut values = [0.0; 9];
@@ -334,7 +334,7 @@ pub fn convert<T: Element>(
     options: &ConvertOptions,
 ) -> Result<Vec<T>, Error> {
     let n = element_count("input", input.len(), from.stride(), || {
-        format!("format {:?}", from.name())
+        format!("format \"{}\"", from.name())
     })?;
     let mut output = vec![T::default(); n * to.stride()];
     convert_into(input, from, to, options, &mut output)?;

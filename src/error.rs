@@ -216,12 +216,15 @@ impl Error {
 
 /// Writes a number the way JavaScript prints it (`NaN`, `Infinity`).
 pub(crate) fn js_number(value: f64) -> String {
-    if value.is_nan() {
-        "NaN".to_owned()
-    } else if value.is_infinite() {
-        if value > 0.0 { "Infinity" } else { "-Infinity" }.to_owned()
-    } else {
-        format!("{value}")
+    crate::number_text::shortest(value)
+}
+
+/// Writes a string in double quotes (what `{:?}` does, without its escaping tables).
+struct Quoted<'a>(&'a str);
+
+impl fmt::Display for Quoted<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "\"{}\"", self.0)
     }
 }
 
@@ -245,13 +248,16 @@ impl fmt::Display for Error {
                 let kind = if *determinant < 0.0 { "a reflection" } else { "singular" };
                 write!(
                     f,
-                    "not a rotation: det = {determinant:.3} ({kind}); rotations have det = +1"
+                    "not a rotation: det = {} ({kind}); rotations have det = +1",
+                    crate::number_text::fixed(*determinant, 3)
                 )
             }
             Error::NotOrthogonal { error, tolerance } => write!(
                 f,
-                "not orthogonal (max |RRᵀ - I| = {error:.1e} > tolerance {tolerance:e}); \
-                 pass {{ orthonormalize: true }} for the nearest rotation"
+                "not orthogonal (max |RRᵀ - I| = {} > tolerance {}); \
+                 pass {{ orthonormalize: true }} for the nearest rotation",
+                crate::number_text::exponential(*error, Some(1)),
+                crate::number_text::exponential(*tolerance, None)
             ),
             Error::InvalidTolerance { value } => write!(
                 f,
@@ -260,23 +266,25 @@ impl fmt::Display for Error {
             ),
             Error::UnknownSequence { sequence, reason } => write!(
                 f,
-                "unknown sequence {sequence:?} ({reason}); use three axes like \"ZYX\" (intrinsic) \
-                 or \"zyx\" (extrinsic), no axis twice in a row"
+                "unknown sequence {} ({reason}); use three axes like \"ZYX\" (intrinsic) \
+                 or \"zyx\" (extrinsic), no axis twice in a row",
+                Quoted(sequence)
             ),
             Error::UnknownFormat { format } => write!(
                 f,
-                "unknown format {format:?}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
+                "unknown format {}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
                  \"matrix\" (row-major), \"matrix-column-major\", \"rotation-vector\", \
-                 \"axis-angle\" or \"euler-<SEQ>\" such as \"euler-ZYX\""
+                 \"axis-angle\" or \"euler-<SEQ>\" such as \"euler-ZYX\"",
+                Quoted(format)
             ),
             Error::UnknownOption { option, value, allowed } => {
-                write!(f, "{option} {value:?} is not known; use {allowed}")
+                write!(f, "{option} {} is not known; use {allowed}", Quoted(value))
             }
             Error::UnknownOptionName { name, known } => {
-                write!(f, "unknown option {name:?}; the options here are {known}")
+                write!(f, "unknown option {}; the options here are {known}", Quoted(name))
             }
             Error::InapplicableOption { name, reason } => {
-                write!(f, "option {name:?} does not apply here: {reason}")
+                write!(f, "option {} does not apply here: {reason}", Quoted(name))
             }
             Error::WrongLength { argument, expected, actual } => write!(
                 f,

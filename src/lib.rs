@@ -40,6 +40,7 @@ mod euler;
 mod interpolate;
 pub mod matrix;
 mod norm;
+mod number_text;
 mod rotation;
 
 pub use angle::AngleUnit;

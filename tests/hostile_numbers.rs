@@ -2,6 +2,8 @@
 //! ±0, subnormals, 1e308. Every call returns `Ok` with finite numbers or a
 //! typed `Err`.
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use rotations::batch::{
     compose_quaternions, convert, rotate_vectors, slerp_quaternions, ConvertOptions, Format,

@@ -2,6 +2,8 @@
 //! composition against matrix products, inverse, q ≡ −q, extrinsic versus
 //! intrinsic sequences, for all 24 sequences.
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use rotations::{
     AxisAngle, EulerKind, EulerSequence, Matrix3, MatrixLayout, MatrixOptions, Quaternion,

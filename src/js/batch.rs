@@ -2,36 +2,39 @@
 
 use js_sys::{Float32Array, Float64Array};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 use super::error::OrThrow;
-use super::values::{describe, number, string, Options};
+use super::values::{describe, number, string, typed_array_numbers, Options};
 use crate::batch::{self, ConvertOptions, Format};
 use crate::{Error, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 
-/// A typed array argument, copied into Rust.
-enum Numbers {
-    F64(Vec<f64>),
-    F32(Vec<f32>),
+/// A typed array argument, copied into Rust as `f64` (a Float32Array is
+/// widened by the JS engine, exactly), and whether results go back as `f32`.
+struct Numbers {
+    values: Vec<f64>,
+    single: bool,
 }
 
 const TYPED_EXPECTED: &str = "a Float64Array or a Float32Array";
 
 fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
-    if let Some(a) = value.dyn_ref::<Float64Array>() {
-        Ok(Numbers::F64(a.to_vec()))
-    } else if let Some(a) = value.dyn_ref::<Float32Array>() {
-        Ok(Numbers::F32(a.to_vec()))
+    if value.is_instance_of::<Float64Array>() {
+        Ok(Numbers { values: typed_array_numbers(value), single: false })
+    } else if value.is_instance_of::<Float32Array>() {
+        Ok(Numbers { values: typed_array_numbers(value), single: true })
     } else {
         Err(Error::WrongType { argument: argument.to_owned(), expected: TYPED_EXPECTED, actual: describe(value) })
     }
 }
 
-fn same_type_error(first: &str, second: &str) -> Error {
-    Error::WrongType {
-        argument: second.to_owned(),
-        expected: "the same typed array type as the first argument",
-        actual: format!("a different type from {first}"),
+/// The result as a typed array of the input's element type; `f32` results
+/// are rounded once, by the JS engine.
+fn typed_result(values: &[f64], single: bool) -> JsValue {
+    let wide = Float64Array::from(values);
+    if single {
+        Float32Array::new(&wide).into()
+    } else {
+        wide.into()
     }
 }
 
@@ -40,14 +43,19 @@ fn pairwise(
     function: &str,
     (first, a): (&str, &JsValue),
     (second, b): (&str, &JsValue),
-    f64_kernel: impl FnOnce(&[f64], &[f64]) -> Result<Vec<f64>, Error>,
-    f32_kernel: impl FnOnce(&[f32], &[f32]) -> Result<Vec<f32>, Error>,
+    kernel: impl FnOnce(&[f64], &[f64]) -> Result<Vec<f64>, Error>,
 ) -> Result<JsValue, JsValue> {
-    match (typed(first, a).or_throw(function)?, typed(second, b).or_throw(function)?) {
-        (Numbers::F64(a), Numbers::F64(b)) => Ok(Float64Array::from(&f64_kernel(&a, &b).or_throw(function)?[..]).into()),
-        (Numbers::F32(a), Numbers::F32(b)) => Ok(Float32Array::from(&f32_kernel(&a, &b).or_throw(function)?[..]).into()),
-        _ => Err(same_type_error(first, second)).or_throw(function),
+    let (a, b) = (typed(first, a).or_throw(function)?, typed(second, b).or_throw(function)?);
+    if a.single != b.single {
+        return Err(Error::WrongType {
+            argument: second.to_owned(),
+            expected: "the same typed array type as the first argument",
+            actual: format!("a different type from {first}"),
+        })
+        .or_throw(function);
     }
+    let out = kernel(&a.values, &b.values).or_throw(function)?;
+    Ok(typed_result(&out, a.single))
 }
 
 /// Converts N rotations between flat formats in one call. Formats:
@@ -79,10 +87,9 @@ pub fn convert(
             tolerance: options.number("tolerance").or_throw(F)?.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
         },
     };
-    match typed("input", &input).or_throw(F)? {
-        Numbers::F64(v) => Ok(Float64Array::from(&batch::convert(&v, from, to, &options).or_throw(F)?[..]).into()),
-        Numbers::F32(v) => Ok(Float32Array::from(&batch::convert(&v, from, to, &options).or_throw(F)?[..]).into()),
-    }
+    let input = typed("input", &input).or_throw(F)?;
+    let out = batch::convert(&input.values, from, to, &options).or_throw(F)?;
+    Ok(typed_result(&out, input.single))
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (4 numbers each);
@@ -96,7 +103,7 @@ pub fn compose_quaternions(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] a: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] b: JsValue,
 ) -> Result<JsValue, JsValue> {
-    pairwise("composeQuaternions", ("a", &a), ("b", &b), batch::compose_quaternions, batch::compose_quaternions)
+    pairwise("composeQuaternions", ("a", &a), ("b", &b), batch::compose_quaternions)
 }
 
 /// Rotates vectors (x,y,z; 3 per vector) by x,y,z,w quaternions, element by
@@ -109,7 +116,7 @@ pub fn rotate_vectors(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] quaternions: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] vectors: JsValue,
 ) -> Result<JsValue, JsValue> {
-    pairwise("rotateVectors", ("quaternions", &quaternions), ("vectors", &vectors), batch::rotate_vectors, batch::rotate_vectors)
+    pairwise("rotateVectors", ("quaternions", &quaternions), ("vectors", &vectors), batch::rotate_vectors)
 }
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t` along the shortest
@@ -125,11 +132,5 @@ pub fn slerp_quaternions(
 ) -> Result<JsValue, JsValue> {
     const F: &str = "slerpQuaternions";
     let t = number("t", &t).or_throw(F)?;
-    pairwise(
-        F,
-        ("a", &a),
-        ("b", &b),
-        |a, b| batch::slerp_quaternions(a, b, t),
-        |a, b| batch::slerp_quaternions(a, b, t),
-    )
+    pairwise(F, ("a", &a), ("b", &b), |a, b| batch::slerp_quaternions(a, b, t))
 }

@@ -419,6 +419,7 @@ impl JsRotation {
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
         let q = self.inner.to_quaternion();
-        format!("Rotation(w={}, x={}, y={}, z={})", q.w, q.x, q.y, q.z)
+        let n = crate::number_text::shortest;
+        format!("Rotation(w={}, x={}, y={}, z={})", n(q.w), n(q.x), n(q.y), n(q.z))
     }
 }

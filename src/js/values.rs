@@ -47,7 +47,8 @@ pub(crate) fn describe(value: &JsValue) -> String {
             .and_then(|c| Reflect::get(&c, &"name".into()).ok())
             .and_then(|n| n.as_string())
             .unwrap_or_else(|| "typed array".to_owned());
-        return format!("a {name}");
+        let article = if name.starts_with(['A', 'E', 'I', 'O', 'U']) { "an" } else { "a" };
+        return format!("{article} {name}");
     }
     "an object".to_owned()
 }
@@ -75,6 +76,19 @@ fn is_number_array(value: &JsValue) -> bool {
             && !value.is_instance_of::<js_sys::BigUint64Array>())
 }
 
+/// The numbers of a typed array as `f64` (widened exactly). An empty view,
+/// including one over a detached buffer, reads as no numbers.
+pub(crate) fn typed_array_numbers(value: &JsValue) -> Vec<f64> {
+    let length = Reflect::get(value, &"length".into()).ok().and_then(|l| l.as_f64()).unwrap_or(0.0);
+    if length == 0.0 {
+        return Vec::new();
+    }
+    match value.dyn_ref::<Float64Array>() {
+        Some(a) => a.to_vec(),
+        None => Float64Array::new(value).to_vec(),
+    }
+}
+
 /// The numbers of an array or any numeric typed array.
 pub(crate) fn numbers(argument: &str, expected: &'static str, value: &JsValue) -> Result<Vec<f64>, Error> {
     if Array::is_array(value) {
@@ -85,11 +99,8 @@ pub(crate) fn numbers(argument: &str, expected: &'static str, value: &JsValue) -
         }
         return Ok(out);
     }
-    if value.is_instance_of::<Float64Array>() {
-        return Ok(value.unchecked_ref::<Float64Array>().to_vec());
-    }
     if is_number_array(value) {
-        return Ok(Float64Array::new(value).to_vec());
+        return Ok(typed_array_numbers(value));
     }
     Err(wrong_type(argument, expected, value))
 }
@@ -111,7 +122,7 @@ pub(crate) fn is_array_like(value: &JsValue) -> bool {
 
 /// True for a plain object (not null, not an array, not a typed array, not a function).
 pub(crate) fn is_plain_object(value: &JsValue) -> bool {
-    value.is_object() && !is_number_array(value) && !value.is_function()
+    value.is_object() && !Array::is_array(value) && !js_sys::ArrayBuffer::is_view(value) && !value.is_function()
 }
 
 /// A named numeric field of an object: `quaternion.w` and so on.
