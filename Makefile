@@ -4,10 +4,10 @@
 SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: test test-native test-wasm-build setup
+.PHONY: test test-native test-wasm test-package pkg setup
 
-## make test: every test layer (native Rust)
-test: test-native test-wasm-build
+## make test: every test layer: native Rust, wasm-bindgen tests in Node, the packed npm package
+test: test-native test-wasm test-package
 
 setup:
 	scripts/setup.sh all
@@ -16,7 +16,16 @@ setup:
 test-native:
 	cargo test --release
 
-## The crate builds for wasm32-unknown-unknown.
-test-wasm-build:
+## wasm-bindgen tests (tests/js_*.rs) in headless Node: the JS API as JS sees it.
+test-wasm:
 	scripts/setup.sh rust
-	cargo build --release --target wasm32-unknown-unknown
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+		cargo test --target wasm32-unknown-unknown --test 'js_*'
+
+## The npm package in pkg/: browser (web) and Node (ESM) builds, .d.ts, package.json.
+pkg:
+	scripts/build-pkg.sh
+
+## npm pack the package, install the tarball in a fresh folder, import it from Node, tsc the .d.ts.
+test-package: pkg
+	scripts/test-package.sh

@@ -21,6 +21,10 @@ for target in web node; do
   wasm-bindgen --target "$flag" --out-dir "pkg/$target" --out-name rotations "$wasm"
   node_modules/.bin/wasm-opt -O3 "pkg/$target/rotations_bg.wasm" -o "pkg/$target/rotations_bg.wasm"
   node scripts/patch-glue.mjs "pkg/$target/rotations.js"
+  # The classes declare [Symbol.dispose]; make the declarations type-check
+  # under any "lib" setting, not only esnext.
+  { echo '/// <reference lib="esnext.disposable" />'; cat "pkg/$target/rotations.d.ts"; } > "pkg/$target/rotations.d.ts.new"
+  mv "pkg/$target/rotations.d.ts.new" "pkg/$target/rotations.d.ts"
   rm -f "pkg/$target/package.json" "pkg/$target/.gitignore"
 done
 cp js/node-entry.js pkg/node/index.js

@@ -1,0 +1,124 @@
+// The packed-package test: run from a fresh folder where the `npm pack`
+// tarball of pkg/ is installed, importing "rotations" exactly as a user would.
+// Covers what only the real JS glue shows: class checks, freed objects,
+// Symbol.dispose, the no-op init of the Node build, and the conversions.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import init, { Rotation, Slerp, convert, composeQuaternions, rotateVectors, slerpQuaternions } from "rotations";
+
+const close = (a, b, tolerance = 1e-15) => {
+  assert.equal(a.length, b.length);
+  a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= tolerance, `${a} vs ${b}`));
+};
+
+test("init is a no-op in Node", async () => {
+  await init();
+});
+
+test("the lecture's worked examples", () => {
+  const r1 = Rotation.fromRotationVector([Math.PI / 2, 0, 0]);
+  const r2 = Rotation.fromRotationVector([0, Math.PI / 2, 0]);
+  close(r1.difference(r2).toMatrix().flat(), [0, 0, 1, -1, 0, 0, 0, -1, 0]);
+  assert.ok(Math.abs(r1.angleTo(r2, { degrees: true }) - 120) < 1e-12);
+  const axis = r1.difference(r2).toAxisAngle().axis;
+  close(axis, [-1, 1, -1].map((c) => c / Math.sqrt(3)));
+
+  const q = Rotation.fromQuaternion({ w: Math.SQRT1_2, x: 0, y: Math.SQRT1_2, z: 0 });
+  close(q.apply([1, 0, 0]), [0, 0, -1]);
+
+  const a = Rotation.fromRotationVector([0, 0, 179], { degrees: true });
+  const b = Rotation.fromRotationVector([0, 0, -179], { degrees: true });
+  assert.ok(Math.abs(a.angleTo(b, { degrees: true }) - 2) < 1e-12);
+
+  const g1 = Rotation.fromEuler("ZYX", [0, 90, 0], { degrees: true });
+  const g2 = Rotation.fromEuler("ZYX", [90, 89, 90], { degrees: true });
+  assert.ok(Math.abs(g1.angleTo(g2, { degrees: true }) - 1) < 1e-12);
+  assert.equal(g1.toEuler("ZYX").gimbalLock, true);
+  assert.equal(g2.toEuler("ZYX").gimbalLock, false);
+
+  assert.ok(Rotation.fromQuaternion([1, 2, 3, 4]).equals(Rotation.fromQuaternion([-1, -2, -3, -4])));
+});
+
+test("results are plain JS values", () => {
+  const r = Rotation.fromEuler("zyz", [10, 20, 30], { degrees: true });
+  const q = r.toQuaternion();
+  assert.deepEqual(Object.keys(q), ["w", "x", "y", "z"]);
+  assert.ok(Array.isArray(r.toMatrix()) && Array.isArray(r.toMatrix()[0]));
+  assert.ok(Array.isArray(r.toRotationVector()));
+  const e = r.toEuler("zyz", { degrees: true });
+  assert.equal(e.sequence, "zyz");
+  close(e.angles, [10, 20, 30], 1e-12);
+  assert.equal(JSON.stringify(Rotation.identity()), '{"w":1,"x":0,"y":0,"z":0}');
+  assert.ok(r.toMatrixArray("column-major") instanceof Float64Array);
+});
+
+test("batch conversion keeps the element type", () => {
+  const q64 = convert(new Float64Array([90, 0, 0, 0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true });
+  assert.ok(q64 instanceof Float64Array);
+  close(Array.from(q64), [0, 0, Math.SQRT1_2, Math.SQRT1_2, Math.SQRT1_2, 0, 0, Math.SQRT1_2], 1e-15);
+  const q32 = convert(new Float32Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true });
+  assert.ok(q32 instanceof Float32Array);
+  const m = convert(q64, "quaternion", "matrix-column-major");
+  assert.equal(m.length, 18);
+  const back = convert(m, "matrix-column-major", "euler-ZYX", { degrees: true });
+  close(Array.from(back), [90, 0, 0, 0, 0, 90], 1e-12);
+  assert.equal(composeQuaternions(q64, q64).length, 8);
+  close(Array.from(rotateVectors(q64.subarray(0, 4), new Float64Array([1, 0, 0]))), [0, 1, 0]);
+  assert.equal(slerpQuaternions(q64, q64, 0.5).length, 8);
+});
+
+test("keyframe slerp", () => {
+  const s = new Slerp([0, 1], [0, 0, 0, 1, 0, 0, 1, 0]);
+  assert.ok(Math.abs(s.at(0.5).toAxisAngle({ degrees: true }).angle - 90) < 1e-12);
+  assert.equal(s.sample(new Float64Array([0, 0.5, 1])).length, 12);
+  assert.throws(() => s.at(2), { name: "RangeError", message: "Slerp.at: t = 2 is outside [0, 1]; give a value in that range" });
+});
+
+test("a non-Rotation where a Rotation is expected is a TypeError", () => {
+  const r = Rotation.identity();
+  for (const [value, description] of [
+    [{}, "an object"],
+    [null, "null"],
+    [undefined, "undefined"],
+    [[0, 0, 0, 1], "an array of 4"],
+    ["identity", "a string"],
+    [new Slerp([0, 1], [0, 0, 0, 1, 0, 0, 0, 1]), "a Slerp"],
+  ]) {
+    assert.throws(() => r.compose(value), { name: "TypeError", message: `compose: other must be a Rotation, got ${description}` });
+  }
+  assert.throws(() => r.angleTo(42), { name: "TypeError", message: "angleTo: other must be a Rotation, got the number 42" });
+});
+
+test("freed objects throw TypeError, free() twice is harmless, using works", () => {
+  const r = Rotation.fromEuler("XYZ", [1, 2, 3]);
+  const other = Rotation.identity();
+  r.free();
+  r.free();
+  assert.throws(() => r.toQuaternion(), { name: "TypeError", message: "toQuaternion: this Rotation was freed; use it only before calling free()" });
+  assert.throws(() => other.compose(r), { name: "TypeError", message: "compose: other was freed; use a Rotation only before calling free()" });
+  const s = new Slerp([0, 1], [0, 0, 0, 1, 0, 0, 0, 1]);
+  s.free();
+  assert.throws(() => s.at(0), { name: "TypeError", message: "Slerp.at: this Slerp was freed; use it only before calling free()" });
+  if (Symbol.dispose) {
+    const scoped = Rotation.identity();
+    scoped[Symbol.dispose]();
+    assert.throws(() => scoped.inverse(), { name: "TypeError" });
+  }
+});
+
+test("bad input throws TypeError or RangeError named after the function", () => {
+  assert.throws(() => Rotation.fromEuler("ZYY", [0, 0, 0]), { name: "TypeError", message: /^fromEuler: unknown sequence "ZYY"/ });
+  assert.throws(() => Rotation.fromMatrix([[1, 0, 0], [0, 1, 0], [0, 0, -1]]), {
+    name: "RangeError",
+    message: "fromMatrix: not a rotation: det = -1.000 (a reflection); rotations have det = +1",
+  });
+  assert.throws(() => Rotation.fromMatrix([[1, 0.031, 0], [0, 1, 0], [0, 0, 1]]), {
+    name: "RangeError",
+    message: "fromMatrix: not orthogonal (max |RRᵀ - I| = 3.1e-2 > tolerance 1e-6); pass { orthonormalize: true } for the nearest rotation",
+  });
+  assert.throws(() => Rotation.fromQuaternion("1,0,0,0"), { name: "TypeError" });
+  assert.throws(() => convert(new Float64Array(3), "quaternion", "matrix"), { name: "TypeError" });
+  assert.throws(() => Rotation.fromAxisAngle([0, 0, 1], NaN), { name: "RangeError", message: "fromAxisAngle: angle is NaN; every number must be finite" });
+  // and the module still works
+  close(Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true }).apply([1, 0, 0]), [0, 1, 0]);
+});
