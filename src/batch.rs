@@ -16,7 +16,7 @@
 use crate::angle::AngleUnit;
 use crate::error::{finite, Error};
 use crate::euler::EulerSequence;
-use crate::interpolate::slerp_unit;
+use crate::interpolate::{slerp_unit, SlerpPath};
 use crate::matrix::{MatrixLayout, MatrixOptions};
 use crate::rotation::{QuaternionOrder, Rotation};
 
@@ -427,7 +427,7 @@ pub fn slerp_quaternions_into<T: Element>(
         let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
         let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
         let q =
-            Rotation::from_unit(slerp_unit(ra.unit(), rb.unit(), t).map_err(|e| e.at_index(i))?);
+            Rotation::from_unit(slerp_unit(ra.unit(), rb.unit(), t, SlerpPath::Shortest).map_err(|e| e.at_index(i))?);
         narrow(&q.to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
     }
     Ok(())

@@ -165,6 +165,11 @@ pub enum Error {
         /// Largest allowed value.
         max: f64,
     },
+    /// An operation whose result is not defined for these (valid) inputs.
+    Undefined {
+        /// What is undefined and what to do instead.
+        what: &'static str,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -190,7 +195,8 @@ impl Error {
             | Error::NotOrthogonal { .. }
             | Error::InvalidTolerance { .. }
             | Error::NotIncreasing { .. }
-            | Error::OutOfRange { .. } => ErrorClass::Range,
+            | Error::OutOfRange { .. }
+            | Error::Undefined { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -321,6 +327,7 @@ impl fmt::Display for Error {
                 js_number(*min),
                 js_number(*max)
             ),
+            Error::Undefined { what } => write!(f, "{what}"),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
     }

@@ -4,41 +4,54 @@ use glam::DQuat;
 
 use crate::error::{finite, Error};
 use crate::norm;
-use crate::rotation::{quaternion_angle, Rotation};
+use crate::rotation::Rotation;
 
-/// Spherical linear interpolation of two unit quaternions along the shorter
-/// arc (`b` is negated when `a·b < 0`; at exactly 0 it is kept as given).
-/// `Ω = 2·atan2(|a−b|, |a+b|)`; for t in [0, 1] the weights are
-/// `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω` (or `1−t`, `t` at `Ω = 0`). Outside
-/// [0, 1] it extrapolates as `a cos(tΩ) + u sin(tΩ)`, with `u` the unit
-/// direction from `a` towards `b`, which keeps full accuracy for large |t|.
-/// Fails only when `t·Ω` overflows.
-pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64) -> Result<DQuat, Error> {
-    let b = if a.dot(b) < 0.0 { -b } else { b };
-    let omega = quaternion_angle(a, b);
-    let q = if (0.0..=1.0).contains(&t) || omega == 0.0 {
-        let (wa, wb) = if omega == 0.0 {
-            (1.0 - t, t)
-        } else {
-            let s = omega.sin();
-            (((1.0 - t) * omega).sin() / s, (t * omega).sin() / s)
-        };
-        a * wa + b * wb
+/// Which of the two great-circle arcs between two rotations to follow.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SlerpPath {
+    /// The shorter arc (angle ≤ 180°): what "slerp" usually means.
+    Shortest,
+    /// The longer arc (angle ≥ 180°), the other way round.
+    Longest,
+}
+
+/// The angle between two unit quaternions on S³, signs as given: in [0, π].
+fn arc_angle(a: DQuat, b: DQuat) -> f64 {
+    2.0 * norm::norm(&(a - b).to_array()).atan2(norm::norm(&(a + b).to_array()))
+}
+
+/// Spherical linear interpolation of two unit quaternions. For the shortest
+/// path `b` is negated when `a·b < 0` (at exactly 0, both arcs are equally
+/// long and `b` is kept as given); for the longest path it is negated when
+/// `a·b ≥ 0`, so at exactly 0 it takes the arc the shortest path does not.
+/// `Ω = 2·atan2(|a−b|, |a+b|)`; for t in [0, 1] (and `sin Ω` not small) the
+/// weights are `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω` (or `1−t`, `t` at
+/// `Ω = 0`). Otherwise — extrapolation, or a long path near a full turn —
+/// the point is `a cos(tΩ) + u sin(tΩ)`, with `u` the unit direction from `a`
+/// towards `b` in their plane, which stays accurate for large |t|.
+pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<DQuat, Error> {
+    let flip = match path {
+        SlerpPath::Shortest => a.dot(b) < 0.0,
+        SlerpPath::Longest => a.dot(b) >= 0.0,
+    };
+    let b = if flip { -b } else { b };
+    let omega = arc_angle(a, b);
+    let q = if omega == 0.0 {
+        a * (1.0 - t) + b * t
+    } else if (0.0..=1.0).contains(&t) && omega <= 0.75 * std::f64::consts::PI {
+        let s = omega.sin();
+        a * (((1.0 - t) * omega).sin() / s) + b * ((t * omega).sin() / s)
     } else {
         let angle = t * omega;
         if !angle.is_finite() {
-            return Err(Error::Overflow {
-                argument: "t × the angle between the rotations",
-            });
+            return Err(Error::Overflow { argument: "t × the angle between the rotations" });
         }
         let towards = b - a * a.dot(b);
-        match norm::normalize(towards.to_array()) {
-            Some(u) => {
-                let (s, c) = angle.sin_cos();
-                a * c + DQuat::from_array(u) * s
-            }
-            None => a,
-        }
+        let u = norm::normalize(towards.to_array()).ok_or(Error::Undefined {
+            what: "the long path between two equal rotations has no direction; use slerp for the short one",
+        })?;
+        let (s, c) = angle.sin_cos();
+        a * c + DQuat::from_array(u) * s
     };
     let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).unwrap_or([a.w, a.x, a.y, a.z]);
     Ok(DQuat::from_xyzw(x, y, z, w))
@@ -60,12 +73,75 @@ impl Rotation {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn slerp(&self, other: &Rotation, t: f64) -> Result<Rotation, Error> {
+        self.slerp_along(other, t, SlerpPath::Shortest)
+    }
+
+    /// Slerp along the longer arc (the other way round, angle ≥ 180°). For
+    /// rotations exactly 180° apart it takes the arc [`slerp`](Self::slerp)
+    /// does not; between two equal rotations it is an error (no direction).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let a = Rotation::identity();
+    /// let b = Rotation::from_rotation_vector([0.0, 0.0, 0.5])?;
+    /// let half = a.slerp_long(&b, 0.5)?; // halfway the long way: 180° − 0.25 rad the other side
+    /// assert!((half.angle_to(&a) - (std::f64::consts::PI - 0.25)).abs() < 1e-14);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn slerp_long(&self, other: &Rotation, t: f64) -> Result<Rotation, Error> {
+        self.slerp_along(other, t, SlerpPath::Longest)
+    }
+
+    /// Slerp along the chosen arc.
+    pub fn slerp_along(&self, other: &Rotation, t: f64, path: SlerpPath) -> Result<Rotation, Error> {
         finite(|| "t".to_owned(), t)?;
-        Ok(Rotation::from_unit(slerp_unit(
-            self.unit(),
-            other.unit(),
-            t,
-        )?))
+        Ok(Rotation::from_unit(slerp_unit(self.unit(), other.unit(), t, path)?))
+    }
+
+    /// Normalised linear interpolation of the quaternions (shortest path):
+    /// cheaper than slerp and on the same arc, but **not constant-speed**
+    /// (it moves faster in the middle); exact at t = 0 and 1.
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let a = Rotation::identity();
+    /// let b = Rotation::from_rotation_vector([0.0, 0.0, 1.0])?;
+    /// assert!((a.nlerp(&b, 0.5)?.angle_to(&a) - 0.5).abs() < 1e-15); // the midpoint agrees
+    /// assert!((a.nlerp(&b, 0.25)?.angle_to(&a) - 0.25).abs() > 1e-4); // elsewhere it does not
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn nlerp(&self, other: &Rotation, t: f64) -> Result<Rotation, Error> {
+        finite(|| "t".to_owned(), t)?;
+        let (a, b) = (self.unit(), other.unit());
+        let b = if a.dot(b) < 0.0 { -b } else { b };
+        let q = a * (1.0 - t) + b * t;
+        let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).ok_or(Error::Undefined {
+            what: "nlerp passes through the zero quaternion at this t; use slerp to extrapolate this far",
+        })?;
+        Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
+    }
+
+    /// The fractional power `Rᵗ = exp(t·log R)`: the same axis, `t` times the
+    /// angle (the angle of `R` taken in [0, π]). `pow(0.5)` is the halfway
+    /// rotation from the identity, `pow(-1)` the inverse.
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let r = Rotation::from_rotation_vector([0.0, 0.6, 0.0])?;
+    /// assert!((r.pow(0.5)?.to_rotation_vector()[1] - 0.3).abs() < 1e-16);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn pow(&self, exponent: f64) -> Result<Rotation, Error> {
+        finite(|| "exponent".to_owned(), exponent)?;
+        let a = self.to_axis_angle();
+        let angle = exponent * a.angle;
+        if !angle.is_finite() {
+            return Err(Error::Overflow { argument: "exponent × angle" });
+        }
+        if a.angle == 0.0 {
+            return Ok(Rotation::IDENTITY);
+        }
+        Rotation::from_axis_angle(a.axis, angle)
     }
 }
 
@@ -91,23 +167,7 @@ impl KeyframeSlerp {
     /// Keyframes: one rotation per time. Needs at least two keys, finite and
     /// strictly increasing times, and as many rotations as times.
     pub fn new(times: Vec<f64>, rotations: Vec<Rotation>) -> Result<KeyframeSlerp, Error> {
-        if times.len() != rotations.len() {
-            return Err(Error::LengthMismatch {
-                first: "times",
-                first_count: times.len(),
-                second: "rotations",
-                second_count: rotations.len(),
-            });
-        }
-        if times.len() < 2 {
-            return Err(Error::TooFewKeys { count: times.len() });
-        }
-        for (i, t) in times.iter().enumerate() {
-            finite(|| format!("times[{i}]"), *t)?;
-            if i > 0 && *t <= times[i - 1] {
-                return Err(Error::NotIncreasing { argument: "times", index: i, value: *t, previous: times[i - 1] });
-            }
-        }
+        check_keys(&times, &rotations)?;
         Ok(KeyframeSlerp { times, rotations })
     }
 
@@ -123,13 +183,7 @@ impl KeyframeSlerp {
 
     /// The rotation at time `t`, which must lie within the key times.
     pub fn at(&self, t: f64) -> Result<Rotation, Error> {
-        finite(|| "t".to_owned(), t)?;
-        let (first, last) = (self.times[0], self.times[self.times.len() - 1]);
-        if !(first..=last).contains(&t) {
-            return Err(Error::OutOfRange { argument: "t", value: t, min: first, max: last });
-        }
-        // The segment [times[i], times[i + 1]] holding t.
-        let i = self.times.partition_point(|&key| key <= t).clamp(1, self.times.len() - 1) - 1;
+        let i = segment(&self.times, t)?;
         let (t0, t1) = (self.times[i], self.times[i + 1]);
         let mut u = (t - t0) / (t1 - t0);
         if !u.is_finite() {
@@ -139,4 +193,38 @@ impl KeyframeSlerp {
         let u = u.clamp(0.0, 1.0);
         self.rotations[i].slerp(&self.rotations[i + 1], u)
     }
+}
+
+/// Checks keyframes: as many rotations as times, at least two, times finite
+/// and strictly increasing.
+pub(crate) fn check_keys(times: &[f64], rotations: &[Rotation]) -> Result<(), Error> {
+    if times.len() != rotations.len() {
+        return Err(Error::LengthMismatch {
+            first: "times",
+            first_count: times.len(),
+            second: "rotations",
+            second_count: rotations.len(),
+        });
+    }
+    if times.len() < 2 {
+        return Err(Error::TooFewKeys { count: times.len() });
+    }
+    for (i, t) in times.iter().enumerate() {
+        finite(|| format!("times[{i}]"), *t)?;
+        if i > 0 && *t <= times[i - 1] {
+            return Err(Error::NotIncreasing { argument: "times", index: i, value: *t, previous: times[i - 1] });
+        }
+    }
+    Ok(())
+}
+
+/// The index `i` of the key segment `[times[i], times[i + 1]]` holding `t`,
+/// which must be finite and within the key times.
+pub(crate) fn segment(times: &[f64], t: f64) -> Result<usize, Error> {
+    finite(|| "t".to_owned(), t)?;
+    let (first, last) = (times[0], times[times.len() - 1]);
+    if !(first..=last).contains(&t) {
+        return Err(Error::OutOfRange { argument: "t", value: t, min: first, max: last });
+    }
+    Ok(times.partition_point(|&key| key <= t).clamp(1, times.len() - 1) - 1)
 }

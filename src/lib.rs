@@ -42,13 +42,15 @@ pub mod matrix;
 mod norm;
 mod number_text;
 mod rotation;
+mod spline;
 
 pub use angle::AngleUnit;
 pub use axis_angle::AxisAngle;
 pub use error::{Error, ErrorClass};
-pub use interpolate::KeyframeSlerp;
+pub use interpolate::{KeyframeSlerp, SlerpPath};
 pub use euler::{Axis, EulerAngles, EulerKind, EulerSequence, GIMBAL_LOCK_TOLERANCE};
 pub use matrix::{Matrix3, MatrixLayout, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
+pub use spline::RotationSpline;
 pub use rotation::{Quaternion, QuaternionOrder, Rotation, DEFAULT_EQUALS_TOLERANCE};
 
 #[cfg(target_arch = "wasm32")]
