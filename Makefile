@@ -4,10 +4,10 @@
 SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: test test-native test-wasm test-package pkg setup
+.PHONY: test test-native test-wasm test-package pkg setup playground www-pkg test-browser
 
-## make test: every test layer: native Rust, wasm-bindgen tests in Node, the packed npm package
-test: test-native test-wasm test-package
+## make test: every test layer: native Rust, wasm-bindgen tests in Node, the packed npm package, the playground in Chromium
+test: test-native test-wasm test-package test-browser
 
 setup:
 	scripts/setup.sh all
@@ -29,3 +29,20 @@ pkg:
 ## npm pack the package, install the tarball in a fresh folder, import it from Node, tsc the .d.ts.
 test-package: pkg
 	scripts/test-package.sh
+
+## The playground's copy of the browser build (www/pkg/, gitignored): the page imports only this.
+www-pkg: pkg
+	rm -rf www/pkg
+	mkdir -p www/pkg
+	cp -R pkg/web/. www/pkg/
+
+## make playground: build the package and serve www/ on http://127.0.0.1:8080 (Ctrl-C stops it).
+playground: www-pkg
+	node scripts/serve.mjs www --port 8080 --host 127.0.0.1
+
+## The playground end to end in headless Chromium (playwright-core), plus the link codec and the
+## static server; the tests start and stop their own server on a free port. Screenshots: test-output/.
+test-browser: www-pkg
+	scripts/setup.sh node
+	scripts/setup.sh browser
+	node --test --test-concurrency=1 www/tests/*.test.mjs

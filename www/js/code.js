@@ -1,0 +1,40 @@
+// "Copy as code": the JS calls that reproduce the current conversion, with
+// the library's answers as comments (full precision).
+import { FORMATS } from "./formats.js";
+import { exactNumber } from "./numbers.js";
+
+function show(x) {
+  if (typeof x === "number") return exactNumber(x);
+  if (typeof x === "string") return JSON.stringify(x);
+  if (typeof x === "boolean") return String(x);
+  if (Array.isArray(x) || ArrayBuffer.isView(x)) return "[" + Array.from(x, show).join(", ") + "]";
+  return "{ " + Object.entries(x).map(([k, v]) => `${k}: ${show(v)}`).join(", ") + " }";
+}
+
+/**
+ * source: { kind, values, orthonormalize }; ab: { a: {format, values}, b: ..., t };
+ * rotation: the current Rotation (for the answers).
+ */
+export function codeFor({ source, ctx, ab, rotation }) {
+  const lines = ['import init, { Rotation } from "rotations";', "await init(); // browser build; a no-op in Node", ""];
+  if (source.kind === "slerp" || source.kind === "difference") {
+    lines.push(`const a = ${FORMATS[ab.a.format].code(ab.a.values, ctx)};`);
+    lines.push(`const b = ${FORMATS[ab.b.format].code(ab.b.values, ctx)};`);
+    lines.push(source.kind === "slerp" ? `const r = a.slerp(b, ${exactNumber(ab.t)});` : "const r = a.difference(b); // a⁻¹ · b");
+  } else {
+    const o = { orthonormalize: source.orthonormalize };
+    lines.push(`const r = ${FORMATS[source.kind].code(source.values, ctx, o)};`);
+  }
+  lines.push("");
+  const opt = ctx.units === "deg" ? "{ degrees: true }" : "";
+  const deg = { degrees: ctx.units === "deg" };
+  const calls = [
+    ["r.toQuaternion()", rotation.toQuaternion()],
+    ["r.toMatrix()", rotation.toMatrix()],
+    [`r.toAxisAngle(${opt})`, rotation.toAxisAngle(deg)],
+    [`r.toRotationVector(${opt})`, rotation.toRotationVector(deg)],
+    [`r.toEuler(${JSON.stringify(ctx.seq)}${opt ? ", " + opt : ""})`, rotation.toEuler(ctx.seq, deg)],
+  ];
+  for (const [call, answer] of calls) lines.push(`${call}; // ${show(answer)}`);
+  return lines.join("\n") + "\n";
+}

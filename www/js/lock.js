@@ -1,0 +1,42 @@
+// Gimbal lock made visible: the indicator for the chosen sequence and the
+// lecture's demonstration (computed by the library when the page loads).
+import { Rotation } from "../pkg/rotations.js";
+import { isProper } from "./sequences.js";
+import { formatNumber } from "./numbers.js";
+import { byId } from "./dom.js";
+
+const NEAR_DEGREES = 3;
+
+/** Update the indicator for a rotation and sequence; the library says whether it is locked. */
+export function showLock(rotation, seq) {
+  const { angles, gimbalLock } = rotation.toEuler(seq, { degrees: true });
+  const middle = angles[1];
+  const proper = isProper(seq);
+  const singular = proper ? "0° or 180°" : "±90°";
+  const distance = proper ? Math.min(Math.abs(middle), Math.abs(180 - middle)) : 90 - Math.abs(middle);
+  const status = byId("lock-status");
+  status.classList.remove("locked", "near", "free");
+  if (gimbalLock) {
+    status.classList.add("locked");
+    status.textContent = `Gimbal lock: ${seq}'s middle angle is ${singular}, so the first and third axes ` +
+      "line up and only their combined turn is fixed; the library returns the third angle as 0.";
+  } else if (distance < NEAR_DEGREES) {
+    status.classList.add("near");
+    status.textContent = `Near gimbal lock: the middle angle is ${formatNumber(distance)}° from ${singular}; ` +
+      "small rotations swing the first and third angles widely.";
+  } else {
+    status.classList.add("free");
+    status.textContent = `No gimbal lock (the middle angle is ${formatNumber(distance)}° from ${singular}).`;
+  }
+}
+
+/** The lecture's numbers: ZYX (0, 90°, 0) vs (90°, 89°, 90°), and the same in ZYZ. */
+export function showLockDemo() {
+  for (const seq of ["ZYX", "ZYZ"]) {
+    const p = Rotation.fromEuler(seq, [0, 90, 0], { degrees: true });
+    const q = Rotation.fromEuler(seq, [90, 89, 90], { degrees: true });
+    byId(`demo-${seq.toLowerCase()}`).textContent = formatNumber(p.angleTo(q, { degrees: true })) + "°";
+    p.free();
+    q.free();
+  }
+}

@@ -1,0 +1,236 @@
+// The playground: wires the panels, views, SLERP panel, presets, link and code
+// together. All rotation math is done by the rotations package.
+import init, { Rotation } from "../pkg/rotations.js";
+import { FORMATS } from "./formats.js";
+import { RotationInput } from "./rotation-input.js";
+import { INTRINSIC, EXTRINSIC } from "./sequences.js";
+import { decodeLink, encodeLink, LinkError } from "./link.js";
+import { View3D } from "./view3d.js";
+import { GimbalView } from "./gimbal.js";
+import { SlerpPanel } from "./slerp.js";
+import { VectorPanel } from "./vector.js";
+import { showLock, showLockDemo } from "./lock.js";
+import { PRESETS } from "./presets.js";
+import { codeFor } from "./code.js";
+import { byId, el, say } from "./dom.js";
+
+const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
+
+/** The state a page without a link (or with a partial one) starts from. */
+function defaults(units) {
+  const deg = units !== "rad";
+  return {
+    units: deg ? "deg" : "rad", order: "xyzw", seq: "ZYX", from: "euler", ortho: false,
+    r: deg ? [30, 20, 10] : ["pi/6", "pi/9", "pi/18"],
+    a: { format: "rotvec", values: [0, 0, 0] },
+    b: { format: "rotvec", values: deg ? [60, -40, 90] : ["pi/3", "-2pi/9", "pi/2"] },
+    t: 0, vec: [1, 0, 0],
+  };
+}
+
+async function start() {
+  try {
+    await init();
+  } catch (err) {
+    say(byId("fatal"), `The rotations library could not be loaded: ${err && err.message}`);
+    return;
+  }
+
+  const ctx = { units: "deg", order: "xyzw", seq: "ZYX" };
+  const app = { current: Rotation.identity(), source: { kind: "quat", values: [0, 0, 0, 1] }, loading: false };
+
+  // --- the five representation panels
+  const panels = {};
+  for (const kind of PANEL_KINDS) {
+    const panel = new RotationInput(byId(`panel-${kind}`), {
+      format: kind, idPrefix: kind, getCtx: () => ctx,
+      onChange: (rotation, values, options) =>
+        setCurrent(rotation, { kind, values, orthonormalize: !!options.orthonormalize }, panel),
+      onRevert: () => panel.render(app.current, { force: true }),
+    });
+    panels[kind] = panel;
+  }
+
+  /** Make `rotation` (owned from now on) the current one; every panel but `except` shows it. */
+  function setCurrent(rotation, source, except = null) {
+    if (app.current !== rotation) app.current.free();
+    app.current = rotation;
+    app.source = source;
+    for (const panel of Object.values(panels)) if (panel !== except) panel.render(rotation);
+    refresh();
+  }
+
+  const view = new View3D(byId("view"), {
+    getRotation: () => app.current,
+    onRotate: (rotation) => setCurrent(rotation, { kind: "quat", values: FORMATS.quat.values(rotation, ctx) }),
+  });
+  const gimbal = new GimbalView(byId("gimbal"));
+  const vector = new VectorPanel({ getRotation: () => app.current, onChange: scheduleLink });
+  const slerp = new SlerpPanel({
+    getCtx: () => ctx,
+    getCurrent: () => app.current,
+    onChange: () => {
+      if (app.source.kind === "slerp" || app.source.kind === "difference") {
+        setCurrent(slerp.compute(app.source.kind), { kind: app.source.kind });
+      } else {
+        scheduleLink();
+      }
+    },
+    onSlide: () => setCurrent(slerp.compute("slerp"), { kind: "slerp" }),
+    onShowDifference: () => setCurrent(slerp.compute("difference"), { kind: "difference" }),
+  });
+
+  function refresh() {
+    view.draw();
+    showLock(app.current, ctx.seq);
+    gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
+    vector.update();
+    if (!byId("code").hidden) showCode();
+    scheduleLink();
+  }
+
+  // --- units, quaternion order, Euler sequence
+  const seqSelect = byId("seq");
+  for (const [label, list] of [["intrinsic (moving axes)", INTRINSIC], ["extrinsic (fixed axes)", EXTRINSIC]]) {
+    seqSelect.append(el("optgroup", { label }, ...list.map((s) => el("option", { value: s }, s))));
+  }
+
+  function syncControls() {
+    for (const r of document.querySelectorAll("input[name=units]")) r.checked = r.value === ctx.units;
+    for (const r of document.querySelectorAll("input[name=order]")) r.checked = r.value === ctx.order;
+    seqSelect.value = ctx.seq;
+  }
+
+  /** Units, order or sequence changed: show the same rotations the new way. */
+  function ctxChanged() {
+    for (const panel of Object.values(panels)) {
+      panel.relabel();
+      panel.render(app.current);
+    }
+    if (FORMATS[app.source.kind]) {
+      app.source = { kind: app.source.kind, values: FORMATS[app.source.kind].values(app.current, ctx) };
+    }
+    slerp.ctxChanged();
+    refresh();
+  }
+
+  document.querySelectorAll("input[name=units]").forEach((r) =>
+    r.addEventListener("change", () => { ctx.units = r.value; ctxChanged(); }));
+  document.querySelectorAll("input[name=order]").forEach((r) =>
+    r.addEventListener("change", () => {
+      const before = ctx.order;
+      ctx.order = r.value;
+      // A quaternion edit in progress keeps each number with its letter.
+      const perm = ctx.order.split("").map((c) => before.indexOf(c));
+      for (const input of [panels.quat, slerp.inputs.a, slerp.inputs.b]) {
+        if (input.format === "quat" && input.inError) input.reorder(perm);
+      }
+      ctxChanged();
+    }));
+  seqSelect.addEventListener("change", () => { ctx.seq = seqSelect.value; ctxChanged(); });
+
+  // --- state in the URL hash
+  let linkTimer = null;
+  function scheduleLink() {
+    if (app.loading) return;
+    clearTimeout(linkTimer);
+    linkTimer = setTimeout(writeLink, 200);
+  }
+
+  function linkState() {
+    const ab = slerp.state();
+    const { kind, values, orthonormalize } = app.source;
+    return { ...ctx, from: kind, r: values, ortho: !!orthonormalize, a: ab.a, b: ab.b, t: ab.t, vec: vector.value };
+  }
+
+  function writeLink() {
+    history.replaceState(null, "", "#" + encodeLink(linkState()));
+    say(byId("link-error-text"), "");
+    byId("link-error").hidden = true;
+  }
+
+  function showLinkError(message) {
+    byId("link-error-text").textContent = message;
+    byId("link-error").hidden = false;
+  }
+  byId("link-error-close").addEventListener("click", () => (byId("link-error").hidden = true));
+
+  /** Load a whole state (link or preset); returns the library's message if its rotation is refused. */
+  function applyState(s) {
+    app.loading = true;
+    slerp.stop();
+    Object.assign(ctx, { units: s.units, order: s.order, seq: s.seq });
+    syncControls();
+    for (const panel of Object.values(panels)) {
+      panel.relabel();
+      panel.clearError();
+    }
+    slerp.load(s);
+    vector.fill(s.vec);
+    let problem = null;
+    if (FORMATS[s.from]) {
+      setCurrent(Rotation.identity(), { kind: "quat", values: ctx.order === "xyzw" ? [0, 0, 0, 1] : [1, 0, 0, 0] });
+      const panel = panels[s.from];
+      if (!panel.fill(s.r, { orthonormalize: !!s.ortho })) problem = panel.errorEl.textContent;
+    } else {
+      setCurrent(slerp.compute(s.from), { kind: s.from });
+    }
+    app.loading = false;
+    return problem;
+  }
+
+  function loadLink() {
+    let parsed;
+    try {
+      parsed = decodeLink(location.hash);
+    } catch (err) {
+      if (!(err instanceof LinkError)) throw err;
+      applyState(defaults("deg"));
+      showLinkError(`This link could not be read: ${err.message}. The page shows the default rotation instead.`);
+      return;
+    }
+    const base = defaults(parsed.units);
+    if (parsed.from) delete base.r;
+    const problem = applyState({ ...base, ...parsed });
+    if (problem) showLinkError(`The link's rotation was refused: ${problem}`);
+    else byId("link-error").hidden = true;
+  }
+  window.addEventListener("hashchange", loadLink);
+
+  // --- presets
+  function loadPreset(id) {
+    const preset = PRESETS.find((p) => p.id === id);
+    const base = defaults(preset.state.units);
+    applyState({ ...base, ...preset.state });
+    byId("link-error").hidden = true;
+    writeLink();
+  }
+  byId("presets").append(...PRESETS.map((p) =>
+    el("li", {}, el("button", { type: "button", "data-preset": p.id }, p.title), " ", el("span", { class: "hint" }, p.text))));
+  document.querySelectorAll("[data-preset]").forEach((b) =>
+    b.addEventListener("click", () => loadPreset(b.dataset.preset)));
+
+  // --- copy as code
+  function showCode() {
+    const pre = byId("code");
+    pre.textContent = codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current });
+    pre.hidden = false;
+    return pre.textContent;
+  }
+  byId("copy-code").addEventListener("click", async () => {
+    const code = showCode();
+    const status = byId("copy-status");
+    try {
+      await navigator.clipboard.writeText(code);
+      status.textContent = "Copied to the clipboard.";
+    } catch {
+      status.textContent = "The clipboard is not available here: copy the code from the box below.";
+    }
+  });
+
+  showLockDemo();
+  loadLink();
+  document.documentElement.dataset.ready = "true";
+}
+
+start();

@@ -1,0 +1,72 @@
+// Drawing helpers shared by the 3D and gimbal views: the fixed camera (a
+// Rotation from the library), matrix-times-vector for projecting points, and
+// a canvas that tracks its CSS size.
+import { Rotation } from "../pkg/rotations.js";
+
+let cameraRotation = null;
+
+/**
+ * World → view: the view's x is right, y up, z towards the viewer. World z is
+ * up on the screen and world x points towards the viewer's lower left.
+ */
+export function camera() {
+  if (!cameraRotation) {
+    const tilt = Rotation.fromAxisAngle([1, 0, 0], -65, { degrees: true });
+    const turn = Rotation.fromAxisAngle([0, 0, 1], -120, { degrees: true });
+    cameraRotation = tilt.compose(turn);
+    tilt.free();
+    turn.free();
+  }
+  return cameraRotation;
+}
+
+/** Row-major 3×3 (from toMatrix()) times a vector. */
+export function mul(m, v) {
+  return [0, 1, 2].map((i) => m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2]);
+}
+
+/** The view matrix of a rotation: camera · rotation, as rows. */
+export function viewMatrix(rotation) {
+  const cr = camera().compose(rotation);
+  const m = cr.toMatrix();
+  cr.free();
+  return m;
+}
+
+/** Perspective projection of view coordinates onto the canvas (CSS pixels). */
+export function projector(width, height, extent) {
+  const cx = width / 2, cy = height / 2, scale = Math.min(width, height) / (2 * extent);
+  const distance = 6;
+  return ([x, y, z]) => {
+    const s = (scale * distance) / (distance - z);
+    return [cx + x * s, cy - y * s, z];
+  };
+}
+
+/** Keep a canvas's backing store at its CSS size × devicePixelRatio; calls draw on resize. */
+export function trackSize(canvas, draw) {
+  const resize = () => {
+    const ratio = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(canvas.clientWidth * ratio));
+    const h = Math.max(1, Math.round(canvas.clientHeight * ratio));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    draw();
+  };
+  new ResizeObserver(resize).observe(canvas);
+  resize();
+}
+
+/** A 2D context scaled to CSS pixels, cleared; returns [ctx, width, height]. */
+export function begin(canvas) {
+  const ctx = canvas.getContext("2d");
+  const ratio = canvas.width / Math.max(1, canvas.clientWidth);
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  const w = canvas.width / ratio, h = canvas.height / ratio;
+  ctx.clearRect(0, 0, w, h);
+  return [ctx, w, h];
+}
+
+export const AXIS_COLORS = { x: "#d62728", y: "#2ca02c", z: "#1f5fd6" };

@@ -1,0 +1,145 @@
+// The SLERP panel: rotations A and B (each in a chosen format), the angle
+// between them, their difference A⁻¹·B, and t with a slider and a play button.
+import { Rotation } from "../pkg/rotations.js";
+import { RotationInput } from "./rotation-input.js";
+import { FORMATS } from "./formats.js";
+import { formatNumber, formatTuple } from "./numbers.js";
+import { byId, el, say } from "./dom.js";
+
+const PLAY_SECONDS = 2.5; // one sweep from A to B
+
+export class SlerpPanel {
+  /** hooks: getCtx, getCurrent, onChange (A or B edited), onSlide (t moved), onShowDifference */
+  constructor(hooks) {
+    this.hooks = hooks;
+    this.rot = { a: Rotation.identity(), b: Rotation.identity() };
+    this.values = { a: [0, 0, 0], b: [0, 0, 0] };
+    this.inputs = {};
+    for (const which of ["a", "b"]) {
+      const select = byId(`${which}-format`);
+      const input = new RotationInput(byId(`rot-${which}`), {
+        format: select.value, idPrefix: which, getCtx: hooks.getCtx,
+        onChange: (rotation, values) => {
+          this.rot[which].free();
+          this.rot[which] = rotation;
+          this.values[which] = values;
+          this.update();
+          hooks.onChange();
+        },
+        onRevert: () => this.rerender(which, true),
+      });
+      this.inputs[which] = input;
+      select.addEventListener("change", () => {
+        input.setFormat(select.value);
+        this.rerender(which, true);
+        hooks.onChange();
+      });
+      byId(`${which}-from-current`).addEventListener("click", () => {
+        input.fill(FORMATS[input.format].values(hooks.getCurrent(), hooks.getCtx()));
+      });
+    }
+    this.slider = byId("t");
+    this.slider.addEventListener("input", () => this.slide(Number(this.slider.value)));
+    this.playButton = byId("play");
+    this.playButton.addEventListener("click", () => (this.playing ? this.stop() : this.play()));
+    byId("show-difference").addEventListener("click", () => hooks.onShowDifference());
+    this.t = Number(this.slider.value);
+    this.update();
+  }
+
+  /** The rotation a source kind stands for: "slerp" (A slerp B at t) or "difference" (A⁻¹ B). */
+  compute(kind) {
+    return kind === "difference" ? this.rot.a.difference(this.rot.b) : this.rot.a.slerp(this.rot.b, this.t);
+  }
+
+  /** Show A or B again in the current units/order/sequence (unless an edit is pending). */
+  rerender(which, force = false) {
+    const input = this.inputs[which];
+    input.relabel();
+    if (input.render(this.rot[which], { force })) {
+      this.values[which] = FORMATS[input.format].values(this.rot[which], this.hooks.getCtx());
+    }
+  }
+
+  ctxChanged() {
+    this.rerender("a");
+    this.rerender("b");
+    this.update();
+  }
+
+  /** Load A, B and t from a link or preset (values may be numbers or text like "pi/2"). */
+  load({ a, b, t }) {
+    for (const [which, spec] of [["a", a], ["b", b]]) {
+      byId(`${which}-format`).value = spec.format;
+      this.inputs[which].setFormat(spec.format);
+      this.inputs[which].fill(spec.values);
+    }
+    this.setT(t);
+    this.update();
+  }
+
+  state() {
+    const spec = (w) => ({ format: this.inputs[w].format, values: this.values[w] });
+    return { a: spec("a"), b: spec("b"), t: this.t };
+  }
+
+  setT(t) {
+    this.t = t;
+    this.slider.value = String(t);
+    byId("t-value").textContent = formatNumber(t);
+  }
+
+  slide(t) {
+    this.setT(t);
+    this.hooks.onSlide();
+  }
+
+  play() {
+    this.playing = true;
+    this.playButton.textContent = "Pause";
+    this.playButton.setAttribute("aria-pressed", "true");
+    let last = null, direction = this.t >= 1 ? -1 : 1;
+    const frame = (now) => {
+      if (!this.playing) return;
+      if (last !== null) {
+        let t = this.t + (direction * (now - last)) / (1000 * PLAY_SECONDS);
+        if (t >= 1) { t = 1; direction = -1; }
+        if (t <= 0) { t = 0; direction = 1; }
+        this.slide(Math.round(t * 1000) / 1000);
+      }
+      last = now;
+      requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+  }
+
+  stop() {
+    this.playing = false;
+    this.playButton.textContent = "Play";
+    this.playButton.setAttribute("aria-pressed", "false");
+  }
+
+  /** The angle between A and B, their difference, and the wrong answer by subtraction. */
+  update() {
+    const ctx = this.hooks.getCtx();
+    const degrees = ctx.units === "deg";
+    const unit = degrees ? "°" : " rad";
+    const { a, b } = this.rot;
+    byId("ab-angle").textContent = formatNumber(a.angleTo(b, { degrees })) + unit;
+    const d = a.difference(b);
+    const { axis, angle } = d.toAxisAngle({ degrees });
+    byId("ab-difference").textContent = `${formatNumber(angle)}${unit} about ${formatTuple(axis)}`;
+    const rows = d.toMatrix().map((row) => el("tr", {}, ...row.map((x) => el("td", {}, formatNumber(x)))));
+    byId("ab-matrix").replaceChildren(...rows);
+    d.free();
+    const bothVectors = this.inputs.a.format === "rotvec" && this.inputs.b.format === "rotvec";
+    if (bothVectors) {
+      const [ka, kb] = [this.values.a, this.values.b];
+      const naive = Math.hypot(kb[0] - ka[0], kb[1] - ka[1], kb[2] - ka[2]);
+      say(byId("ab-naive"), `Subtracting the rotation vectors instead would give |kB − kA| = ` +
+        `${formatNumber(naive)}${unit}: not the angle between the rotations.`);
+    } else {
+      say(byId("ab-naive"), "");
+    }
+  }
+}

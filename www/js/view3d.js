@@ -1,0 +1,156 @@
+// The 3D view: a small airplane (nose +x, left wing +y, fin +z) with its body
+// axes, drawn with canvas 2D, and an arcball. The page's only own geometry is
+// turning two mouse positions into an axis and an angle; the rotation itself
+// is composed by the library.
+import { Rotation } from "../pkg/rotations.js";
+import { camera, mul, viewMatrix, projector, trackSize, begin, AXIS_COLORS } from "./projection.js";
+
+const N = [1.1, 0, 0], E = [-1.0, 0, 0.06];
+const T = [0.25, 0, 0.16], B = [0.25, 0, -0.12], L = [0.25, 0.14, 0], R = [0.25, -0.14, 0];
+const BODY = [200, 200, 205];
+const FACES = [
+  ...[[N, T, L], [N, L, B], [N, B, R], [N, R, T], [E, L, T], [E, B, L], [E, R, B], [E, T, R]]
+    .map((pts) => ({ pts, rgb: BODY })),
+  { pts: [[0.35, 0.1, 0], [-0.2, 1.0, 0], [-0.4, 1.0, 0], [-0.25, 0.1, 0]], rgb: [240, 160, 50] },
+  { pts: [[0.35, -0.1, 0], [-0.2, -1.0, 0], [-0.4, -1.0, 0], [-0.25, -0.1, 0]], rgb: [110, 120, 140] },
+  { pts: [[-0.55, 0, 0.08], [-0.9, 0, 0.55], [-1.05, 0, 0.55], [-0.95, 0, 0.06]], rgb: [90, 140, 230] },
+  { pts: [[-0.7, 0.03, 0.04], [-0.95, 0.4, 0.04], [-1.05, 0.4, 0.04], [-0.98, 0.03, 0.04]], rgb: [240, 160, 50] },
+  { pts: [[-0.7, -0.03, 0.04], [-0.95, -0.4, 0.04], [-1.05, -0.4, 0.04], [-0.98, -0.03, 0.04]], rgb: [110, 120, 140] },
+];
+const LIGHT = (() => { const l = [-0.3, 0.5, 0.8], n = Math.hypot(...l); return l.map((x) => x / n); })();
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+
+export class View3D {
+  /** getRotation() → the Rotation to show; onRotate(rotation) takes ownership of a new one. */
+  constructor(canvas, { getRotation, onRotate }) {
+    this.canvas = canvas;
+    this.getRotation = getRotation;
+    this.onRotate = onRotate;
+    this.drag = null;
+    canvas.addEventListener("pointerdown", (e) => this.down(e));
+    canvas.addEventListener("pointermove", (e) => this.move(e));
+    canvas.addEventListener("pointerup", () => (this.drag = null));
+    canvas.addEventListener("pointercancel", () => (this.drag = null));
+    canvas.addEventListener("keydown", (e) => this.key(e));
+    trackSize(canvas, () => this.draw());
+  }
+
+  draw() {
+    const rotation = this.getRotation();
+    if (!rotation) return;
+    const [ctx, w, h] = begin(this.canvas);
+    const project = projector(w, h, 1.45);
+    const m = viewMatrix(rotation);
+    const items = [];
+    for (const face of FACES) {
+      const v = face.pts.map((p) => mul(m, p));
+      const n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+      const len = Math.hypot(...n) || 1;
+      const shade = 0.45 + 0.55 * Math.abs(dot(n, LIGHT)) / len;
+      const depth = v.reduce((s, p) => s + p[2], 0) / v.length;
+      const color = `rgb(${face.rgb.map((c) => Math.round(c * shade)).join(",")})`;
+      items.push({ depth, paint: () => polygon(ctx, v.map(project), color) });
+    }
+    // Body axes, cut in pieces so that the painter's sort interleaves them with the faces.
+    for (const [i, name] of ["x", "y", "z"].entries()) {
+      const tip = [0, 1, 2].map((k) => (k === i ? 1.45 : 0));
+      for (let s = 0; s < 6; s++) {
+        const a = mul(m, tip.map((c) => (c * s) / 6)), b = mul(m, tip.map((c) => (c * (s + 1)) / 6));
+        items.push({ depth: (a[2] + b[2]) / 2, paint: () => line(ctx, project(a), project(b), AXIS_COLORS[name], 3) });
+      }
+    }
+    items.sort((p, q) => p.depth - q.depth).forEach((it) => it.paint());
+    ctx.font = "bold 15px system-ui, sans-serif";
+    for (const [i, name] of ["x", "y", "z"].entries()) {
+      const [x, y] = project(mul(m, [0, 1, 2].map((k) => (k === i ? 1.6 : 0))));
+      ctx.fillStyle = AXIS_COLORS[name];
+      ctx.fillText(name, x - 4, y + 5);
+    }
+    this.drawWorldTriad(ctx, h);
+  }
+
+  drawWorldTriad(ctx, h) {
+    const c = camera().toMatrix();
+    const origin = [34, h - 34];
+    ctx.font = "11px system-ui, sans-serif";
+    for (const [i, name] of ["X", "Y", "Z"].entries()) {
+      const v = mul(c, [0, 1, 2].map((k) => (k === i ? 22 : 0)));
+      const end = [origin[0] + v[0], origin[1] - v[1]];
+      line(ctx, origin, end, "#888", 1.5);
+      ctx.fillStyle = "#666";
+      ctx.fillText(name, end[0] + 2, end[1] + 4);
+    }
+  }
+
+  /** Shoemake's mapping of a pointer position onto the unit sphere (view coordinates). */
+  spherePoint(e) {
+    const rect = this.canvas.getBoundingClientRect();
+    const r = Math.min(rect.width, rect.height) / 2.2;
+    const x = (e.clientX - rect.left - rect.width / 2) / r;
+    const y = (rect.top + rect.height / 2 - e.clientY) / r;
+    const d = x * x + y * y;
+    return d <= 1 ? [x, y, Math.sqrt(1 - d)] : [x / Math.sqrt(d), y / Math.sqrt(d), 0];
+  }
+
+  down(e) {
+    if (e.button !== 0 || !this.getRotation()) return;
+    this.canvas.setPointerCapture(e.pointerId);
+    this.canvas.focus();
+    this.drag = { p0: this.spherePoint(e), q0: Array.from(this.getRotation().toQuaternionArray("xyzw")) };
+  }
+
+  move(e) {
+    if (!this.drag) return;
+    const p1 = this.spherePoint(e);
+    const axis = cross(this.drag.p0, p1);
+    const s = Math.hypot(...axis);
+    if (s < 1e-9) return;
+    const start = Rotation.fromQuaternion(this.drag.q0);
+    this.turn(axis, Math.atan2(s, dot(this.drag.p0, p1)), start);
+    start.free();
+  }
+
+  /** Rotate `start` by angle (radians) about an axis given in view coordinates. */
+  turn(viewAxis, angle, start) {
+    const toWorld = camera().inverse();
+    const step = Rotation.fromAxisAngle(toWorld.apply(viewAxis), angle);
+    this.onRotate(step.compose(start));
+    step.free();
+    toWorld.free();
+  }
+
+  key(e) {
+    const axes = {
+      ArrowLeft: [0, -1, 0], ArrowRight: [0, 1, 0], ArrowUp: [-1, 0, 0], ArrowDown: [1, 0, 0],
+      PageUp: [0, 0, 1], PageDown: [0, 0, -1],
+    };
+    const axis = axes[e.key];
+    if (!axis || !this.getRotation()) return;
+    e.preventDefault();
+    this.turn(axis, ((e.shiftKey ? 1 : 5) * Math.PI) / 180, this.getRotation());
+  }
+}
+
+function polygon(ctx, pts, fill) {
+  ctx.beginPath();
+  pts.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
+  ctx.closePath();
+  ctx.fillStyle = fill;
+  ctx.fill();
+  ctx.strokeStyle = "rgba(0,0,0,0.35)";
+  ctx.lineWidth = 0.8;
+  ctx.stroke();
+}
+
+function line(ctx, a, b, color, width) {
+  ctx.beginPath();
+  ctx.moveTo(a[0], a[1]);
+  ctx.lineTo(b[0], b[1]);
+  ctx.strokeStyle = color;
+  ctx.lineWidth = width;
+  ctx.lineCap = "round";
+  ctx.stroke();
+}

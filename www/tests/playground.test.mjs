@@ -1,0 +1,420 @@
+// End-to-end tests of the playground in headless Chromium.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { mkdir, readFile, writeFile, mkdtemp, rm } from "node:fs/promises";
+import { execFile } from "node:child_process";
+import { promisify } from "node:util";
+import { join } from "node:path";
+import { tmpdir } from "node:os";
+import { launch, open, fields, texts, type, typeAll, close, ROOT } from "./browser.mjs";
+import { Rotation } from "../../pkg/node/index.js";
+
+const H = Math.SQRT1_2;
+const OUT = join(ROOT, "test-output");
+let env;
+
+before(async () => { env = await launch(); });
+after(async () => { await env?.close(); });
+
+const noProblems = (page) => assert.deepEqual(page.problems, [], "console errors, page errors or failed requests");
+const shown = (page, sel) => page.locator(sel).isVisible();
+const text = (page, sel) => page.locator(sel).textContent();
+const pixels = (page, id) => page.$eval(`#${id}`, (c) => c.toDataURL());
+
+test("the page loads its wasm with no console errors and shows every panel", async () => {
+  const page = await env.context.newPage();
+  const wasm = page.waitForResponse((r) => r.url().endsWith("rotations_bg.wasm"));
+  page.on("console", (m) => { if (["error", "warning"].includes(m.type())) assert.fail(m.text()); });
+  await page.goto(env.url);
+  await page.waitForSelector("html[data-ready=true]");
+  assert.equal((await wasm).headers()["content-type"], "application/wasm");
+  for (const id of ["panel-quat", "panel-matrix", "panel-axis", "panel-rotvec", "panel-euler"]) {
+    assert.ok(await shown(page, `#${id}`), id);
+  }
+  // The default state: ZYX (30°, 20°, 10°), shown in the other panels as the library converts it.
+  const r = Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true });
+  close(await fields(page, "panel-quat"), Array.from(r.toQuaternionArray("xyzw")), 1e-8);
+  close(await fields(page, "panel-matrix"), r.toMatrix().flat(), 1e-8);
+  assert.equal(await page.locator("#seq option").count(), 24);
+  assert.equal(await page.locator("[style]").count(), 0, "no style attributes (CSP)");
+  await page.close();
+});
+
+test("editing Euler angles updates every other panel", async () => {
+  const page = await open(env);
+  await typeAll(page, "panel-euler", [90, 0, 0]);
+  const [x, y, z, w] = await fields(page, "panel-quat");
+  close([w, z, x, y], [0.7071, 0.7071, 0, 0], 1e-4);
+  close(await fields(page, "panel-matrix"), [0, -1, 0, 1, 0, 0, 0, 0, 1]);
+  close(await fields(page, "panel-axis"), [0, 0, 1, 90]);
+  close(await fields(page, "panel-rotvec"), [0, 0, 90]);
+  close(await fields(page, "panel-euler"), [90, 0, 0]);
+  noProblems(page);
+  await page.close();
+});
+
+test("editing the quaternion (w, x, y, z order) updates the others; x̂ goes to −ẑ", async () => {
+  const page = await open(env);
+  await page.locator("input[name=order][value=wxyz]").check();
+  assert.deepEqual(await page.$$eval("#panel-quat .label", (l) => l.map((e) => e.textContent)), ["w", "x", "y", "z"]);
+  await typeAll(page, "panel-quat", [H, 0, H, 0]);
+  close(await fields(page, "panel-matrix"), [0, 0, 1, 0, 1, 0, -1, 0, 0]);
+  close(await fields(page, "panel-axis"), [0, 1, 0, 90]);
+  close(await fields(page, "panel-rotvec"), [0, 90, 0]);
+  close(await fields(page, "panel-euler"), [0, 90, 0]);
+  assert.match(await text(page, "#lock-status"), /^Gimbal lock/);
+  assert.equal(await text(page, "#vec-out"), "(0, 0, -1)");
+  // An unnormalised, negated quaternion: the library normalises and makes w ≥ 0; the note says so.
+  await typeAll(page, "panel-quat", [0, 0, 0, -2]);
+  close(await fields(page, "panel-axis"), [0, 0, 1, 180]);
+  assert.deepEqual(await texts(page, "panel-quat"), ["0", "0", "0", "-2"]);
+  assert.match(await text(page, "#quat-note"), /reads this back as \(0, 0, 0, 1\)/);
+  noProblems(page);
+  await page.close();
+});
+
+test("editing the matrix, the axis-angle and the rotation vector update the others", async () => {
+  const page = await open(env, "#from=quat&r=0,0,0,1");
+  await typeAll(page, "panel-matrix", [1, 0, 0, 0, 0, -1, 0, 1, 0]);
+  close(await fields(page, "panel-rotvec"), [90, 0, 0]);
+  close(await fields(page, "panel-euler"), [0, 0, 90]);
+  close(await fields(page, "panel-quat"), [H, 0, 0, H]);
+
+  await typeAll(page, "panel-axis", [1, 1, 1, 120]);
+  close(await fields(page, "panel-quat"), [0.5, 0.5, 0.5, 0.5]);
+  close(await fields(page, "panel-matrix"), [0, 0, 1, 1, 0, 0, 0, 1, 0]);
+
+  await page.locator("input[name=units][value=rad]").check();
+  await typeAll(page, "panel-rotvec", [0, "pi/2", 0]);
+  close(await fields(page, "panel-quat"), [0, H, 0, H]);
+  close(await fields(page, "panel-euler"), [0, Math.PI / 2, 0]);
+  close(await fields(page, "panel-axis"), [0, 1, 0, Math.PI / 2]);
+  assert.match(await page.locator("#panel-axis .label").nth(3).textContent(), /angle \(rad\)/);
+  noProblems(page);
+  await page.close();
+});
+
+test("the sequence picker shows the same rotation in another sequence", async () => {
+  const page = await open(env);
+  await typeAll(page, "panel-euler", [10, 20, 30]);
+  const before = await fields(page, "panel-quat");
+  // Intrinsic ZYX (a, b, c) is extrinsic xyz (c, b, a).
+  await page.selectOption("#seq", "xyz");
+  close(await fields(page, "panel-euler"), [30, 20, 10]);
+  assert.match(await page.locator("#panel-euler .label").first().textContent(), /about fixed x/);
+  await page.selectOption("#seq", "ZYX");
+  await typeAll(page, "panel-euler", [10, 20, 30]);
+  await page.selectOption("#seq", "XZY");
+  close(await fields(page, "panel-euler"), Array.from(Rotation.fromEuler("ZYX", [10, 20, 30], { degrees: true })
+    .toEuler("XZY", { degrees: true }).angles), 1e-6);
+  close(await fields(page, "panel-quat"), before, 1e-9);
+  noProblems(page);
+  await page.close();
+});
+
+test("a reflection matrix shows the library's message and keeps what was typed", async () => {
+  const page = await open(env, "#from=quat&r=0,0,0,1");
+  const quatBefore = await texts(page, "panel-quat");
+  await type(page, "panel-matrix", 8, "-1");
+  assert.equal(await text(page, "#matrix-error"),
+    "fromMatrix: not a rotation: det = -1.000 (a reflection); rotations have det = +1");
+  assert.equal(await page.locator("#panel-matrix .fields input").nth(8).inputValue(), "-1");
+  assert.equal(await shown(page, "#panel-matrix [data-action=nearest]"), false, "no nearest rotation for det < 0");
+  assert.deepEqual(await texts(page, "panel-quat"), quatBefore, "other panels keep their last good values");
+  // Editing another panel does not throw the typed matrix away.
+  await type(page, "panel-euler", 0, "45");
+  assert.equal(await page.locator("#panel-matrix .fields input").nth(8).inputValue(), "-1");
+  assert.ok(await shown(page, "#matrix-error"));
+  close(await fields(page, "panel-rotvec"), [0, 0, 45]);
+  // Discarding the edit shows the current rotation.
+  await page.locator("#panel-matrix [data-action=revert]").click();
+  assert.equal(await shown(page, "#matrix-error"), false);
+  close(await fields(page, "panel-matrix"), Rotation.fromEuler("ZYX", [45, 0, 0], { degrees: true }).toMatrix().flat());
+  noProblems(page);
+  await page.close();
+});
+
+test("a non-orthogonal matrix offers the nearest rotation, which the button applies", async () => {
+  const page = await open(env, "#from=quat&r=0,0,0,1");
+  await type(page, "panel-matrix", 1, "0.1");
+  const message = await text(page, "#matrix-error");
+  assert.match(message, /^fromMatrix: not orthogonal \(max \|RRᵀ - I\| = 1\.0e-1 > tolerance 1e-6\); pass \{ orthonormalize: true \}/);
+  assert.equal(await page.locator("#panel-matrix .fields input").nth(1).inputValue(), "0.1");
+  close(await fields(page, "panel-quat"), [0, 0, 0, 1]);
+  await page.locator("#panel-matrix [data-action=nearest]").click();
+  const nearest = Rotation.fromMatrix([[1, 0.1, 0], [0, 1, 0], [0, 0, 1]], { orthonormalize: true });
+  close(await fields(page, "panel-matrix"), nearest.toMatrix().flat(), 1e-8);
+  close(await fields(page, "panel-quat"), Array.from(nearest.toQuaternionArray("xyzw")), 1e-8);
+  assert.equal(await shown(page, "#matrix-error"), false);
+  assert.match(await text(page, "#matrix-note"), /nearest rotation/);
+  noProblems(page);
+  await page.close();
+});
+
+test("text that is not a number shows the library's message and stays in the field", async () => {
+  const page = await open(env);
+  const others = await texts(page, "panel-matrix");
+  await type(page, "panel-euler", 1, "abc");
+  assert.equal(await text(page, "#euler-error"),
+    'fromEuler: angles[1] must be a number, got a string (not a number: "abc")');
+  assert.equal(await page.locator("#panel-euler .fields input").nth(1).inputValue(), "abc");
+  assert.equal(await page.locator("#panel-euler .fields input").nth(1).getAttribute("aria-invalid"), "true");
+  assert.deepEqual(await texts(page, "panel-matrix"), others);
+  await type(page, "panel-quat", 3, "");
+  assert.match(await text(page, "#quat-error"), /^fromQuaternion: quaternion\[3\] must be a number, got a string/);
+  await type(page, "panel-axis", 0, "1e999");
+  assert.equal(await text(page, "#axis-error"), "fromAxisAngle: axis[0] is Infinity; every number must be finite");
+  // Units switch: the edits in progress stay.
+  await page.locator("input[name=units][value=rad]").check();
+  assert.equal(await page.locator("#panel-euler .fields input").nth(1).inputValue(), "abc");
+  assert.equal(await page.locator("#panel-axis .fields input").nth(0).inputValue(), "1e999");
+  // Fixing the text clears the error.
+  await type(page, "panel-euler", 1, "0");
+  assert.equal(await shown(page, "#euler-error"), false);
+  noProblems(page);
+  await page.close();
+});
+
+test("the URL hash round-trips the state", async () => {
+  const page = await open(env, "#units=deg&seq=ZYX&from=euler&r=90,0,0");
+  const [x, y, z, w] = await fields(page, "panel-quat");
+  close([w, z, x, y], [0.7071, 0.7071, 0, 0], 1e-4);
+  assert.deepEqual(await texts(page, "panel-euler"), ["90", "0", "0"]);
+
+  await page.locator("input[name=units][value=rad]").check();
+  await page.locator("input[name=order][value=wxyz]").check();
+  await page.selectOption("#seq", "zxz");
+  await typeAll(page, "panel-axis", [1, 2, 3, "2pi/3"]);
+  await page.selectOption("#b-format", "quat");
+  await typeAll(page, "rot-b", [0.5, 0.5, 0.5, 0.5]);
+  await page.locator("#t").fill("0.25");
+  await type(page, "panel-euler", 0, "1");
+  await page.locator("#vec-1").fill("2");
+  await page.waitForFunction(() => location.hash.includes("from=euler") && location.hash.includes("seq=zxz"));
+  const link = await page.evaluate(() => location.hash);
+  const panels = ["panel-quat", "panel-matrix", "panel-axis", "panel-rotvec", "panel-euler", "rot-a", "rot-b"];
+  const state = {};
+  for (const id of panels) state[id] = await texts(page, id);
+
+  const again = await open(env, link);
+  for (const id of panels) assert.deepEqual(await texts(again, id), state[id], id);
+  assert.equal(await again.locator("#t").inputValue(), "0.25");
+  assert.equal(await again.locator("#vec-1").inputValue(), "2");
+  assert.equal(await again.locator("#seq").inputValue(), "zxz");
+  assert.ok(await again.locator("input[name=units][value=rad]").isChecked());
+  assert.ok(await again.locator("input[name=order][value=wxyz]").isChecked());
+  assert.equal(await shown(again, "#link-error"), false);
+  noProblems(page);
+  noProblems(again);
+  await page.close();
+  await again.close();
+});
+
+test("hostile or malformed hashes show an error and run no script", async () => {
+  const hostile = [
+    "#<img src=x onerror=alert(1)>",
+    "#javascript:alert(document.domain)",
+    "#units=<script>alert(1)</script>",
+    "#seq=%3Csvg%20onload%3Dalert(1)%3E",
+    "#" + "units=deg&".repeat(20000),
+    "#units=%E0%A4%A",
+    '#{"units":"deg","from":"euler"}',
+    "#from=euler&r=1,2",
+    "#from=euler&r=1,2,alert(1)",
+    "#__proto__=1",
+    "#units=deg&units=rad",
+    "#a=rotvec:1,2",
+    "#t=2",
+  ];
+  for (const hash of hostile) {
+    const page = await open(env, hash);
+    assert.ok(await shown(page, "#link-error"), `error shown for ${hash.slice(0, 40)}`);
+    assert.match(await text(page, "#link-error-text"), /^This link could not be read: /);
+    assert.deepEqual(page.dialogs, [], "no dialog");
+    assert.equal(await page.locator("img, svg, iframe, object, embed").count(), 0, "no injected element");
+    assert.equal(await page.locator("script").count(), 1, "no injected script");
+    // The page still works: the default rotation is shown and editable.
+    close(await fields(page, "panel-euler"), [30, 20, 10]);
+    noProblems(page);
+    await page.close();
+  }
+  const page = await open(env, "#<img src=x onerror=alert(1)>");
+  assert.match(await text(page, "#link-error-text"), /unknown key "<img src"/, "shown as text");
+  await page.close();
+
+  // A well-formed link whose rotation the library refuses: its message, inline and in the banner.
+  const refused = await open(env, "#from=matrix&r=1,0,0,0,1,0,0,0,-1");
+  assert.match(await text(refused, "#link-error-text"), /^The link's rotation was refused: fromMatrix: not a rotation: det = -1\.000/);
+  assert.match(await text(refused, "#matrix-error"), /det = -1\.000 \(a reflection\)/);
+  noProblems(refused);
+  await refused.close();
+});
+
+test("the slider, play and the SLERP panel move the view", async () => {
+  const page = await open(env, "#units=deg&a=rotvec:0,0,0&b=rotvec:0,0,90&t=0");
+  const before = await pixels(page, "view");
+  await page.locator("#t").fill("0.5");
+  assert.notEqual(await pixels(page, "view"), before, "the 3D view changed");
+  const expected = Rotation.identity().slerp(Rotation.fromRotationVector([0, 0, 90], { degrees: true }), 0.5);
+  close(await fields(page, "panel-quat"), Array.from(expected.toQuaternionArray("xyzw")), 1e-8);
+  close(await fields(page, "panel-axis"), [0, 0, 1, 45]);
+  assert.equal(await text(page, "#ab-angle"), "90°");
+
+  await page.locator("#play").click();
+  assert.equal(await page.locator("#play").getAttribute("aria-pressed"), "true");
+  await page.waitForFunction(() => document.getElementById("t-value").textContent !== "0.5");
+  await page.locator("#play").click();
+  assert.equal(await page.locator("#play").getAttribute("aria-pressed"), "false");
+  noProblems(page);
+  await page.close();
+});
+
+test("presets reproduce every worked example of the lecture", async () => {
+  const page = await open(env);
+  const preset = (id) => page.locator(`#presets [data-preset=${id}]`).click();
+
+  await preset("difference");
+  assert.equal(await text(page, "#ab-angle"), "2.0943951 rad");
+  close(await fields(page, "panel-matrix"), [0, 0, 1, -1, 0, 0, 0, -1, 0]);
+  const s = 1 / Math.sqrt(3);
+  close(await fields(page, "panel-axis"), [-s, s, -s, (2 * Math.PI) / 3]);
+  assert.match(await text(page, "#ab-naive"), /\|kB − kA\| = 2\.22144147 rad/);
+  assert.deepEqual(await texts(page, "rot-a"), ["pi/2", "0", "0"]);
+
+  await preset("rotate-x");
+  assert.equal(await text(page, "#vec-out"), "(0, 0, -1)");
+
+  await preset("wrap");
+  assert.equal(await text(page, "#ab-angle"), "2°");
+  assert.match(await text(page, "#ab-naive"), /= 358°/);
+
+  await preset("gimbal-zyx");
+  assert.equal(await text(page, "#ab-angle"), "1°");
+  assert.match(await text(page, "#lock-status"), /^Gimbal lock/);
+  assert.equal(await text(page, "#demo-zyx"), "1°");
+
+  await preset("gimbal-zyz");
+  assert.equal(await page.locator("#seq").inputValue(), "ZYZ");
+  const far = Rotation.fromEuler("ZYZ", [0, 90, 0], { degrees: true })
+    .angleTo(Rotation.fromEuler("ZYZ", [90, 89, 90], { degrees: true }), { degrees: true });
+  assert.ok(far > 100);
+  close([Number((await text(page, "#ab-angle")).replace("°", ""))], [far], 1e-6);
+
+  await preset("negated");
+  assert.equal(await text(page, "#ab-angle"), "0°");
+  assert.match(await text(page, "#quat-note"), /reads this back as \(0\.5, 0\.5, 0\.5, 0\.5\)/);
+
+  await preset("reflection");
+  assert.match(await text(page, "#matrix-error"), /a reflection/);
+  await preset("drifted");
+  assert.ok(await shown(page, "#panel-matrix [data-action=nearest]"));
+  noProblems(page);
+  await page.close();
+});
+
+test("dragging the view (arcball) and the arrow keys rotate the body through the library", async () => {
+  const page = await open(env, "#units=deg&from=quat&r=0,0,0,1");
+  const box = await page.locator("#view").boundingBox();
+  const before = await pixels(page, "view");
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 30, { steps: 5 });
+  await page.mouse.up();
+  assert.notEqual(await pixels(page, "view"), before);
+  const [, , , angle] = await fields(page, "panel-axis");
+  assert.ok(angle > 5 && angle < 90, `dragged by ${angle}°`);
+  const q = await fields(page, "panel-quat");
+  close([Math.hypot(...q)], [1], 1e-6);
+
+  // From the identity, one arrow key press is 5° about the screen's vertical axis.
+  await open(env, "#units=deg&from=quat&r=0,0,0,1").then(async (p2) => {
+    await p2.locator("#view").focus();
+    await p2.keyboard.press("ArrowRight");
+    close([(await fields(p2, "panel-axis"))[3]], [5], 1e-9);
+    await p2.keyboard.press("Shift+ArrowLeft");
+    close([(await fields(p2, "panel-axis"))[3]], [4], 1e-9);
+    noProblems(p2);
+    await p2.close();
+  });
+  noProblems(page);
+  await page.close();
+});
+
+test("copy as code shows JS that reproduces the conversion", async () => {
+  const page = await open(env, "#units=deg&seq=ZYX&from=euler&r=90,0,0");
+  await page.locator("#copy-code").click();
+  const code = await text(page, "#code");
+  assert.match(code, /const r = Rotation\.fromEuler\("ZYX", \[90, 0, 0\], \{ degrees: true \}\);/);
+  // Run it in Node against the built package.
+  const dir = await mkdtemp(join(tmpdir(), "rotations-code-"));
+  const file = join(dir, "code.mjs");
+  const runnable = code.replace('from "rotations"', `from ${JSON.stringify(join(ROOT, "pkg/node/index.js"))}`)
+    .split("\n").map((l) => (l.startsWith("r.") ? `console.log(JSON.stringify(${l.split(";")[0]}));` : l)).join("\n");
+  await writeFile(file, runnable);
+  const { stdout } = await promisify(execFile)(process.execPath, [file]);
+  await rm(dir, { recursive: true, force: true });
+  const [quaternion, matrix, axisAngle, , euler] = stdout.trim().split("\n").map((l) => JSON.parse(l));
+  close([quaternion.w, quaternion.z], [H, H], 1e-15);
+  close(matrix.flat(), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-15);
+  close([axisAngle.angle], [90], 1e-12);
+  close(euler.angles, [90, 0, 0], 1e-12);
+  // The code follows the slerp source too.
+  await page.locator("#t").fill("0.5");
+  assert.match(await text(page, "#code"), /const r = a\.slerp\(b, 0\.5\);/);
+  noProblems(page);
+  await page.close();
+});
+
+test("keyboard and screen-reader basics: every control is labelled and reachable", async () => {
+  const page = await open(env);
+  const unlabelled = await page.$$eval("input, select, canvas[tabindex], button", (els) =>
+    els.filter((e) => {
+      if (e.tagName === "BUTTON") return !e.textContent.trim();
+      if (e.tagName === "CANVAS") return !e.getAttribute("aria-label");
+      return !(e.labels && e.labels.length) && !e.getAttribute("aria-label");
+    }).map((e) => e.outerHTML.slice(0, 80)));
+  assert.deepEqual(unlabelled, []);
+  // Tab from the top reaches the first quaternion field, then the 3D view.
+  const order = [];
+  for (let i = 0; i < 40; i++) {
+    await page.keyboard.press("Tab");
+    order.push(await page.evaluate(() => document.activeElement.id || document.activeElement.name));
+  }
+  assert.ok(order.includes("quat-0") && order.includes("euler-2") && order.includes("view"), order.join(" "));
+  assert.ok(order.indexOf("quat-0") < order.indexOf("matrix-0"));
+  noProblems(page);
+  await page.close();
+});
+
+test("no inline script or style; the CSP allows only wasm-unsafe-eval", async () => {
+  const html = await readFile(join(ROOT, "www/index.html"), "utf8");
+  const csp = /http-equiv="Content-Security-Policy" content="([^"]+)"/.exec(html)[1];
+  assert.doesNotMatch(csp, /'unsafe-inline'|'unsafe-eval'|\*|https?:|data:/);
+  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
+  assert.match(csp, /default-src 'none'/);
+  assert.doesNotMatch(html, /<script(?![^>]*\bsrc=)/, "every script has a src");
+  assert.doesNotMatch(html, /\sstyle=|<style|\son[a-z]+=/i, "no inline styles or handlers");
+  const js = await Promise.all(["main", "dom", "rotation-input", "slerp", "vector", "lock", "view3d", "gimbal"].map((f) =>
+    readFile(join(ROOT, `www/js/${f}.js`), "utf8")));
+  const code = (source) => source.replace(/\/\*[\s\S]*?\*\/|\/\/.*$/gm, "");
+  for (const source of js) assert.doesNotMatch(code(source), /innerHTML|outerHTML|insertAdjacentHTML|document\.write|eval\(|new Function/);
+});
+
+test("readable at phone width; screenshots saved under test-output/", async () => {
+  await mkdir(OUT, { recursive: true });
+  const desktop = await open(env, "#units=deg&seq=ZYX&from=euler&r=30,20,10&a=rotvec:0,0,0&b=rotvec:60,-40,90&t=0.4");
+  await desktop.screenshot({ path: join(OUT, "playground.png"), fullPage: true });
+  noProblems(desktop);
+  await desktop.close();
+
+  const phone = await open(env, "", { width: 375, height: 740 });
+  const overflow = await phone.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflow <= 0, `no horizontal scrolling (overflow ${overflow}px)`);
+  const canvasWidth = await phone.$eval("#view", (c) => c.getBoundingClientRect().width);
+  assert.ok(canvasWidth > 250 && canvasWidth <= 375);
+  await phone.screenshot({ path: join(OUT, "playground-phone.png"), fullPage: true });
+  noProblems(phone);
+  await phone.close();
+  const png = await readFile(join(OUT, "playground.png"));
+  assert.equal(png.subarray(1, 4).toString(), "PNG");
+});
