@@ -4,7 +4,7 @@
 SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: test test-native test-wasm test-package pkg setup playground www-pkg test-browser
+.PHONY: test test-native test-wasm test-package pkg setup playground www-pkg test-browser bench
 
 ## make test: every test layer: native Rust, wasm-bindgen tests in Node, the packed npm package, the playground in Chromium
 test: test-native test-wasm test-package test-browser
@@ -46,3 +46,8 @@ test-browser: www-pkg
 	scripts/setup.sh node
 	scripts/setup.sh browser
 	node --test --test-concurrency=1 www/tests/*.test.mjs
+
+## make bench: accuracy (mpmath truth) and speed (Node and native) against scipy, three.js,
+## gl-matrix, glam and nalgebra in one run; writes BENCHMARKS.md and README's Benchmarks section.
+bench: pkg
+	bench/run.sh

@@ -1,0 +1,567 @@
+#!/usr/bin/env python3
+"""Write BENCHMARKS.md (and the Benchmarks section of README.md) from bench/out/*.json.
+
+    bench/.venv/bin/python bench/report.py [--out bench/out] [--started EPOCH_SECONDS]
+
+Reads accuracy.json (bench/accuracy/evaluate.py), speed-node.json
+(bench/speed/node.mjs) and speed-native.json (bench/native), measures the bundle
+sizes, writes BENCHMARKS.md at the repository root, replaces the text between
+``<!-- bench:begin -->`` and ``<!-- bench:end -->`` in README.md with the headline
+numbers, and prints a short summary. It judges the targets of issue 6 (met / not
+met, with the measured ratio); it asserts nothing and always exits 0 when the
+inputs exist.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import gzip
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+COMMAND = "make bench"
+ACCURACY_TARGET = 2e-15  # rad, issue 6
+SPEEDUP_SMALL = 2.0  # batch API vs the fastest JS peer at N = 10,000
+SPEEDUP_LARGE = 1.3  # ... at N = 1,000,000
+FLOOR_FACTOR = 1.2  # ... or within this factor of the memory floor
+NATIVE_FACTOR = 1.5  # wasm vs the native crate
+OURS = ("rotations-object", "rotations-batch")
+LIB_TITLES = {
+    "rotations-object": "rotations (object API)",
+    "rotations-batch": "rotations (batch API)",
+    "scipy": "scipy",
+    "glam": "glam",
+    "nalgebra": "nalgebra",
+    "three": "three.js",
+    "gl-matrix": "gl-matrix",
+}
+
+# What each accuracy adapter calls (bench/accuracy/peers.mjs, peer_scipy.py, bench/native).
+ADAPTERS = [
+    ("quaternion → matrix", "`fromQuaternion().toMatrix()` / `convert(…, \"quaternion\", \"matrix\")`",
+     "`from_quat().as_matrix()`", "`DMat3::from_quat`", "`to_rotation_matrix()`",
+     "`Matrix4.makeRotationFromQuaternion`", "`mat3.fromQuat`"),
+    ("matrix → quaternion", "`fromMatrix().toQuaternion()` / `convert`",
+     "`from_matrix().as_quat()`", "`DQuat::from_mat3`", "`UnitQuaternion::from_rotation_matrix`",
+     "`Quaternion.setFromRotationMatrix`", "`quat.fromMat3`"),
+    ("matrix → axis-angle", "`toAxisAngle()` / `convert(…, \"axis-angle\")`",
+     "`as_rotvec()`", "`from_mat3` + `to_axis_angle`¹", "`Rotation3::axis_angle()`",
+     "`Vector4.setAxisAngleFromRotationMatrix`", "`quat.fromMat3` + `quat.getAxisAngle`¹"),
+    ("quaternion → axis-angle", "`toAxisAngle()` / `convert`", "`as_rotvec()`",
+     "`DQuat::to_axis_angle`", "`UnitQuaternion::axis_angle()`",
+     "`Vector4.setAxisAngleFromQuaternion`", "`quat.getAxisAngle`"),
+    ("matrix → Euler", "`toEuler(seq)` / `convert(…, \"euler-SEQ\")`", "`as_euler(seq)`",
+     "`DMat3::to_euler(EulerRot)`", "`euler_angles()` (ZYX), `euler_angles_ordered` (other Tait-Bryan)²",
+     "`Euler.setFromRotationMatrix` (6 Tait-Bryan)", "n/a"),
+    ("quaternion → Euler", "`toEuler(seq)` / `convert`", "`as_euler(seq)`",
+     "`DQuat::to_euler(EulerRot)`", "as above²", "`Euler.setFromQuaternion` (6 Tait-Bryan)", "n/a"),
+    ("Euler → quaternion", "`fromEuler(seq, …)` / `convert`", "`from_euler(seq, …)`",
+     "`DQuat::from_euler(EulerRot, …)`", "`from_euler_angles(roll, pitch, yaw)` (ZYX only)",
+     "`Quaternion.setFromEuler` (6 Tait-Bryan)", "`quat.fromEuler` (degrees; 6 Tait-Bryan)³"),
+    ("slerp", "`a.slerp(b, t)` / `slerpQuaternions`", "`Slerp([0, 1], …)([t])`", "`DQuat::slerp`",
+     "`UnitQuaternion::slerp`", "`Quaternion.slerpQuaternions`", "`quat.slerp`"),
+]
+
+
+# ---------------------------------------------------------------------------
+# formatting
+
+
+def sci(x):
+    if x is None:
+        return "–"
+    if x == 0:
+        return "0"
+    return f"{x:.1e}"
+
+
+def ns(x):
+    if x is None:
+        return "n/a"
+    if isinstance(x, dict):
+        return "error"
+    if x >= 100:
+        return f"{x:,.0f}"
+    return f"{x:.1f}" if x >= 10 else f"{x:.2f}"
+
+
+def ratio(x):
+    return "–" if x is None else f"{x:.2f}×"
+
+
+def table(header, rows, align=None):
+    align = align or ["---"] * len(header)
+    out = ["| " + " | ".join(header) + " |", "| " + " | ".join(align) + " |"]
+    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(out)
+
+
+def number(x):
+    return x if isinstance(x, (int, float)) else None
+
+
+# ---------------------------------------------------------------------------
+# machine and versions
+
+
+def run(cmd):
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def machine():
+    cpu, flags = "unknown", ""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+        m = re.search(r"^model name\s*:\s*(.+)$", text, re.M)
+        cpu = m.group(1).strip() if m else platform.processor() or "unknown"
+        f = re.search(r"^flags\s*:\s*(.+)$", text, re.M)
+        have = set(f.group(1).split()) if f else set()
+        flags = ", ".join(x for x in ("sse4_2", "avx", "avx2", "fma", "avx512f") if x in have)
+    except OSError:
+        pass
+    mem = "unknown"
+    try:
+        m = re.search(r"MemTotal:\s+(\d+) kB", Path("/proc/meminfo").read_text())
+        mem = f"{int(m.group(1)) / 1024 ** 2:.0f} GiB"
+    except (OSError, AttributeError):
+        pass
+    return {"cpu": cpu, "flags": flags, "cores": os.cpu_count(), "memory": mem,
+            "os": f"{platform.system()} {platform.release()}"}
+
+
+def cargo_pin(name):
+    """The exact version pinned in bench/native/Cargo.toml (`name = "=x.y.z"`)."""
+    try:
+        text = (ROOT / "bench" / "native" / "Cargo.toml").read_text()
+        m = re.search(r'^' + re.escape(name) + r' = "=([^"]+)"', text, re.M)
+        return m.group(1) if m else "unknown"
+    except OSError:
+        return "unknown"
+
+
+def versions(acc):
+    import mpmath
+    import numpy
+    import scipy
+
+    libs = {lib["name"]: lib["version"] for lib in acc["libraries"]}
+    return {
+        "node": run(["node", "--version"]),
+        "rustc": run(["rustc", "--version"]),
+        "python": platform.python_version(),
+        "rotations": libs.get("rotations-batch", "unknown"),
+        "three": libs.get("three", "unknown"),
+        "gl-matrix": libs.get("gl-matrix", "unknown"),
+        "scipy": scipy.__version__,
+        "numpy": numpy.__version__,
+        "mpmath": mpmath.__version__,
+        "glam": cargo_pin("glam"),
+        "nalgebra": cargo_pin("nalgebra"),
+    }
+
+
+# ---------------------------------------------------------------------------
+# bundle size
+
+
+def gz(path):
+    return len(gzip.compress(path.read_bytes(), compresslevel=9, mtime=0))
+
+
+def bundle():
+    rows = []
+    web = ROOT / "pkg" / "web"
+    ours = [web / "rotations_bg.wasm", web / "rotations.js"]
+    if all(p.exists() for p in ours):
+        rows.append(("rotations: `pkg/web/rotations_bg.wasm` + `rotations.js` (glue)",
+                     sum(p.stat().st_size for p in ours), sum(gz(p) for p in ours)))
+    glm = ROOT / "node_modules" / "gl-matrix" / "gl-matrix-min.js"
+    if glm.exists():
+        rows.append(("gl-matrix: `gl-matrix-min.js` (the whole library, minified)", glm.stat().st_size, gz(glm)))
+    three = [ROOT / "node_modules" / "three" / "build" / n for n in ("three.core.js", "three.module.js")]
+    three_min = [ROOT / "node_modules" / "three" / "build" / n for n in ("three.core.min.js", "three.module.min.js")]
+    if all(p.exists() for p in three_min):
+        rows.append(("three.js: `three.core.min.js` + `three.module.min.js`",
+                     sum(p.stat().st_size for p in three_min), sum(gz(p) for p in three_min)))
+    elif all(p.exists() for p in three):
+        rows.append(("three.js: `three.core.js` + `three.module.js` (the whole engine; the npm package ships no minified build)",
+                     sum(p.stat().st_size for p in three), sum(gz(p) for p in three)))
+    return rows
+
+
+# ---------------------------------------------------------------------------
+# sections
+
+
+def accuracy_cell(cell):
+    if cell is None:
+        return "n/a"
+    text = f"{sci(cell['median'])} / {sci(cell['max'])}"
+    if cell["failures"]:
+        text += f" **✗{cell['failures']}**"
+    if cell.get("of_sequences") and cell["sequences"] < cell["of_sequences"]:
+        text += f" ({cell['sequences']}/{cell['of_sequences']} seq)"
+    return text
+
+
+def accuracy_section(acc):
+    libs = [lib["name"] for lib in acc["libraries"]]
+    lines = []
+    header = ["operation", "inputs", "cases"] + [LIB_TITLES.get(n, n) for n in libs]
+    rows = []
+    for r in acc["rows"]:
+        rows.append([r["op_label"], r["cat_label"], r["cases"]] + [accuracy_cell(r["cells"].get(n)) for n in libs])
+    lines.append(table(header, rows))
+    lines.append("")
+    lines.append("Each cell: median / maximum error in radians over the cases with a finite answer; "
+                 f"**✗N**: N failures (an exception, a NaN, a non-rotation, or an answer more than "
+                 f"{acc['wrong_threshold']:g} rad from the truth); n/a: the library has no such function; "
+                 "(k/12 seq): the library has k of the 12 sequences, and the cell covers those.")
+    lines.append("")
+    lines.append("### Euler angles per sequence (maximum error over random, near-lock and at-lock cases)")
+    op_titles = {"matrix_to_euler": "matrix → Euler", "quaternion_to_euler": "quaternion → Euler",
+                 "euler_to_quaternion": "Euler → quaternion"}
+    for op, seqs in acc["euler_by_sequence"].items():
+        lines.append("")
+        lines.append(f"**{op_titles.get(op, op)}**")
+        lines.append("")
+        rows = []
+        for seq, cells in seqs.items():
+            row = [f"`{seq}`"]
+            for n in libs:
+                c = cells.get(n)
+                if c is None:
+                    row.append("n/a")
+                else:
+                    row.append(sci(c["max"]) + (f" **✗{c['failures']}**" if c["failures"] else ""))
+            rows.append(row)
+        lines.append(table(["sequence"] + [LIB_TITLES.get(n, n) for n in libs], rows))
+    lines.append("")
+    lines.append("### What each adapter calls")
+    lines.append("")
+    lines.append(table(["operation", "rotations", "scipy", "glam", "nalgebra", "three.js", "gl-matrix"],
+                       [list(a) for a in ADAPTERS]))
+    lines.append("")
+    lines.append("¹ No direct function: the quaternion first, as a user would. "
+                 "² nalgebra's `euler_angles_ordered` asserts that the first axis is orthogonal to the "
+                 "other two, so it cannot do the proper (ZYZ-like) sequences: n/a there. "
+                 "³ gl-matrix's `fromEuler` takes degrees; the adapter multiplies by 180/π, as a user with "
+                 "radians must. Quaternion inputs are unit to the last bit and are passed unnormalised "
+                 "(nalgebra's `UnitQuaternion::from_quaternion` normalises). glam's and nalgebra's "
+                 "panics are caught and counted as failures.")
+    fails = acc["failure_examples"]
+    if fails:
+        lines.append("")
+        lines.append("### Failures (up to 3 examples per cell)")
+        lines.append("")
+        rows = []
+        for f in fails:
+            inputs = ", ".join(repr(v) for v in f["input"])
+            out = f["output"]
+            out_text = out[0] if len(out) < 2 else f"{out[0]} [{', '.join(repr(v) for v in out[1])}]" \
+                if isinstance(out[1], list) else f"{out[0]}: {out[1]}"
+            rows.append([LIB_TITLES.get(f["library"], f["library"]), f["operation"] + (f" `{f['sequence']}`" if f["sequence"] else ""),
+                         f["category"], f"`[{inputs}]`", f"`{out_text[:160]}`", f["failure"]])
+        lines.append(table(["library", "operation", "family", "input", "output", "failure"], rows))
+    return "\n".join(lines)
+
+
+def fastest_peer(cells, peers):
+    best = None
+    for p in peers:
+        v = number(cells.get(p))
+        if v is not None and (best is None or v < best[1]):
+            best = (p, v)
+    return best
+
+
+def node_section(speed_node, speed_native):
+    cols = [c["name"] for c in speed_node["columns"]]
+    peers = [c["name"] for c in speed_node["columns"] if c["group"] == "peer"]
+    lines = []
+    for size in speed_node["sizes"]:
+        n = size["n"]
+        lines.append("")
+        lines.append(f"**N = {n:,}** (median of {size['reps']} reps, ns per element; lower is faster)")
+        lines.append("")
+        rows = []
+        for op in speed_node["ops"]:
+            cells = size["ops"][op["key"]]["ns"]
+            best = fastest_peer(cells, peers)
+            b64, b32 = number(cells.get("rotations batch f64")), number(cells.get("rotations batch f32"))
+            rows.append([op["label"]] + [ns(cells.get(c)) for c in cols] + [
+                f"{best[0]} {ns(best[1])}" if best else "–",
+                ratio(best[1] / b64) if best and b64 else "–",
+                ratio(best[1] / b32) if best and b32 else "–",
+            ])
+        lines.append(table(["operation"] + cols + ["fastest JS peer", "batch f64 speed-up", "batch f32 speed-up"],
+                           rows))
+    lines.append("")
+    lines.append("Speed-up: the fastest JS peer's time over the batch API's (above 1: the batch API is faster). "
+                 "The batch API's times include what its callers pay: copying the typed array into wasm "
+                 "memory, allocating the result, copying it back. The object API creates a `Rotation` per "
+                 "element, calls it and frees it. Plain JS, gl-matrix (float64: `setMatrixArrayType(Array)`) "
+                 "and three.js loop over the same Float64Array inputs with scratch objects "
+                 "(`fromArray`/`toArray` for three.js) into a preallocated Float64Array.")
+    return "\n".join(lines)
+
+
+def native_section(speed_native, speed_node):
+    cols = speed_native["columns"]
+    lines = []
+    node_by_n = {s["n"]: s for s in speed_node["sizes"]} if speed_node else {}
+    for size in speed_native["sizes"]:
+        n = size["n"]
+        node = node_by_n.get(n)
+        lines.append("")
+        lines.append(f"**N = {n:,}** (median of {size['reps']} reps, ns per element)")
+        lines.append("")
+        rows = []
+        for key in speed_native["ops"]:
+            entry = size["ops"][key]
+            cells = entry["ns"]
+            wasm64 = number(node["ops"][key]["ns"].get("rotations batch f64")) if node else None
+            wasm32 = number(node["ops"][key]["ns"].get("rotations batch f32")) if node else None
+            rows.append([entry["label"]] + [ns(cells.get(c)) for c in cols] + [
+                ratio(wasm64 / cells["rotations f64"]) if wasm64 else "–",
+                ratio(wasm32 / cells["rotations f32"]) if wasm32 else "–",
+            ])
+        lines.append(table(["operation"] + cols + ["wasm f64 / native f64", "wasm f32 / native f32"], rows))
+    lines.append("")
+    lines.append("`rotations f64/f32`: the crate's batch kernels (`rotations::batch::convert_into`, "
+                 "`compose_quaternions_into`, `rotate_vectors_into`, `slerp_quaternions_into`) into a "
+                 "preallocated output. glam (`DQuat`/`DMat3`, and `Quat`/`Mat3` for f32) and nalgebra "
+                 "(`UnitQuaternion::new_unchecked`, `Rotation3`) loop over the same flat slices. "
+                 "memcpy: copying as many bytes as the f64 output has (the memory floor). "
+                 "wasm / native: the Node batch API's time over the native kernel's (below 1.5: within "
+                 "issue 6's target).")
+    return "\n".join(lines)
+
+
+def targets(acc, speed_node, speed_native):
+    """[(target, measured, met)] for issue 6."""
+    out = []
+    peers = [c["name"] for c in speed_node["columns"] if c["group"] == "peer"] if speed_node else []
+    native_by_n = {s["n"]: s for s in speed_native["sizes"]} if speed_native else {}
+    for size in (speed_node or {}).get("sizes", []):
+        n = size["n"]
+        small = n <= 100_000
+        parts, met = [], True
+        for op in speed_node["ops"]:
+            cells = size["ops"][op["key"]]["ns"]
+            best = fastest_peer(cells, peers)
+            b64 = number(cells.get("rotations batch f64"))
+            if not best or not b64:
+                continue
+            speedup = best[1] / b64
+            ok = speedup >= (SPEEDUP_SMALL if small else SPEEDUP_LARGE)
+            floor_note = ""
+            if not small and not ok and n in native_by_n:
+                floor = number(native_by_n[n]["ops"][op["key"]]["ns"].get("memcpy (output size)"))
+                if floor and b64 <= FLOOR_FACTOR * floor:
+                    ok, floor_note = True, f" (within {b64 / floor:.2f}× of the memory floor)"
+            met = met and ok
+            parts.append(f"{op['label']} {speedup:.2f}×{floor_note}")
+        want = (f"≥ {SPEEDUP_SMALL:g}×" if small else
+                f"≥ {SPEEDUP_LARGE:g}× (or ≤ {FLOOR_FACTOR:g}× the memory floor)")
+        out.append((f"batch API (f64) vs the fastest JS peer, every op, N = {n:,}: {want}", "; ".join(parts), met))
+    for size in (speed_native or {}).get("sizes", []):
+        n = size["n"]
+        node = next((s for s in speed_node["sizes"] if s["n"] == n), None) if speed_node else None
+        if not node:
+            continue
+        parts, met = [], True
+        for key in speed_native["ops"]:
+            native = size["ops"][key]["ns"]["rotations f64"]
+            wasm = number(node["ops"][key]["ns"].get("rotations batch f64"))
+            if not wasm:
+                continue
+            r = wasm / native
+            met = met and r <= NATIVE_FACTOR
+            parts.append(f"{size['ops'][key]['label']} {r:.2f}×")
+        out.append((f"wasm batch (f64) within {NATIVE_FACTOR:g}× of the native crate, N = {n:,}",
+                    "; ".join(parts), met))
+    if acc:
+        worst, fails, where = 0.0, 0, ""
+        for r in acc["rows"]:
+            for lib in OURS:
+                c = r["cells"].get(lib)
+                if c is None:
+                    continue
+                fails += c["failures"]
+                if c["max"] is not None and c["max"] > worst:
+                    worst, where = c["max"], r["label"]
+        out.append((f"accuracy: max ≤ {ACCURACY_TARGET:g} rad in every category, zero failures "
+                    "(object and batch API)",
+                    f"worst {sci(worst)} rad ({where}); {fails} failures",
+                    worst <= ACCURACY_TARGET and fails == 0))
+    return out
+
+
+def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date):
+    lines = [f"Measured by `{COMMAND}` on {date}; the full tables, the machine and the method are in "
+             "[BENCHMARKS.md](BENCHMARKS.md) (rewritten, with this section, by every run).", ""]
+    lines.append("Issue 6's targets:")
+    lines.append("")
+    lines.append(table(["target", "measured", "status"],
+                       [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals]))
+    if acc:
+        lines.append("")
+        lines.append("Worst error (rad) per operation, over every input family, and failures:")
+        lines.append("")
+        libs = [lib["name"] for lib in acc["libraries"]]
+        ops = []
+        for r in acc["rows"]:
+            if r["op_label"] not in ops:
+                ops.append(r["op_label"])
+        rows = []
+        for op in ops:
+            row = [op]
+            for lib in libs:
+                cells = [r["cells"].get(lib) for r in acc["rows"] if r["op_label"] == op]
+                cells = [c for c in cells if c is not None]
+                if not cells:
+                    row.append("n/a")
+                    continue
+                mx = max((c["max"] for c in cells if c["max"] is not None), default=None)
+                f = sum(c["failures"] for c in cells)
+                row.append(sci(mx) + (f" **✗{f}**" if f else ""))
+            rows.append(row)
+        lines.append(table(["operation"] + [LIB_TITLES.get(n, n) for n in libs], rows))
+    if speed_node:
+        big = max(speed_node["sizes"], key=lambda s: s["n"]) if speed_node["sizes"] else None
+        small = min(speed_node["sizes"], key=lambda s: s["n"]) if speed_node["sizes"] else None
+        peers = [c["name"] for c in speed_node["columns"] if c["group"] == "peer"]
+        lines.append("")
+        lines.append("Node, ns per element (batch API f64 against the fastest JS peer):")
+        lines.append("")
+        rows = []
+        for op in speed_node["ops"]:
+            row = [op["label"]]
+            for size in (small, big):
+                cells = size["ops"][op["key"]]["ns"]
+                best = fastest_peer(cells, peers)
+                row += [ns(cells.get("rotations batch f64")), f"{ns(best[1])} ({best[0]})" if best else "–"]
+            rows.append(row)
+        lines.append(table(["operation", f"batch, N = {small['n']:,}", "fastest peer",
+                            f"batch, N = {big['n']:,}", "fastest peer"], rows))
+    if bundle_rows:
+        lines.append("")
+        lines.append("Bundle, gzip -9: " + "; ".join(f"{name.split(':')[0]} {g:,} B" for name, _, g in bundle_rows) + ".")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=ROOT / "bench" / "out")
+    parser.add_argument("--started", type=float, default=None, help="epoch seconds when the run started")
+    parser.add_argument("--no-readme", action="store_true", help="leave README.md alone")
+    args = parser.parse_args(argv)
+
+    def load(name):
+        p = args.out / name
+        return json.loads(p.read_text(encoding="utf-8")) if p.exists() else None
+
+    acc, speed_node, speed_native = load("accuracy.json"), load("speed-node.json"), load("speed-native.json")
+    now = dt.datetime.now(dt.timezone.utc)
+    date = now.strftime("%Y-%m-%d %H:%M UTC")
+    elapsed = time.time() - args.started if args.started else None
+    mach = machine()
+    vers = versions(acc) if acc else {}
+    bundle_rows = bundle()
+    goals = targets(acc, speed_node, speed_native)
+
+    doc = ["# Benchmarks", "",
+           f"Written by `{COMMAND}` (bench/run.sh) on {date}"
+           + (f", a run of {elapsed / 60:.1f} minutes" if elapsed else "")
+           + ". Do not edit: run it again. Benchmarks measure; nothing here is asserted by a test.", "",
+           "## Machine", "",
+           table(["", ""], [
+               ["CPU", f"{mach['cpu']} ({mach['flags']})" if mach["flags"] else mach["cpu"]],
+               ["cores", mach["cores"]], ["memory", mach["memory"]], ["OS", mach["os"]],
+               ["Node", vers.get("node", "?")], ["Rust", vers.get("rustc", "?")],
+               ["Python", vers.get("python", "?")],
+               ["libraries", ", ".join(f"{k} {vers[k]}" for k in
+                                       ("rotations", "three", "gl-matrix", "scipy", "numpy", "glam", "nalgebra")
+                                       if k in vers)],
+               ["ground truth", f"mpmath {vers.get('mpmath', '?')}"],
+           ]), "",
+           "## Issue 6 targets", "",
+           table(["target", "measured", "status"], [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals]),
+           ""]
+    if acc:
+        doc += ["## Accuracy", "",
+                f"{acc['cases']} cases (bench/accuracy/generate.py: random and adversarial inputs, exact answers "
+                "from mpmath at 40 digits from the exact binary value of each f64 input). The error of a case is "
+                "the geodesic angle between the truth and the rotation the library's output represents, evaluated "
+                f"in mpmath at {acc['digits']} digits (bench/accuracy/evaluate.py): a quaternion exactly "
+                "normalised, a matrix's nearest rotation (polar factor), axis-angle with the axis exactly "
+                "normalised, Euler angles through the exact product of elementary rotations in the library's own "
+                "convention. Nothing is converted back in f64, so the measurement adds nothing.", "",
+                accuracy_section(acc), ""]
+    if speed_node:
+        doc += ["## Speed in Node", "",
+                f"One Node {speed_node['node']} process (bench/speed/node.mjs); every rep runs every column, in a "
+                "rotating order, each long enough (≥ 20 ms) for the clock, after a warm-up of ≥ 50 ms per column; "
+                "the table gives the median. Random unit quaternions, vectors in [−1, 1]³, ZYX angles "
+                f"away from lock; slerp at t = 0.3. Before timing, every column's output on {speed_node['check']['n']:,} "
+                "elements is checked against the batch API's (largest difference: "
+                + sci(max((v for op in speed_node["check"]["max_deviation"].values() for k, v in op.items()
+                           if isinstance(v, (int, float)) and "f32" not in k), default=0))
+                + " for the f64 columns).", "",
+                node_section(speed_node, speed_native), ""]
+    if speed_native:
+        doc += ["## Speed natively (Rust, release, LTO)", "",
+                "bench/native: the same operations, interleaved and timed the same way "
+                f"(glam {vers.get('glam', '?')}, nalgebra {vers.get('nalgebra', '?')}).", "",
+                native_section(speed_native, speed_node), ""]
+    if bundle_rows:
+        doc += ["## Bundle size", "",
+                table(["what", "raw", "gzip -9"], [[n, f"{r:,} B", f"{g:,} B"] for n, r, g in bundle_rows]), ""]
+    doc += ["## Reproduce", "",
+            "```sh",
+            COMMAND + "   # installs what it needs (scripts/setup.sh, bench/setup.sh), builds pkg/, runs everything",
+            "```", "",
+            "Quicker runs for development: `BENCH_SIZES=10000 BENCH_REPS_SMALL=5 bench/run.sh` "
+            "(after `make pkg`). The intermediate results are in bench/out/*.json.", ""]
+    (ROOT / "BENCHMARKS.md").write_text("\n".join(doc), encoding="utf-8")
+
+    if not args.no_readme:
+        readme = ROOT / "README.md"
+        text = readme.read_text(encoding="utf-8")
+        begin, end = "<!-- bench:begin -->", "<!-- bench:end -->"
+        if begin in text and end in text:
+            head, rest = text.split(begin, 1)
+            _, tail = rest.split(end, 1)
+            section = readme_section(acc, speed_node, speed_native, bundle_rows, goals, date)
+            readme.write_text(head + begin + "\n" + section + "\n" + end + tail, encoding="utf-8")
+
+    # the short summary
+    print()
+    print(f"== make bench: {date}" + (f", {elapsed / 60:.1f} min" if elapsed else "") + " ==")
+    for t, m, ok in goals:
+        print(f"[{'met' if ok else 'NOT MET'}] {t}\n    {m}")
+    if acc:
+        for lib in [l["name"] for l in acc["libraries"]]:
+            worst = max((r["cells"][lib]["max"] for r in acc["rows"]
+                         if r["cells"].get(lib) and r["cells"][lib]["max"] is not None), default=None)
+            fails = sum(r["cells"][lib]["failures"] for r in acc["rows"] if r["cells"].get(lib))
+            print(f"accuracy {LIB_TITLES.get(lib, lib):24s} worst {sci(worst)} rad, {fails} failures")
+    for name, raw, g in bundle_rows:
+        print(f"bundle {name.split(':')[0]}: {g:,} B gzipped")
+    print(f"wrote {ROOT / 'BENCHMARKS.md'}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,524 @@
+// Speed in Node: ns per element for each operation and column, all columns in one
+// process, interleaved (every rep runs every column, in a rotating order), the
+// median of the reps after a warm-up. Nothing here asserts a time.
+//
+//   node bench/speed/node.mjs OUT.json [--reps-small 9] [--reps-large 5] [--sizes 10000,1000000]
+//
+// Adding a column is one adapter: a function (op, data) -> a closure that
+// processes all N elements of `data` once (or null: "n/a"), pushed onto COLUMNS.
+// `data` holds the inputs as Float64Array and Float32Array (see makeData) and
+// preallocated Float64Array outputs, one per output stride (data.out[9] etc.).
+// A future zero-copy buffer API of this package, for instance, is an adapter that
+// allocates its buffers once here and whose closure only runs the kernel.
+
+import { writeFileSync } from "node:fs";
+import * as rotations from "../../pkg/node/index.js";
+import * as THREE from "three";
+import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
+
+glMatrix.setMatrixArrayType(Array); // float64
+
+export const OPS = [
+  { key: "q2m", label: "quaternion → matrix", out: 9 },
+  { key: "m2q", label: "matrix → quaternion", out: 4 },
+  { key: "qmul", label: "quaternion · quaternion", out: 4 },
+  { key: "rotate", label: "rotate a vector", out: 3 },
+  { key: "slerp", label: "slerp", out: 4 },
+  { key: "e2q", label: "Euler ZYX → quaternion", out: 4 },
+  { key: "q2e", label: "quaternion → Euler ZYX", out: 3 },
+];
+const T = 0.3; // slerp parameter
+
+// ---------------------------------------------------------------------------
+// data: N random rotations (deterministic), in every layout a column may want
+
+function splitmix(seed) {
+  let s = BigInt(seed);
+  const mask = (1n << 64n) - 1n;
+  return () => {
+    s = (s + 0x9e3779b97f4a7c15n) & mask;
+    let z = s;
+    z = ((z ^ (z >> 30n)) * 0xbf58476d1ce4e5b9n) & mask;
+    z = ((z ^ (z >> 27n)) * 0x94d049bb133111ebn) & mask;
+    z ^= z >> 31n;
+    return Number(z >> 11n) / 2 ** 53;
+  };
+}
+
+export function makeData(n) {
+  const rnd = splitmix(0x5eed0006);
+  const q = new Float64Array(4 * n), q2 = new Float64Array(4 * n);
+  const m = new Float64Array(9 * n), mc = new Float64Array(9 * n);
+  const v = new Float64Array(3 * n), e = new Float64Array(3 * n), eDeg = new Float64Array(3 * n);
+  const unit = (out, j) => { // Shoemake: uniform unit quaternion, x, y, z, w
+    const u1 = rnd(), u2 = rnd(), u3 = rnd(), a = Math.sqrt(1 - u1), b = Math.sqrt(u1), tau = 2 * Math.PI;
+    out[j] = a * Math.sin(tau * u2); out[j + 1] = a * Math.cos(tau * u2);
+    out[j + 2] = b * Math.sin(tau * u3); out[j + 3] = b * Math.cos(tau * u3);
+  };
+  for (let i = 0; i < n; i++) {
+    unit(q, 4 * i);
+    unit(q2, 4 * i);
+    const [x, y, z, w] = q.subarray(4 * i, 4 * i + 4);
+    const r = [
+      1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
+    ];
+    for (let k = 0; k < 9; k++) {
+      m[9 * i + k] = r[k];
+      mc[9 * i + 3 * (k % 3) + Math.floor(k / 3)] = r[k];
+    }
+    for (let k = 0; k < 3; k++) v[3 * i + k] = 2 * rnd() - 1;
+    // ZYX angles (a, b, c): R = Rz(a) Ry(b) Rx(c)
+    e[3 * i] = (2 * rnd() - 1) * Math.PI;
+    e[3 * i + 1] = (rnd() - 0.5) * Math.PI;
+    e[3 * i + 2] = (2 * rnd() - 1) * Math.PI;
+    // gl-matrix's fromEuler takes degrees, x, y, z: give it its native input
+    eDeg[3 * i] = (e[3 * i + 2] * 180) / Math.PI;
+    eDeg[3 * i + 1] = (e[3 * i + 1] * 180) / Math.PI;
+    eDeg[3 * i + 2] = (e[3 * i] * 180) / Math.PI;
+  }
+  const f64 = { q, q2, m, mc, v, e };
+  const f32 = Object.fromEntries(Object.entries(f64).map(([k, a]) => [k, Float32Array.from(a)]));
+  const out = { 3: new Float64Array(3 * n), 4: new Float64Array(4 * n), 9: new Float64Array(9 * n) };
+  return { n, f64, f32, eDeg, out };
+}
+
+// ---------------------------------------------------------------------------
+// columns (adapters)
+
+let sink; // keeps results alive, so no call can be optimised away
+
+// This package's batch API: one call for all N elements (allocation of the
+// result and the copies across the wasm boundary included: that is the API).
+const batch = (precision) => (op, d) => {
+  const a = d[precision];
+  const { convert, composeQuaternions, rotateVectors, slerpQuaternions } = rotations;
+  switch (op) {
+    case "q2m": return () => (sink = convert(a.q, "quaternion", "matrix"));
+    case "m2q": return () => (sink = convert(a.m, "matrix", "quaternion"));
+    case "qmul": return () => (sink = composeQuaternions(a.q, a.q2));
+    case "rotate": return () => (sink = rotateVectors(a.q, a.v));
+    case "slerp": return () => (sink = slerpQuaternions(a.q, a.q2, T));
+    case "e2q": return () => (sink = convert(a.e, "euler-ZYX", "quaternion"));
+    case "q2e": return () => (sink = convert(a.q, "quaternion", "euler-ZYX"));
+  }
+  return null;
+};
+
+// This package's object API, per element: create, call, free.
+function objectApi(op, d) {
+  const { Rotation } = rotations;
+  const { q, q2, m, v, e } = d.f64;
+  const n = d.n;
+  const out = d.out[OPS.find((o) => o.key === op).out];
+  const quatAt = (a, i) => Rotation.fromQuaternion([a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]]);
+  switch (op) {
+    case "q2m": return () => {
+      for (let i = 0; i < n; i++) { const r = quatAt(q, i); out.set(r.toMatrixArray(), 9 * i); r.free(); }
+      return out;
+    };
+    case "m2q": return () => {
+      for (let i = 0; i < n; i++) {
+        const r = Rotation.fromMatrix(m.subarray(9 * i, 9 * i + 9));
+        out.set(r.toQuaternionArray(), 4 * i); r.free();
+      }
+      return out;
+    };
+    case "qmul": return () => {
+      for (let i = 0; i < n; i++) {
+        const a = quatAt(q, i), b = quatAt(q2, i), c = a.compose(b);
+        out.set(c.toQuaternionArray(), 4 * i); a.free(); b.free(); c.free();
+      }
+      return out;
+    };
+    case "rotate": return () => {
+      for (let i = 0; i < n; i++) {
+        const r = quatAt(q, i);
+        out.set(r.apply([v[3 * i], v[3 * i + 1], v[3 * i + 2]]), 3 * i); r.free();
+      }
+      return out;
+    };
+    case "slerp": return () => {
+      for (let i = 0; i < n; i++) {
+        const a = quatAt(q, i), b = quatAt(q2, i), c = a.slerp(b, T);
+        out.set(c.toQuaternionArray(), 4 * i); a.free(); b.free(); c.free();
+      }
+      return out;
+    };
+    case "e2q": return () => {
+      for (let i = 0; i < n; i++) {
+        const r = Rotation.fromEuler("ZYX", [e[3 * i], e[3 * i + 1], e[3 * i + 2]]);
+        out.set(r.toQuaternionArray(), 4 * i); r.free();
+      }
+      return out;
+    };
+    case "q2e": return () => {
+      for (let i = 0; i < n; i++) { const r = quatAt(q, i); out.set(r.toEuler("ZYX").angles, 3 * i); r.free(); }
+      return out;
+    };
+  }
+  return null;
+}
+
+// A hand-written loop over Float64Array: the straightforward correct formulas
+// (unit quaternions in; Shepperd's branch for matrix -> quaternion; slerp with the
+// shortest-path flip and a lerp fallback when nearly equal; asin for the pitch).
+function plainJs(op, d) {
+  const { q, q2, m, v, e } = d.f64;
+  const n = d.n;
+  switch (op) {
+    case "q2m": { const o = d.out[9]; return () => {
+      for (let i = 0; i < n; i++) {
+        const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3], j = 9 * i;
+        const x2 = x + x, y2 = y + y, z2 = z + z;
+        const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
+        const wx = w * x2, wy = w * y2, wz = w * z2;
+        o[j] = 1 - (yy + zz); o[j + 1] = xy - wz; o[j + 2] = xz + wy;
+        o[j + 3] = xy + wz; o[j + 4] = 1 - (xx + zz); o[j + 5] = yz - wx;
+        o[j + 6] = xz - wy; o[j + 7] = yz + wx; o[j + 8] = 1 - (xx + yy);
+      }
+      return o;
+    }; }
+    case "m2q": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) {
+        const j = 9 * i;
+        const m00 = m[j], m01 = m[j + 1], m02 = m[j + 2], m10 = m[j + 3], m11 = m[j + 4];
+        const m12 = m[j + 5], m20 = m[j + 6], m21 = m[j + 7], m22 = m[j + 8];
+        const tr = m00 + m11 + m22;
+        let x, y, z, w;
+        if (tr > 0) {
+          const s = 0.5 / Math.sqrt(tr + 1);
+          w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
+        } else if (m00 > m11 && m00 > m22) {
+          const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
+          w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
+        } else if (m11 > m22) {
+          const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
+          w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
+        } else {
+          const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
+          w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
+        }
+        o[4 * i] = x; o[4 * i + 1] = y; o[4 * i + 2] = z; o[4 * i + 3] = w;
+      }
+      return o;
+    }; }
+    case "qmul": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) {
+        const j = 4 * i;
+        const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
+        const bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
+        o[j] = aw * bx + ax * bw + ay * bz - az * by;
+        o[j + 1] = aw * by - ax * bz + ay * bw + az * bx;
+        o[j + 2] = aw * bz + ax * by - ay * bx + az * bw;
+        o[j + 3] = aw * bw - ax * bx - ay * by - az * bz;
+      }
+      return o;
+    }; }
+    case "rotate": { const o = d.out[3]; return () => {
+      for (let i = 0; i < n; i++) {
+        const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
+        const vx = v[3 * i], vy = v[3 * i + 1], vz = v[3 * i + 2];
+        const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
+        o[3 * i] = vx + w * tx + (y * tz - z * ty);
+        o[3 * i + 1] = vy + w * ty + (z * tx - x * tz);
+        o[3 * i + 2] = vz + w * tz + (x * ty - y * tx);
+      }
+      return o;
+    }; }
+    case "slerp": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) {
+        const j = 4 * i;
+        const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
+        let bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
+        let dot = ax * bx + ay * by + az * bz + aw * bw;
+        if (dot < 0) { dot = -dot; bx = -bx; by = -by; bz = -bz; bw = -bw; }
+        let s0, s1;
+        if (dot > 0.9995) {
+          s0 = 1 - T; s1 = T;
+        } else {
+          const omega = Math.acos(dot), sin = Math.sin(omega);
+          s0 = Math.sin((1 - T) * omega) / sin; s1 = Math.sin(T * omega) / sin;
+        }
+        let x = s0 * ax + s1 * bx, y = s0 * ay + s1 * by, z = s0 * az + s1 * bz, w = s0 * aw + s1 * bw;
+        const inv = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+        o[j] = x * inv; o[j + 1] = y * inv; o[j + 2] = z * inv; o[j + 3] = w * inv;
+      }
+      return o;
+    }; }
+    case "e2q": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) {
+        const a = 0.5 * e[3 * i], b = 0.5 * e[3 * i + 1], c = 0.5 * e[3 * i + 2];
+        const ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b);
+        const cc = Math.cos(c), sc = Math.sin(c);
+        // qz(a) qy(b) qx(c)
+        o[4 * i] = ca * cb * sc - sa * sb * cc;
+        o[4 * i + 1] = ca * sb * cc + sa * cb * sc;
+        o[4 * i + 2] = sa * cb * cc - ca * sb * sc;
+        o[4 * i + 3] = ca * cb * cc + sa * sb * sc;
+      }
+      return o;
+    }; }
+    case "q2e": { const o = d.out[3]; return () => {
+      for (let i = 0; i < n; i++) {
+        const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
+        const sinb = 2 * (w * y - x * z);
+        o[3 * i] = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+        o[3 * i + 1] = Math.asin(sinb > 1 ? 1 : sinb < -1 ? -1 : sinb);
+        o[3 * i + 2] = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+      }
+      return o;
+    }; }
+  }
+  return null;
+}
+
+// gl-matrix (float64 mode): scratch objects filled from the flat arrays, the
+// library call, the result copied out. It has no quaternion -> Euler.
+function glMatrixColumn(op, d) {
+  const { q, q2, mc, v } = d.f64;
+  const n = d.n;
+  const qa = quat.create(), qb = quat.create(), qo = quat.create(), m3 = mat3.create();
+  const va = vec3.create(), vo = vec3.create();
+  const load4 = (dst, src, j) => { dst[0] = src[j]; dst[1] = src[j + 1]; dst[2] = src[j + 2]; dst[3] = src[j + 3]; };
+  const store = (o, src, j, k) => { for (let c = 0; c < k; c++) o[j + c] = src[c]; };
+  switch (op) {
+    case "q2m": { const o = d.out[9]; return () => {
+      for (let i = 0; i < n; i++) { load4(qa, q, 4 * i); mat3.fromQuat(m3, qa); store(o, m3, 9 * i, 9); }
+      return o;
+    }; }
+    case "m2q": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) {
+        for (let c = 0; c < 9; c++) m3[c] = mc[9 * i + c];
+        quat.fromMat3(qo, m3); store(o, qo, 4 * i, 4);
+      }
+      return o;
+    }; }
+    case "qmul": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) { load4(qa, q, 4 * i); load4(qb, q2, 4 * i); quat.multiply(qo, qa, qb); store(o, qo, 4 * i, 4); }
+      return o;
+    }; }
+    case "rotate": { const o = d.out[3]; return () => {
+      for (let i = 0; i < n; i++) {
+        load4(qa, q, 4 * i); va[0] = v[3 * i]; va[1] = v[3 * i + 1]; va[2] = v[3 * i + 2];
+        vec3.transformQuat(vo, va, qa); store(o, vo, 3 * i, 3);
+      }
+      return o;
+    }; }
+    case "slerp": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) { load4(qa, q, 4 * i); load4(qb, q2, 4 * i); quat.slerp(qo, qa, qb, T); store(o, qo, 4 * i, 4); }
+      return o;
+    }; }
+    case "e2q": { const o = d.out[4], deg = d.eDeg; return () => {
+      for (let i = 0; i < n; i++) { quat.fromEuler(qo, deg[3 * i], deg[3 * i + 1], deg[3 * i + 2], "zyx"); store(o, qo, 4 * i, 4); }
+      return o;
+    }; }
+  }
+  return null;
+}
+
+// three.js: scratch objects with fromArray/toArray on the flat arrays (its own
+// idiom for buffers); matrices through Matrix4 and Matrix3 (column-major).
+function threeColumn(op, d) {
+  const { q, q2, mc, v, e } = d.f64;
+  const n = d.n;
+  const qa = new THREE.Quaternion(), qb = new THREE.Quaternion(), qo = new THREE.Quaternion();
+  const m4 = new THREE.Matrix4(), m3 = new THREE.Matrix3(), va = new THREE.Vector3(), eu = new THREE.Euler();
+  switch (op) {
+    case "q2m": { const o = d.out[9]; return () => {
+      for (let i = 0; i < n; i++) m3.setFromMatrix4(m4.makeRotationFromQuaternion(qa.fromArray(q, 4 * i))).toArray(o, 9 * i);
+      return o;
+    }; }
+    case "m2q": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) qo.setFromRotationMatrix(m4.setFromMatrix3(m3.fromArray(mc, 9 * i))).toArray(o, 4 * i);
+      return o;
+    }; }
+    case "qmul": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) qo.multiplyQuaternions(qa.fromArray(q, 4 * i), qb.fromArray(q2, 4 * i)).toArray(o, 4 * i);
+      return o;
+    }; }
+    case "rotate": { const o = d.out[3]; return () => {
+      for (let i = 0; i < n; i++) va.fromArray(v, 3 * i).applyQuaternion(qa.fromArray(q, 4 * i)).toArray(o, 3 * i);
+      return o;
+    }; }
+    case "slerp": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) qo.slerpQuaternions(qa.fromArray(q, 4 * i), qb.fromArray(q2, 4 * i), T).toArray(o, 4 * i);
+      return o;
+    }; }
+    case "e2q": { const o = d.out[4]; return () => {
+      for (let i = 0; i < n; i++) {
+        eu.set(e[3 * i + 2], e[3 * i + 1], e[3 * i], "ZYX"); // three's Euler holds x, y, z
+        qo.setFromEuler(eu).toArray(o, 4 * i);
+      }
+      return o;
+    }; }
+    case "q2e": { const o = d.out[3]; return () => {
+      for (let i = 0; i < n; i++) {
+        eu.setFromQuaternion(qa.fromArray(q, 4 * i), "ZYX");
+        o[3 * i] = eu.z; o[3 * i + 1] = eu.y; o[3 * i + 2] = eu.x;
+      }
+      return o;
+    }; }
+  }
+  return null;
+}
+
+export const COLUMNS = [
+  { name: "rotations batch f64", group: "rotations", make: batch("f64") },
+  { name: "rotations batch f32", group: "rotations", make: batch("f32") },
+  { name: "rotations object API", group: "rotations", make: objectApi },
+  { name: "plain JS", group: "peer", make: plainJs },
+  { name: "gl-matrix", group: "peer", make: glMatrixColumn, layouts: { q2m: "column-major" } },
+  { name: "three.js", group: "peer", make: threeColumn, layouts: { q2m: "column-major" } },
+];
+
+// ---------------------------------------------------------------------------
+// a check that every column computes the same thing (adapter mistakes give O(1)
+// differences; f32 and formula differences stay far below CHECK_TOLERANCE)
+
+const CHECK_N = 1000;
+const CHECK_TOLERANCE = 1e-4;
+
+function deviation(op, ref, out, layout) {
+  let worst = 0;
+  const n = ref.length / OPS.find((o) => o.key === op).out;
+  for (let i = 0; i < n; i++) {
+    let d = 0;
+    if (op === "q2m") {
+      for (let k = 0; k < 9; k++) {
+        const kk = layout === "column-major" ? 3 * (k % 3) + Math.floor(k / 3) : k;
+        d = Math.max(d, Math.abs(ref[9 * i + k] - out[9 * i + kk]));
+      }
+    } else if (op === "rotate" || op === "q2e") {
+      for (let k = 0; k < 3; k++) {
+        const x = Math.abs(ref[3 * i + k] - out[3 * i + k]);
+        d = Math.max(d, op === "q2e" ? Math.min(x, Math.abs(2 * Math.PI - x)) : x);
+      }
+    } else { // quaternions: q and -q are the same rotation
+      let plus = 0, minus = 0;
+      for (let k = 0; k < 4; k++) {
+        plus = Math.max(plus, Math.abs(ref[4 * i + k] - out[4 * i + k]));
+        minus = Math.max(minus, Math.abs(ref[4 * i + k] + out[4 * i + k]));
+      }
+      d = Math.min(plus, minus);
+    }
+    if (!(d <= worst)) worst = Number.isNaN(d) ? NaN : d;
+    if (Number.isNaN(worst)) break;
+  }
+  return worst;
+}
+
+function check(log) {
+  const d = makeData(CHECK_N);
+  const result = {};
+  for (const op of OPS) {
+    let ref = null;
+    result[op.key] = {};
+    for (const c of COLUMNS) {
+      let out;
+      try {
+        const run = c.make(op.key, d);
+        if (!run) continue;
+        out = Float64Array.from(run());
+      } catch (e) {
+        result[op.key][c.name] = { error: String(e?.message ?? e) };
+        continue;
+      }
+      if (!ref) ref = out;
+      const dev = deviation(op.key, ref, out, c.layouts?.[op.key]);
+      result[op.key][c.name] = dev;
+      if (!(dev <= CHECK_TOLERANCE)) {
+        log(`WARNING: ${c.name} ${op.label} differs from ${COLUMNS[0].name} by ${dev}`);
+      }
+    }
+  }
+  return result;
+}
+
+// ---------------------------------------------------------------------------
+// the measuring loop
+
+const MIN_REP_NS = 20e6; // each rep runs a column long enough for the clock: >= 20 ms
+const WARMUP_NS = 50e6; // and the warm-up at least this long (JIT tiers)
+
+const now = () => process.hrtime.bigint();
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+
+function measure(n, reps, log) {
+  const d = makeData(n);
+  const ops = {};
+  for (const op of OPS) {
+    const runs = COLUMNS.map((c) => {
+      try {
+        return c.make(op.key, d);
+      } catch (e) {
+        return { error: String(e?.message ?? e) };
+      }
+    });
+    const calls = runs.map(() => 1);
+    const errors = runs.map((r) => (r && r.error) || null);
+    // warm-up: at least WARMUP_NS per column (and once), then calls per rep
+    runs.forEach((run, c) => {
+      if (typeof run !== "function") return;
+      try {
+        let spent = 0n, k = 0, last = 0n;
+        while (k < 1 || spent < BigInt(WARMUP_NS)) {
+          const t0 = now(); run(); last = now() - t0; spent += last; k++;
+        }
+        calls[c] = Math.max(1, Math.ceil(MIN_REP_NS / Math.max(1, Number(last))));
+      } catch (e) {
+        errors[c] = String(e?.message ?? e);
+      }
+    });
+    const times = runs.map(() => []);
+    for (let rep = 0; rep < reps; rep++) {
+      for (let j = 0; j < runs.length; j++) {
+        const c = (j + rep) % runs.length; // rotate the order, so no column always goes first
+        if (typeof runs[c] !== "function" || errors[c]) continue;
+        const t0 = now();
+        for (let k = 0; k < calls[c]; k++) runs[c]();
+        times[c].push(Number(now() - t0) / (calls[c] * n));
+      }
+    }
+    const ns = {};
+    COLUMNS.forEach((c, k) => {
+      ns[c.name] = errors[k] ? { error: errors[k] } : typeof runs[k] === "function" ? median(times[k]) : null;
+    });
+    ops[op.key] = { label: op.label, ns };
+    log(`node N=${n} ${op.label}: ` + COLUMNS.map((c) => {
+      const x = ns[c.name];
+      return `${c.name} ${x === null ? "n/a" : typeof x === "number" ? x.toFixed(1) : "error"}`;
+    }).join(", "));
+  }
+  return { n, reps, ops };
+}
+
+function main() {
+  const args = process.argv.slice(2);
+  const outPath = args[0];
+  if (!outPath) throw new Error("usage: node bench/speed/node.mjs OUT.json [--reps-small R] [--reps-large R] [--sizes N,N]");
+  const opt = (name, dflt) => {
+    const k = args.indexOf(name);
+    return k >= 0 ? args[k + 1] : dflt;
+  };
+  const repsSmall = Number(opt("--reps-small", "9"));
+  const repsLarge = Number(opt("--reps-large", "5"));
+  const sizes = opt("--sizes", "10000,1000000").split(",").map(Number);
+  const results = [];
+  const agreement = check((s) => console.error(s));
+  for (const n of sizes) results.push(measure(n, n <= 100000 ? repsSmall : repsLarge, (s) => console.error(s)));
+  const doc = {
+    node: process.version,
+    columns: COLUMNS.map((c) => ({ name: c.name, group: c.group })),
+    ops: OPS,
+    check: { n: CHECK_N, tolerance: CHECK_TOLERANCE, reference: COLUMNS[0].name, max_deviation: agreement },
+    sizes: results,
+  };
+  writeFileSync(outPath, JSON.stringify(doc, null, 1) + "\n");
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) main();
