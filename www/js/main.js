@@ -35,6 +35,7 @@ async function start() {
     say(byId("fatal"), `The rotations library could not be loaded: ${err && err.message}`);
     return;
   }
+  byId("loading").hidden = true;
 
   const ctx = { units: "deg", order: "xyzw", seq: "ZYX" };
   const app = { current: Rotation.identity(), source: { kind: "quat", values: [0, 0, 0, 1] }, loading: false };
@@ -56,6 +57,7 @@ async function start() {
     if (app.current !== rotation) app.current.free();
     app.current = rotation;
     app.source = source;
+    if (source.kind !== "slerp") slerp.stop();
     for (const panel of Object.values(panels)) if (panel !== except) panel.render(rotation);
     refresh();
   }
@@ -165,9 +167,8 @@ async function start() {
       panel.relabel();
       panel.clearError();
     }
-    slerp.load(s);
+    let problem = slerp.load(s);
     vector.fill(s.vec);
-    let problem = null;
     if (FORMATS[s.from]) {
       setCurrent(Rotation.identity(), { kind: "quat", values: ctx.order === "xyzw" ? [0, 0, 0, 1] : [1, 0, 0, 0] });
       const panel = panels[s.from];
@@ -192,8 +193,12 @@ async function start() {
     const base = defaults(parsed.units);
     if (parsed.from) delete base.r;
     const problem = applyState({ ...base, ...parsed });
-    if (problem) showLinkError(`The link's rotation was refused: ${problem}`);
-    else byId("link-error").hidden = true;
+    if (problem) {
+      showLinkError(`The link's rotation was refused: ${problem}`);
+    } else {
+      byId("link-error").hidden = true;
+      writeLink();
+    }
   }
   window.addEventListener("hashchange", loadLink);
 

@@ -11,8 +11,8 @@ let cameraRotation = null;
  */
 export function camera() {
   if (!cameraRotation) {
-    const tilt = Rotation.fromAxisAngle([1, 0, 0], -65, { degrees: true });
-    const turn = Rotation.fromAxisAngle([0, 0, 1], -120, { degrees: true });
+    const tilt = Rotation.fromAxisAngle([1, 0, 0], -70, { degrees: true });
+    const turn = Rotation.fromAxisAngle([0, 0, 1], -145, { degrees: true });
     cameraRotation = tilt.compose(turn);
     tilt.free();
     turn.free();

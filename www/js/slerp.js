@@ -67,15 +67,24 @@ export class SlerpPanel {
     this.update();
   }
 
-  /** Load A, B and t from a link or preset (values may be numbers or text like "pi/2"). */
+  /**
+   * Load A, B and t from a link or preset (values may be numbers or text like
+   * "pi/2"); returns the library's message if it refuses A or B, else null.
+   */
   load({ a, b, t }) {
+    let problem = null;
     for (const [which, spec] of [["a", a], ["b", b]]) {
       byId(`${which}-format`).value = spec.format;
       this.inputs[which].setFormat(spec.format);
-      this.inputs[which].fill(spec.values);
+      this.rot[which].free();
+      this.rot[which] = Rotation.identity();
+      if (!this.inputs[which].fill(spec.values) && !problem) {
+        problem = `${which.toUpperCase()}: ${this.inputs[which].errorEl.textContent}`;
+      }
     }
     this.setT(t);
     this.update();
+    return problem;
   }
 
   state() {

@@ -248,6 +248,11 @@ test("hostile or malformed hashes show an error and run no script", async () => 
   assert.match(await text(refused, "#matrix-error"), /det = -1\.000 \(a reflection\)/);
   noProblems(refused);
   await refused.close();
+  const zeroA = await open(env, "#a=quat:0,0,0,0");
+  assert.match(await text(zeroA, "#link-error-text"), /^The link's rotation was refused: A: fromQuaternion: quaternion has zero length/);
+  assert.deepEqual(await texts(zeroA, "rot-a"), ["0", "0", "0", "0"]);
+  noProblems(zeroA);
+  await zeroA.close();
 });
 
 test("the slider, play and the SLERP panel move the view", async () => {
