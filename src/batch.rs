@@ -426,8 +426,9 @@ pub fn slerp_quaternions_into<T: Element>(
     for i in 0..n {
         let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
         let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
-        let q =
-            Rotation::from_unit(slerp_unit(ra.unit(), rb.unit(), t, SlerpPath::Shortest).map_err(|e| e.at_index(i))?);
+        let q = Rotation::from_unit(
+            slerp_unit(ra.unit(), rb.unit(), t, SlerpPath::Shortest).map_err(|e| e.at_index(i))?,
+        );
         narrow(&q.to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
     }
     Ok(())

@@ -156,14 +156,21 @@ pub enum Error {
     },
     /// A value outside the range it must lie in, e.g. a time outside the keys.
     OutOfRange {
-        /// The argument, e.g. `"t"`.
-        argument: &'static str,
+        /// The argument, e.g. `"t"` or `"weights[2]"`.
+        argument: String,
         /// The value given.
         value: f64,
         /// Smallest allowed value.
         min: f64,
         /// Largest allowed value.
         max: f64,
+    },
+    /// A list that must not be empty.
+    Empty {
+        /// The argument, e.g. `"rotations"`.
+        argument: &'static str,
+        /// What it must hold.
+        needs: &'static str,
     },
     /// An operation whose result is not defined for these (valid) inputs.
     Undefined {
@@ -206,7 +213,8 @@ impl Error {
             | Error::NotMultiple { .. }
             | Error::LengthMismatch { .. }
             | Error::WrongType { .. }
-            | Error::TooFewKeys { .. } => ErrorClass::Type,
+            | Error::TooFewKeys { .. }
+            | Error::Empty { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -327,6 +335,7 @@ impl fmt::Display for Error {
                 js_number(*min),
                 js_number(*max)
             ),
+            Error::Empty { argument, needs } => write!(f, "{argument} is empty; give {needs}"),
             Error::Undefined { what } => write!(f, "{what}"),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

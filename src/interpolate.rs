@@ -44,7 +44,9 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
     } else {
         let angle = t * omega;
         if !angle.is_finite() {
-            return Err(Error::Overflow { argument: "t × the angle between the rotations" });
+            return Err(Error::Overflow {
+                argument: "t × the angle between the rotations",
+            });
         }
         let towards = b - a * a.dot(b);
         let u = norm::normalize(towards.to_array()).ok_or(Error::Undefined {
@@ -93,9 +95,19 @@ impl Rotation {
     }
 
     /// Slerp along the chosen arc.
-    pub fn slerp_along(&self, other: &Rotation, t: f64, path: SlerpPath) -> Result<Rotation, Error> {
+    pub fn slerp_along(
+        &self,
+        other: &Rotation,
+        t: f64,
+        path: SlerpPath,
+    ) -> Result<Rotation, Error> {
         finite(|| "t".to_owned(), t)?;
-        Ok(Rotation::from_unit(slerp_unit(self.unit(), other.unit(), t, path)?))
+        Ok(Rotation::from_unit(slerp_unit(
+            self.unit(),
+            other.unit(),
+            t,
+            path,
+        )?))
     }
 
     /// Normalised linear interpolation of the quaternions (shortest path):
@@ -136,7 +148,9 @@ impl Rotation {
         let a = self.to_axis_angle();
         let angle = exponent * a.angle;
         if !angle.is_finite() {
-            return Err(Error::Overflow { argument: "exponent × angle" });
+            return Err(Error::Overflow {
+                argument: "exponent × angle",
+            });
         }
         if a.angle == 0.0 {
             return Ok(Rotation::IDENTITY);
@@ -212,7 +226,12 @@ pub(crate) fn check_keys(times: &[f64], rotations: &[Rotation]) -> Result<(), Er
     for (i, t) in times.iter().enumerate() {
         finite(|| format!("times[{i}]"), *t)?;
         if i > 0 && *t <= times[i - 1] {
-            return Err(Error::NotIncreasing { argument: "times", index: i, value: *t, previous: times[i - 1] });
+            return Err(Error::NotIncreasing {
+                argument: "times",
+                index: i,
+                value: *t,
+                previous: times[i - 1],
+            });
         }
     }
     Ok(())
@@ -224,7 +243,15 @@ pub(crate) fn segment(times: &[f64], t: f64) -> Result<usize, Error> {
     finite(|| "t".to_owned(), t)?;
     let (first, last) = (times[0], times[times.len() - 1]);
     if !(first..=last).contains(&t) {
-        return Err(Error::OutOfRange { argument: "t", value: t, min: first, max: last });
+        return Err(Error::OutOfRange {
+            argument: "t".to_owned(),
+            value: t,
+            min: first,
+            max: last,
+        });
     }
-    Ok(times.partition_point(|&key| key <= t).clamp(1, times.len() - 1) - 1)
+    Ok(times
+        .partition_point(|&key| key <= t)
+        .clamp(1, times.len() - 1)
+        - 1)
 }

@@ -31,6 +31,7 @@
 
 #![warn(missing_docs)]
 
+mod align;
 mod angle;
 mod axis_angle;
 pub mod batch;
@@ -39,19 +40,25 @@ mod error;
 mod euler;
 mod interpolate;
 pub mod matrix;
+mod mean;
 mod norm;
 mod number_text;
+mod random;
 mod rotation;
+pub mod sequence;
 mod spline;
+mod weights;
 
+pub use align::Alignment;
 pub use angle::AngleUnit;
 pub use axis_angle::AxisAngle;
 pub use error::{Error, ErrorClass};
-pub use interpolate::{KeyframeSlerp, SlerpPath};
 pub use euler::{Axis, EulerAngles, EulerKind, EulerSequence, GIMBAL_LOCK_TOLERANCE};
+pub use interpolate::{KeyframeSlerp, SlerpPath};
 pub use matrix::{Matrix3, MatrixLayout, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
-pub use spline::RotationSpline;
+pub use random::RandomRotations;
 pub use rotation::{Quaternion, QuaternionOrder, Rotation, DEFAULT_EQUALS_TOLERANCE};
+pub use spline::RotationSpline;
 
 #[cfg(target_arch = "wasm32")]
 pub mod js;

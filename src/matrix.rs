@@ -206,8 +206,9 @@ pub(crate) fn quaternion_from_rotation_matrix(m: &Matrix3) -> DQuat {
 
 /// The rotation nearest to `m` in the Frobenius norm (the solution of
 /// Wahba's problem with `B = m`): the dominant eigenvector of the symmetric
-/// 4×4 Davenport / Bar-Itzhack matrix. `m` must be finite with `det > 0`.
-fn nearest_quaternion(m: &Matrix3) -> DQuat {
+/// 4×4 Davenport / Bar-Itzhack matrix. `m` must be finite and not zero; for
+/// `det m <= 0` (a reflection-like fit) it is still the best proper rotation.
+pub(crate) fn nearest_quaternion(m: &Matrix3) -> DQuat {
     // The answer does not change under positive scaling; scale to avoid overflow.
     let s = max_abs(m);
     let m = m.map(|row| row.map(|v| v / s));

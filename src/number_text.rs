@@ -28,7 +28,10 @@ mod imp {
     }
 
     pub(crate) fn fixed(value: f64, digits: u8) -> String {
-        Number::from(value).to_fixed(digits).map(String::from).unwrap_or_else(|_| js_string(value))
+        Number::from(value)
+            .to_fixed(digits)
+            .map(String::from)
+            .unwrap_or_else(|_| js_string(value))
     }
 
     pub(crate) fn exponential(value: f64, digits: Option<u8>) -> String {
@@ -36,8 +39,13 @@ mod imp {
             return js_string(value);
         }
         match digits {
-            Some(d) => Number::from(value).to_exponential(d).map(String::from).unwrap_or_else(|_| js_string(value)),
-            None => JsValue::from_f64(value).unchecked_into::<NumberPrimitive>().to_exponential_shortest(),
+            Some(d) => Number::from(value)
+                .to_exponential(d)
+                .map(String::from)
+                .unwrap_or_else(|_| js_string(value)),
+            None => JsValue::from_f64(value)
+                .unchecked_into::<NumberPrimitive>()
+                .to_exponential_shortest(),
         }
     }
 }
@@ -57,7 +65,9 @@ mod imp {
     /// Rust writes `1e21` and `1e-7`; JavaScript writes `1e+21` and `1e-7`.
     fn js_exponent(text: String) -> String {
         match text.split_once('e') {
-            Some((mantissa, exponent)) if !exponent.starts_with('-') => format!("{mantissa}e+{exponent}"),
+            Some((mantissa, exponent)) if !exponent.starts_with('-') => {
+                format!("{mantissa}e+{exponent}")
+            }
             _ => text,
         }
     }

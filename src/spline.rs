@@ -88,7 +88,13 @@ fn b(theta: f64) -> f64 {
 fn c(theta: f64) -> f64 {
     series_or(
         theta,
-        |x| 1.0 / 12.0 + x * (1.0 / 720.0 + x * (1.0 / 30240.0 + x * (1.0 / 1209600.0 + x * (1.0 / 47900160.0 + x * 691.0 / 1307674368000.0)))),
+        |x| {
+            1.0 / 12.0
+                + x * (1.0 / 720.0
+                    + x * (1.0 / 30240.0
+                        + x * (1.0 / 1209600.0
+                            + x * (1.0 / 47900160.0 + x * 691.0 / 1307674368000.0))))
+        },
         |t| (1.0 - 0.5 * t / (0.5 * t).tan()) / (t * t),
     )
 }
@@ -111,10 +117,12 @@ fn a_prime_over_theta(theta: f64) -> f64 {
 fn b_prime_over_theta(theta: f64) -> f64 {
     series_or(
         theta,
-        |x| power_series(x, |k| {
-            let k = k + 1;
-            (-1f64).powi(k as i32) * f64::from(2 * k) / factorial(2 * k + 3)
-        }),
+        |x| {
+            power_series(x, |k| {
+                let k = k + 1;
+                (-1f64).powi(k as i32) * f64::from(2 * k) / factorial(2 * k + 3)
+            })
+        },
         |t| one_minus_cos(t) / (t * t * t * t) - 3.0 * (t - t.sin()) / (t * t * t * t * t),
     )
 }
@@ -138,7 +146,8 @@ fn jacobian_inverse(theta: DVec3, v: DVec3) -> DVec3 {
 fn jacobian_rate_term(theta: DVec3, v: DVec3) -> DVec3 {
     let n = theta.length();
     let tv = theta.cross(v);
-    (tv * -a_prime_over_theta(n) + theta.cross(tv) * b_prime_over_theta(n)) * theta.dot(v) + v.cross(tv) * b(n)
+    (tv * -a_prime_over_theta(n) + theta.cross(tv) * b_prime_over_theta(n)) * theta.dot(v)
+        + v.cross(tv) * b(n)
 }
 
 /// A linear map given by how it acts on vectors, as a matrix.
@@ -194,22 +203,43 @@ impl RotationSpline {
         check_keys(&times, &rotations)?;
         let n = times.len() - 1;
         let span = (times[n] * 0.5 - times[0] * 0.5) * 2.0;
-        let scale = if span.is_finite() && span > 0.0 { 2f64.powi(span.log2().round() as i32) } else { 2f64.powi(1023) };
-        let dt: Vec<f64> = (0..n).map(|i| scaled_difference(times[i + 1], times[i], scale)).collect();
+        let scale = if span.is_finite() && span > 0.0 {
+            2f64.powi(span.log2().round() as i32)
+        } else {
+            2f64.powi(1023)
+        };
+        let dt: Vec<f64> = (0..n)
+            .map(|i| scaled_difference(times[i + 1], times[i], scale))
+            .collect();
         if dt.iter().any(|d| !(d.is_finite() && *d > 0.0)) {
-            return Err(Error::Overflow { argument: "key time difference" });
+            return Err(Error::Overflow {
+                argument: "key time difference",
+            });
         }
         let rho: Vec<DVec3> = (0..n)
-            .map(|i| DVec3::from_array(rotations[i].difference(&rotations[i + 1]).to_rotation_vector()))
+            .map(|i| {
+                DVec3::from_array(
+                    rotations[i]
+                        .difference(&rotations[i + 1])
+                        .to_rotation_vector(),
+                )
+            })
             .collect();
         let jac: Vec<DMat3> = rho.iter().map(|r| matrix_of(|v| jacobian(*r, v))).collect();
-        let jac_inv: Vec<DMat3> = rho.iter().map(|r| matrix_of(|v| jacobian_inverse(*r, v))).collect();
+        let jac_inv: Vec<DMat3> = rho
+            .iter()
+            .map(|r| matrix_of(|v| jacobian_inverse(*r, v)))
+            .collect();
 
         let mut omega = vec![DVec3::ZERO; n + 1];
         let mut nonlinear = vec![DVec3::ZERO; n];
         for _ in 0..MAX_ROUNDS {
             let next = solve_rates(&dt, &rho, &jac, &jac_inv, &nonlinear);
-            let change = next.iter().zip(&omega).map(|(a, b)| (*a - *b).length()).fold(0.0, f64::max);
+            let change = next
+                .iter()
+                .zip(&omega)
+                .map(|(a, b)| (*a - *b).length())
+                .fold(0.0, f64::max);
             let size = next.iter().map(|w| w.length()).fold(0.0, f64::max);
             omega = next;
             for i in 0..n {
@@ -225,13 +255,24 @@ impl RotationSpline {
                 let end_rate = jac_inv[i] * omega[i + 1];
                 let a = rho[i] - omega[i] * d;
                 let b = end_rate - omega[i];
-                [omega[i], (a * (3.0 / d) - b) / d, (b - a * (2.0 / d)) / (d * d)]
+                [
+                    omega[i],
+                    (a * (3.0 / d) - b) / d,
+                    (b - a * (2.0 / d)) / (d * d),
+                ]
             })
             .collect();
         if coefficients.iter().flatten().any(|c| !c.is_finite()) {
-            return Err(Error::Overflow { argument: "spline coefficients (key times too close together)" });
+            return Err(Error::Overflow {
+                argument: "spline coefficients (key times too close together)",
+            });
         }
-        Ok(RotationSpline { times, rotations, scale, coefficients })
+        Ok(RotationSpline {
+            times,
+            rotations,
+            scale,
+            coefficients,
+        })
     }
 
     /// The key times.
@@ -272,7 +313,8 @@ impl RotationSpline {
     /// unit of time squared.
     pub fn angular_acceleration(&self, t: f64) -> Result<[f64; 3], Error> {
         let (i, theta, rate, acceleration) = self.local(t)?;
-        let body = (jacobian(theta, acceleration) + jacobian_rate_term(theta, rate)) / (self.scale * self.scale);
+        let body = (jacobian(theta, acceleration) + jacobian_rate_term(theta, rate))
+            / (self.scale * self.scale);
         self.rotation_at(i, theta)?.apply(body.to_array())
     }
 }
@@ -280,7 +322,13 @@ impl RotationSpline {
 /// Solves the block-tridiagonal system of the module documentation for the
 /// body angular velocities at the keys (block Thomas elimination; the
 /// diagonal blocks dominate, so no pivoting is needed).
-fn solve_rates(dt: &[f64], rho: &[DVec3], jac: &[DMat3], jac_inv: &[DMat3], nonlinear: &[DVec3]) -> Vec<DVec3> {
+fn solve_rates(
+    dt: &[f64],
+    rho: &[DVec3],
+    jac: &[DMat3],
+    jac_inv: &[DMat3],
+    nonlinear: &[DVec3],
+) -> Vec<DVec3> {
     let n = dt.len();
     let identity = DMat3::IDENTITY;
     let lower = |k: usize| jac[k - 1] * (2.0 / dt[k - 1]);
@@ -326,12 +374,18 @@ mod tests {
         for f in [a, b, c, a_prime_over_theta, b_prime_over_theta] {
             let below = f(0.25 - 1e-12);
             let above = f(0.25 + 1e-12);
-            assert!((below - above).abs() < 1e-13 * below.abs().max(1.0), "{below} vs {above}");
+            assert!(
+                (below - above).abs() < 1e-13 * below.abs().max(1.0),
+                "{below} vs {above}"
+            );
         }
         assert!((a(1e-9) - 0.5).abs() < 1e-17);
         assert!((b(0.0) - 1.0 / 6.0).abs() < 1e-17);
         assert!((c(0.0) - 1.0 / 12.0).abs() < 1e-17);
-        assert!((c(std::f64::consts::PI) - 1.0 / (std::f64::consts::PI * std::f64::consts::PI)).abs() < 1e-16);
+        assert!(
+            (c(std::f64::consts::PI) - 1.0 / (std::f64::consts::PI * std::f64::consts::PI)).abs()
+                < 1e-16
+        );
     }
 
     #[test]
@@ -348,10 +402,16 @@ mod continuity_tests {
 
     fn keys() -> (Vec<f64>, Vec<Rotation>) {
         let times = vec![0.0, 0.7, 1.5, 3.0, 3.2];
-        let rotations = [[0.0, 0.0, 0.0], [0.3, 1.2, -0.4], [2.0, -0.5, 1.0], [-1.0, 2.5, 0.3], [-1.1, 2.4, 0.5]]
-            .iter()
-            .map(|v| Rotation::from_rotation_vector(*v).unwrap())
-            .collect();
+        let rotations = [
+            [0.0, 0.0, 0.0],
+            [0.3, 1.2, -0.4],
+            [2.0, -0.5, 1.0],
+            [-1.0, 2.5, 0.3],
+            [-1.1, 2.4, 0.5],
+        ]
+        .iter()
+        .map(|v| Rotation::from_rotation_vector(*v).unwrap())
+        .collect();
         (times, rotations)
     }
 
@@ -362,18 +422,31 @@ mod continuity_tests {
         let theta = ((c3 * d + c2) * d + c1) * d;
         let rate = (c3 * (3.0 * d) + c2 * 2.0) * d + c1;
         let acc = c3 * (6.0 * d) + c2 * 2.0;
-        (jacobian(theta, rate), jacobian(theta, acc) + jacobian_rate_term(theta, rate))
+        (
+            jacobian(theta, rate),
+            jacobian(theta, acc) + jacobian_rate_term(theta, rate),
+        )
     }
 
     #[test]
-    fn velocity_and_acceleration_are_continuous_at_inner_keys_and_acceleration_is_zero_at_the_ends() {
+    fn velocity_and_acceleration_are_continuous_at_inner_keys_and_acceleration_is_zero_at_the_ends()
+    {
         let (times, rotations) = keys();
         let s = RotationSpline::new(times, rotations).unwrap();
         for i in 0..s.coefficients.len() - 1 {
             let (w_end, a_end) = end_of_segment(&s, i);
             let [c1, c2, _] = s.coefficients[i + 1];
-            assert!((w_end - c1).length() < 1e-13, "ω jumps at key {}: {w_end} vs {c1}", i + 1);
-            assert!((a_end - c2 * 2.0).length() < 1e-12, "α jumps at key {}: {a_end} vs {}", i + 1, c2 * 2.0);
+            assert!(
+                (w_end - c1).length() < 1e-13,
+                "ω jumps at key {}: {w_end} vs {c1}",
+                i + 1
+            );
+            assert!(
+                (a_end - c2 * 2.0).length() < 1e-12,
+                "α jumps at key {}: {a_end} vs {}",
+                i + 1,
+                c2 * 2.0
+            );
         }
         assert!(s.coefficients[0][1].length() < 1e-13);
         let (_, a_last) = end_of_segment(&s, s.coefficients.len() - 1);

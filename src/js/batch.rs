@@ -19,11 +19,21 @@ const TYPED_EXPECTED: &str = "a Float64Array or a Float32Array";
 
 fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
     if value.is_instance_of::<Float64Array>() {
-        Ok(Numbers { values: typed_array_numbers(value), single: false })
+        Ok(Numbers {
+            values: typed_array_numbers(value),
+            single: false,
+        })
     } else if value.is_instance_of::<Float32Array>() {
-        Ok(Numbers { values: typed_array_numbers(value), single: true })
+        Ok(Numbers {
+            values: typed_array_numbers(value),
+            single: true,
+        })
     } else {
-        Err(Error::WrongType { argument: argument.to_owned(), expected: TYPED_EXPECTED, actual: describe(value) })
+        Err(Error::WrongType {
+            argument: argument.to_owned(),
+            expected: TYPED_EXPECTED,
+            actual: describe(value),
+        })
     }
 }
 
@@ -45,7 +55,10 @@ fn pairwise(
     (second, b): (&str, &JsValue),
     kernel: impl FnOnce(&[f64], &[f64]) -> Result<Vec<f64>, Error>,
 ) -> Result<JsValue, JsValue> {
-    let (a, b) = (typed(first, a).or_throw(function)?, typed(second, b).or_throw(function)?);
+    let (a, b) = (
+        typed(first, a).or_throw(function)?,
+        typed(second, b).or_throw(function)?,
+    );
     if a.single != b.single {
         return Err(Error::WrongType {
             argument: second.to_owned(),
@@ -72,19 +85,31 @@ pub fn convert(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] input: JsValue,
     #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
     #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean; orthonormalize?: boolean; tolerance?: number }")]
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "{ degrees?: boolean; orthonormalize?: boolean; tolerance?: number }"
+    )]
     options: Option<JsValue>,
 ) -> Result<JsValue, JsValue> {
     const F: &str = "convert";
     let from = Format::parse(&string("from", &from).or_throw(F)?).or_throw(F)?;
     let to = Format::parse(&string("to", &to).or_throw(F)?).or_throw(F)?;
-    let options = Options::read(options, &["degrees", "orthonormalize", "tolerance"], "degrees, orthonormalize, tolerance")
-        .or_throw(F)?;
+    let options = Options::read(
+        options,
+        &["degrees", "orthonormalize", "tolerance"],
+        "degrees, orthonormalize, tolerance",
+    )
+    .or_throw(F)?;
     let options = ConvertOptions {
         unit: options.unit().or_throw(F)?,
         matrix: MatrixOptions {
-            orthonormalize: options.boolean("orthonormalize").or_throw(F)?.unwrap_or(false),
-            tolerance: options.number("tolerance").or_throw(F)?.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
+            orthonormalize: options
+                .boolean("orthonormalize")
+                .or_throw(F)?
+                .unwrap_or(false),
+            tolerance: options
+                .number("tolerance")
+                .or_throw(F)?
+                .unwrap_or(DEFAULT_MATRIX_TOLERANCE),
         },
     };
     let input = typed("input", &input).or_throw(F)?;
@@ -103,7 +128,12 @@ pub fn compose_quaternions(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] a: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] b: JsValue,
 ) -> Result<JsValue, JsValue> {
-    pairwise("composeQuaternions", ("a", &a), ("b", &b), batch::compose_quaternions)
+    pairwise(
+        "composeQuaternions",
+        ("a", &a),
+        ("b", &b),
+        batch::compose_quaternions,
+    )
 }
 
 /// Rotates vectors (x,y,z; 3 per vector) by x,y,z,w quaternions, element by
@@ -116,7 +146,12 @@ pub fn rotate_vectors(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] quaternions: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] vectors: JsValue,
 ) -> Result<JsValue, JsValue> {
-    pairwise("rotateVectors", ("quaternions", &quaternions), ("vectors", &vectors), batch::rotate_vectors)
+    pairwise(
+        "rotateVectors",
+        ("quaternions", &quaternions),
+        ("vectors", &vectors),
+        batch::rotate_vectors,
+    )
 }
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t` along the shortest
@@ -132,5 +167,7 @@ pub fn slerp_quaternions(
 ) -> Result<JsValue, JsValue> {
     const F: &str = "slerpQuaternions";
     let t = number("t", &t).or_throw(F)?;
-    pairwise(F, ("a", &a), ("b", &b), |a, b| batch::slerp_quaternions(a, b, t))
+    pairwise(F, ("a", &a), ("b", &b), |a, b| {
+        batch::slerp_quaternions(a, b, t)
+    })
 }

@@ -29,6 +29,7 @@ impl<T> OrThrow<T> for Result<T, Error> {
 
 /// Serialises a plain Rust value (struct, array) into a JS object or array.
 pub(crate) fn to_js<T: serde::Serialize>(function: &str, value: &T) -> Result<JsValue, JsValue> {
-    serde_wasm_bindgen::to_value(value)
-        .map_err(|e| js_sys::TypeError::new(&format!("{function}: cannot build the result: {e}")).into())
+    serde_wasm_bindgen::to_value(value).map_err(|e| {
+        js_sys::TypeError::new(&format!("{function}: cannot build the result: {e}")).into()
+    })
 }

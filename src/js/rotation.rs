@@ -4,10 +4,12 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::error::{to_js, OrThrow};
-use super::values::{field, fixed_numbers, is_array_like, is_plain_object, nested_matrix, number, string, Options};
+use super::values::{
+    field, fixed_numbers, is_array_like, is_plain_object, nested_matrix, number, string, Options,
+};
 use crate::{
-    AngleUnit, Error, EulerSequence, MatrixLayout, MatrixOptions, Quaternion, QuaternionOrder, Rotation,
-    DEFAULT_EQUALS_TOLERANCE, DEFAULT_MATRIX_TOLERANCE,
+    AngleUnit, Error, EulerSequence, MatrixLayout, MatrixOptions, Quaternion, QuaternionOrder,
+    Rotation, DEFAULT_EQUALS_TOLERANCE, DEFAULT_MATRIX_TOLERANCE,
 };
 
 /// A 3D rotation: active, right-handed, acting on column vectors (`v' = R v`),
@@ -52,15 +54,21 @@ struct AxisAngleResult {
 
 const QUATERNION_EXPECTED: &str = "an object {w, x, y, z} or an array of 4 numbers";
 
-fn read_quaternion(function: &str, value: &JsValue, options: Option<JsValue>) -> Result<Rotation, JsValue> {
+fn read_quaternion(
+    function: &str,
+    value: &JsValue,
+    options: Option<JsValue>,
+) -> Result<Rotation, JsValue> {
     let options = Options::read(options, &["order"], "order").or_throw(function)?;
     let order = match options.string("order").or_throw(function)? {
         Some(name) => Some(QuaternionOrder::parse(&name).or_throw(function)?),
         None => None,
     };
     if is_array_like(value) {
-        let values = fixed_numbers::<4>("quaternion", QUATERNION_EXPECTED, value).or_throw(function)?;
-        return Rotation::from_quaternion_array(values, order.unwrap_or_default()).or_throw(function);
+        let values =
+            fixed_numbers::<4>("quaternion", QUATERNION_EXPECTED, value).or_throw(function)?;
+        return Rotation::from_quaternion_array(values, order.unwrap_or_default())
+            .or_throw(function);
     }
     if is_plain_object(value) {
         if order.is_some() {
@@ -71,12 +79,23 @@ fn read_quaternion(function: &str, value: &JsValue, options: Option<JsValue>) ->
             .or_throw(function);
         }
         let read = |name| field(value, "quaternion", name);
-        let q = (|| Ok::<_, Error>(Quaternion { w: read("w")?, x: read("x")?, y: read("y")?, z: read("z")? }))()
-            .or_throw(function)?;
+        let q = (|| {
+            Ok::<_, Error>(Quaternion {
+                w: read("w")?,
+                x: read("x")?,
+                y: read("y")?,
+                z: read("z")?,
+            })
+        })()
+        .or_throw(function)?;
         return Rotation::from_quaternion(q).or_throw(function);
     }
-    Err(Error::WrongType { argument: "quaternion".to_owned(), expected: QUATERNION_EXPECTED, actual: super::values::describe(value) })
-        .or_throw(function)
+    Err(Error::WrongType {
+        argument: "quaternion".to_owned(),
+        expected: QUATERNION_EXPECTED,
+        actual: super::values::describe(value),
+    })
+    .or_throw(function)
 }
 
 fn read_vec3(function: &str, argument: &'static str, value: &JsValue) -> Result<[f64; 3], JsValue> {
@@ -84,7 +103,9 @@ fn read_vec3(function: &str, argument: &'static str, value: &JsValue) -> Result<
 }
 
 fn unit_of(function: &str, options: Option<JsValue>) -> Result<AngleUnit, JsValue> {
-    Options::read(options, &["degrees"], "degrees").and_then(|o| o.unit()).or_throw(function)
+    Options::read(options, &["degrees"], "degrees")
+        .and_then(|o| o.unit())
+        .or_throw(function)
 }
 
 #[wasm_bindgen(js_class = Rotation)]
@@ -106,7 +127,8 @@ impl JsRotation {
     /// Rotation.fromQuaternion([0, 0, Math.SQRT1_2, Math.SQRT1_2]); // 90° about z
     #[wasm_bindgen(js_name = fromQuaternion)]
     pub fn from_quaternion(
-        #[wasm_bindgen(unchecked_param_type = "Quaternion | ArrayLike<number>")] quaternion: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Quaternion | ArrayLike<number>")]
+        quaternion: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "{ order?: \"xyzw\" | \"wxyz\" }")] options: Option<JsValue>,
     ) -> Result<JsRotation, JsValue> {
         read_quaternion("fromQuaternion", &quaternion, options).map(Into::into)
@@ -129,18 +151,28 @@ impl JsRotation {
         options: Option<JsValue>,
     ) -> Result<JsRotation, JsValue> {
         const F: &str = "fromMatrix";
-        let options = Options::read(options, &["layout", "orthonormalize", "tolerance"], "layout, orthonormalize, tolerance")
-            .or_throw(F)?;
+        let options = Options::read(
+            options,
+            &["layout", "orthonormalize", "tolerance"],
+            "layout, orthonormalize, tolerance",
+        )
+        .or_throw(F)?;
         let matrix_options = MatrixOptions {
-            orthonormalize: options.boolean("orthonormalize").or_throw(F)?.unwrap_or(false),
-            tolerance: options.number("tolerance").or_throw(F)?.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
+            orthonormalize: options
+                .boolean("orthonormalize")
+                .or_throw(F)?
+                .unwrap_or(false),
+            tolerance: options
+                .number("tolerance")
+                .or_throw(F)?
+                .unwrap_or(DEFAULT_MATRIX_TOLERANCE),
         };
         let layout = match options.string("layout").or_throw(F)? {
             Some(name) => Some(MatrixLayout::parse(&name).or_throw(F)?),
             None => None,
         };
-        let is_nested = js_sys::Array::is_array(&matrix)
-            && js_sys::Array::from(&matrix).get(0).is_object();
+        let is_nested =
+            js_sys::Array::is_array(&matrix) && js_sys::Array::from(&matrix).get(0).is_object();
         let m = if is_nested {
             if layout.is_some() {
                 return Err(Error::InapplicableOption {
@@ -151,10 +183,17 @@ impl JsRotation {
             }
             nested_matrix("matrix", &matrix).or_throw(F)?
         } else {
-            let flat = fixed_numbers::<9>("matrix", "three rows of 3 numbers or an array of 9 numbers", &matrix).or_throw(F)?;
+            let flat = fixed_numbers::<9>(
+                "matrix",
+                "three rows of 3 numbers or an array of 9 numbers",
+                &matrix,
+            )
+            .or_throw(F)?;
             layout.unwrap_or_default().read(&flat)
         };
-        Rotation::from_matrix_with(&m, matrix_options).map(Into::into).or_throw(F)
+        Rotation::from_matrix_with(&m, matrix_options)
+            .map(Into::into)
+            .or_throw(F)
     }
 
     /// From an axis (any non-zero length; normalised) and an angle about it
@@ -166,13 +205,17 @@ impl JsRotation {
     pub fn from_axis_angle(
         #[wasm_bindgen(unchecked_param_type = "Vec3")] axis: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] angle: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<JsRotation, JsValue> {
         const F: &str = "fromAxisAngle";
         let unit = unit_of(F, options)?;
         let axis = read_vec3(F, "axis", &axis)?;
         let angle = number("angle", &angle).or_throw(F)?;
-        Rotation::from_axis_angle(axis, unit.to_radians(angle)).map(Into::into).or_throw(F)
+        Rotation::from_axis_angle(axis, unit.to_radians(angle))
+            .map(Into::into)
+            .or_throw(F)
     }
 
     /// From a rotation vector `θ·axis` (the exponential map): direction = axis,
@@ -183,12 +226,16 @@ impl JsRotation {
     #[wasm_bindgen(js_name = fromRotationVector)]
     pub fn from_rotation_vector(
         #[wasm_bindgen(unchecked_param_type = "Vec3")] vector: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<JsRotation, JsValue> {
         const F: &str = "fromRotationVector";
         let unit = unit_of(F, options)?;
         let v = read_vec3(F, "vector", &vector)?.map(|c| unit.to_radians_unreduced(c));
-        Rotation::from_rotation_vector(v).map(Into::into).or_throw(F)
+        Rotation::from_rotation_vector(v)
+            .map(Into::into)
+            .or_throw(F)
     }
 
     /// From Euler angles in any of the 24 sequences (scipy's convention):
@@ -202,13 +249,18 @@ impl JsRotation {
     pub fn from_euler(
         #[wasm_bindgen(unchecked_param_type = "string")] sequence: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Vec3")] angles: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<JsRotation, JsValue> {
         const F: &str = "fromEuler";
         let unit = unit_of(F, options)?;
-        let sequence = EulerSequence::parse(&string("sequence", &sequence).or_throw(F)?).or_throw(F)?;
+        let sequence =
+            EulerSequence::parse(&string("sequence", &sequence).or_throw(F)?).or_throw(F)?;
         let angles = read_vec3(F, "angles", &angles)?.map(|a| unit.to_radians(a));
-        Rotation::from_euler(sequence, angles).map(Into::into).or_throw(F)
+        Rotation::from_euler(sequence, angles)
+            .map(Into::into)
+            .or_throw(F)
     }
 
     /// The canonical unit quaternion `{w, x, y, z}`: `w ≥ 0` (for `w = 0` the
@@ -229,11 +281,15 @@ impl JsRotation {
     #[wasm_bindgen(js_name = toQuaternionArray, unchecked_return_type = "[number, number, number, number]")]
     pub fn to_quaternion_array(
         &self,
-        #[wasm_bindgen(unchecked_optional_param_type = "\"xyzw\" | \"wxyz\"")] order: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "\"xyzw\" | \"wxyz\"")] order: Option<
+            JsValue,
+        >,
     ) -> Result<JsValue, JsValue> {
         const F: &str = "toQuaternionArray";
         let order = match order {
-            Some(v) if !v.is_undefined() => QuaternionOrder::parse(&string("order", &v).or_throw(F)?).or_throw(F)?,
+            Some(v) if !v.is_undefined() => {
+                QuaternionOrder::parse(&string("order", &v).or_throw(F)?).or_throw(F)?
+            }
             _ => QuaternionOrder::Xyzw,
         };
         to_js(F, &self.inner.to_quaternion_array(order))
@@ -260,10 +316,14 @@ impl JsRotation {
     ) -> Result<js_sys::Float64Array, JsValue> {
         const F: &str = "toMatrixArray";
         let layout = match layout {
-            Some(v) if !v.is_undefined() => MatrixLayout::parse(&string("layout", &v).or_throw(F)?).or_throw(F)?,
+            Some(v) if !v.is_undefined() => {
+                MatrixLayout::parse(&string("layout", &v).or_throw(F)?).or_throw(F)?
+            }
             _ => MatrixLayout::RowMajor,
         };
-        Ok(js_sys::Float64Array::from(&self.inner.to_matrix_array(layout)[..]))
+        Ok(js_sys::Float64Array::from(
+            &self.inner.to_matrix_array(layout)[..],
+        ))
     }
 
     /// Axis and angle: the angle in [0, π] (or [0, 180] with `{ degrees: true }`);
@@ -274,12 +334,20 @@ impl JsRotation {
     #[wasm_bindgen(js_name = toAxisAngle, unchecked_return_type = "AxisAngle")]
     pub fn to_axis_angle(
         &self,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<JsValue, JsValue> {
         const F: &str = "toAxisAngle";
         let unit = unit_of(F, options)?;
         let a = self.inner.to_axis_angle();
-        to_js(F, &AxisAngleResult { axis: a.axis, angle: unit.from_radians(a.angle) })
+        to_js(
+            F,
+            &AxisAngleResult {
+                axis: a.axis,
+                angle: unit.from_radians(a.angle),
+            },
+        )
     }
 
     /// The rotation vector `θ·axis` (the logarithm map), θ in [0, π]; radians
@@ -290,11 +358,19 @@ impl JsRotation {
     #[wasm_bindgen(js_name = toRotationVector, unchecked_return_type = "Vec3")]
     pub fn to_rotation_vector(
         &self,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<JsValue, JsValue> {
         const F: &str = "toRotationVector";
         let unit = unit_of(F, options)?;
-        to_js(F, &self.inner.to_rotation_vector().map(|v| unit.from_radians(v)))
+        to_js(
+            F,
+            &self
+                .inner
+                .to_rotation_vector()
+                .map(|v| unit.from_radians(v)),
+        )
     }
 
     /// Euler angles in a sequence (`"ZYX"`, `"zyz"`, any of 24). First and third
@@ -308,11 +384,14 @@ impl JsRotation {
     pub fn to_euler(
         &self,
         #[wasm_bindgen(unchecked_param_type = "string")] sequence: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<JsValue, JsValue> {
         const F: &str = "toEuler";
         let unit = unit_of(F, options)?;
-        let sequence = EulerSequence::parse(&string("sequence", &sequence).or_throw(F)?).or_throw(F)?;
+        let sequence =
+            EulerSequence::parse(&string("sequence", &sequence).or_throw(F)?).or_throw(F)?;
         let e = self.inner.to_euler(sequence);
         to_js(
             F,
@@ -345,7 +424,10 @@ impl JsRotation {
     /// @example
     /// Rotation.fromQuaternion({ w: Math.SQRT1_2, x: 0, y: Math.SQRT1_2, z: 0 }).apply([1, 0, 0]); // [0, 0, -1]
     #[wasm_bindgen(unchecked_return_type = "Vec3")]
-    pub fn apply(&self, #[wasm_bindgen(unchecked_param_type = "Vec3")] vector: JsValue) -> Result<JsValue, JsValue> {
+    pub fn apply(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Vec3")] vector: JsValue,
+    ) -> Result<JsValue, JsValue> {
         const F: &str = "apply";
         let v = read_vec3(F, "vector", &vector)?;
         to_js(F, &self.inner.apply(v).or_throw(F)?)
@@ -369,7 +451,9 @@ impl JsRotation {
     pub fn angle_to(
         &self,
         other: &JsRotation,
-        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{ degrees?: boolean }")] options: Option<
+            JsValue,
+        >,
     ) -> Result<f64, JsValue> {
         let unit = unit_of("angleTo", options)?;
         Ok(unit.from_radians(self.inner.angle_to(&other.inner)))
@@ -388,7 +472,10 @@ impl JsRotation {
     ) -> Result<JsRotation, JsValue> {
         const F: &str = "slerp";
         let t = number("t", &t).or_throw(F)?;
-        self.inner.slerp(&other.inner, t).map(Into::into).or_throw(F)
+        self.inner
+            .slerp(&other.inner, t)
+            .map(Into::into)
+            .or_throw(F)
     }
 
     /// True when the geodesic angle between the two is at most `tolerance`
@@ -420,6 +507,12 @@ impl JsRotation {
     pub fn to_string_js(&self) -> String {
         let q = self.inner.to_quaternion();
         let n = crate::number_text::shortest;
-        format!("Rotation(w={}, x={}, y={}, z={})", n(q.w), n(q.x), n(q.y), n(q.z))
+        format!(
+            "Rotation(w={}, x={}, y={}, z={})",
+            n(q.w),
+            n(q.x),
+            n(q.y),
+            n(q.z)
+        )
     }
 }

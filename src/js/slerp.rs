@@ -34,23 +34,41 @@ impl JsSlerp {
     ) -> Result<JsSlerp, JsValue> {
         const F: &str = "Slerp";
         let times = numbers("times", "an array of numbers", &times).or_throw(F)?;
-        let flat = numbers("quaternions", "an array of numbers (x,y,z,w per key)", &quaternions).or_throw(F)?;
-        let count = element_count("quaternions", flat.len(), 4, || "a quaternion (x,y,z,w)".to_owned()).or_throw(F)?;
+        let flat = numbers(
+            "quaternions",
+            "an array of numbers (x,y,z,w per key)",
+            &quaternions,
+        )
+        .or_throw(F)?;
+        let count = element_count("quaternions", flat.len(), 4, || {
+            "a quaternion (x,y,z,w)".to_owned()
+        })
+        .or_throw(F)?;
         let rotations = (0..count)
             .map(|i| {
-                let q = [flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]];
+                let q = [
+                    flat[4 * i],
+                    flat[4 * i + 1],
+                    flat[4 * i + 2],
+                    flat[4 * i + 3],
+                ];
                 Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw).map_err(|e| e.at_index(i))
             })
             .collect::<Result<Vec<_>, Error>>()
             .or_throw(F)?;
-        Ok(JsSlerp { inner: KeyframeSlerp::new(times, rotations).or_throw(F)? })
+        Ok(JsSlerp {
+            inner: KeyframeSlerp::new(times, rotations).or_throw(F)?,
+        })
     }
 
     /// The rotation at time `t` (within the key times).
     ///
     /// @example
     /// slerp.at(0.25);
-    pub fn at(&self, #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue) -> Result<JsRotation, JsValue> {
+    pub fn at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+    ) -> Result<JsRotation, JsValue> {
         const F: &str = "Slerp.at";
         let t = number("t", &t).or_throw(F)?;
         self.inner.at(t).map(Into::into).or_throw(F)
@@ -65,7 +83,8 @@ impl JsSlerp {
         #[wasm_bindgen(unchecked_param_type = "Float64Array | ArrayLike<number>")] times: JsValue,
     ) -> Result<Float64Array, JsValue> {
         const F: &str = "Slerp.sample";
-        let times = numbers("times", "a Float64Array or an array of numbers", &times).or_throw(F)?;
+        let times =
+            numbers("times", "a Float64Array or an array of numbers", &times).or_throw(F)?;
         let mut out = Vec::with_capacity(4 * times.len());
         for (i, t) in times.iter().enumerate() {
             let r = self.inner.at(*t).map_err(|e| e.at_index(i)).or_throw(F)?;

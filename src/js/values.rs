@@ -47,24 +47,36 @@ pub(crate) fn describe(value: &JsValue) -> String {
             .and_then(|c| Reflect::get(&c, &"name".into()).ok())
             .and_then(|n| n.as_string())
             .unwrap_or_else(|| "typed array".to_owned());
-        let article = if name.starts_with(['A', 'E', 'I', 'O', 'U']) { "an" } else { "a" };
+        let article = if name.starts_with(['A', 'E', 'I', 'O', 'U']) {
+            "an"
+        } else {
+            "a"
+        };
         return format!("{article} {name}");
     }
     "an object".to_owned()
 }
 
 fn wrong_type(argument: impl Into<String>, expected: &'static str, value: &JsValue) -> Error {
-    Error::WrongType { argument: argument.into(), expected, actual: describe(value) }
+    Error::WrongType {
+        argument: argument.into(),
+        expected,
+        actual: describe(value),
+    }
 }
 
 /// A JS number (NaN and ±Infinity included; the core decides about those).
 pub(crate) fn number(argument: &str, value: &JsValue) -> Result<f64, Error> {
-    value.as_f64().ok_or_else(|| wrong_type(argument, "a number", value))
+    value
+        .as_f64()
+        .ok_or_else(|| wrong_type(argument, "a number", value))
 }
 
 /// A JS string.
 pub(crate) fn string(argument: &str, value: &JsValue) -> Result<String, Error> {
-    value.as_string().ok_or_else(|| wrong_type(argument, "a string", value))
+    value
+        .as_string()
+        .ok_or_else(|| wrong_type(argument, "a string", value))
 }
 
 /// True for an array or a typed array of numbers (not BigInt64Array or DataView).
@@ -79,7 +91,10 @@ fn is_number_array(value: &JsValue) -> bool {
 /// The numbers of a typed array as `f64` (widened exactly). An empty view,
 /// including one over a detached buffer, reads as no numbers.
 pub(crate) fn typed_array_numbers(value: &JsValue) -> Vec<f64> {
-    let length = Reflect::get(value, &"length".into()).ok().and_then(|l| l.as_f64()).unwrap_or(0.0);
+    let length = Reflect::get(value, &"length".into())
+        .ok()
+        .and_then(|l| l.as_f64())
+        .unwrap_or(0.0);
     if length == 0.0 {
         return Vec::new();
     }
@@ -90,12 +105,19 @@ pub(crate) fn typed_array_numbers(value: &JsValue) -> Vec<f64> {
 }
 
 /// The numbers of an array or any numeric typed array.
-pub(crate) fn numbers(argument: &str, expected: &'static str, value: &JsValue) -> Result<Vec<f64>, Error> {
+pub(crate) fn numbers(
+    argument: &str,
+    expected: &'static str,
+    value: &JsValue,
+) -> Result<Vec<f64>, Error> {
     if Array::is_array(value) {
         let array = Array::from(value);
         let mut out = Vec::with_capacity(array.length() as usize);
         for (i, item) in array.iter().enumerate() {
-            out.push(item.as_f64().ok_or_else(|| wrong_type(format!("{argument}[{i}]"), "a number", &item))?);
+            out.push(
+                item.as_f64()
+                    .ok_or_else(|| wrong_type(format!("{argument}[{i}]"), "a number", &item))?,
+            );
         }
         return Ok(out);
     }
@@ -112,7 +134,11 @@ pub(crate) fn fixed_numbers<const N: usize>(
     value: &JsValue,
 ) -> Result<[f64; N], Error> {
     let values = numbers(argument, expected, value)?;
-    values.try_into().map_err(|v: Vec<f64>| Error::WrongLength { argument, expected: N, actual: v.len() })
+    values.try_into().map_err(|v: Vec<f64>| Error::WrongLength {
+        argument,
+        expected: N,
+        actual: v.len(),
+    })
 }
 
 /// True when `value` is an array or typed array (the flat forms).
@@ -122,7 +148,10 @@ pub(crate) fn is_array_like(value: &JsValue) -> bool {
 
 /// True for a plain object (not null, not an array, not a typed array, not a function).
 pub(crate) fn is_plain_object(value: &JsValue) -> bool {
-    value.is_object() && !Array::is_array(value) && !js_sys::ArrayBuffer::is_view(value) && !value.is_function()
+    value.is_object()
+        && !Array::is_array(value)
+        && !js_sys::ArrayBuffer::is_view(value)
+        && !value.is_function()
 }
 
 /// A named numeric field of an object: `quaternion.w` and so on.
@@ -132,14 +161,25 @@ pub(crate) fn field(object: &JsValue, argument: &str, name: &str) -> Result<f64,
 }
 
 /// A 3×3 matrix given as three rows of three numbers.
-pub(crate) fn nested_matrix(argument: &'static str, value: &JsValue) -> Result<[[f64; 3]; 3], Error> {
+pub(crate) fn nested_matrix(
+    argument: &'static str,
+    value: &JsValue,
+) -> Result<[[f64; 3]; 3], Error> {
     let rows = Array::from(value);
     if rows.length() != 3 {
-        return Err(Error::WrongLength { argument, expected: 3, actual: rows.length() as usize });
+        return Err(Error::WrongLength {
+            argument,
+            expected: 3,
+            actual: rows.length() as usize,
+        });
     }
     let mut m = [[0.0; 3]; 3];
     for (r, row_value) in rows.iter().enumerate() {
-        let row = numbers(&format!("{argument}[{r}]"), "an array of 3 numbers", &row_value)?;
+        let row = numbers(
+            &format!("{argument}[{r}]"),
+            "an array of 3 numbers",
+            &row_value,
+        )?;
         if row.len() != 3 {
             return Err(Error::WrongType {
                 argument: format!("{argument}[{r}]"),
@@ -159,23 +199,36 @@ pub(crate) struct Options {
 
 impl Options {
     /// Reads the options argument, refusing unknown keys (typos like `degree`).
-    pub(crate) fn read(value: Option<JsValue>, known: &'static [&'static str], listing: &'static str) -> Result<Options, Error> {
+    pub(crate) fn read(
+        value: Option<JsValue>,
+        known: &'static [&'static str],
+        listing: &'static str,
+    ) -> Result<Options, Error> {
         let value = match value {
             None => return Ok(Options { object: None }),
             Some(v) if v.is_undefined() || v.is_null() => return Ok(Options { object: None }),
             Some(v) => v,
         };
         if !is_plain_object(&value) {
-            return Err(wrong_type("options", "an object such as { degrees: true }", &value));
+            return Err(wrong_type(
+                "options",
+                "an object such as { degrees: true }",
+                &value,
+            ));
         }
         let object: Object = value.unchecked_into();
         for key in Object::keys(&object).iter() {
             let name = key.as_string().unwrap_or_default();
             if !known.contains(&name.as_str()) {
-                return Err(Error::UnknownOptionName { name, known: listing });
+                return Err(Error::UnknownOptionName {
+                    name,
+                    known: listing,
+                });
             }
         }
-        Ok(Options { object: Some(object) })
+        Ok(Options {
+            object: Some(object),
+        })
     }
 
     fn get(&self, name: &str) -> Option<JsValue> {
@@ -188,7 +241,10 @@ impl Options {
     pub(crate) fn boolean(&self, name: &'static str) -> Result<Option<bool>, Error> {
         match self.get(name) {
             None => Ok(None),
-            Some(v) => v.as_bool().map(Some).ok_or_else(|| wrong_type(format!("options.{name}"), "true or false", &v)),
+            Some(v) => v
+                .as_bool()
+                .map(Some)
+                .ok_or_else(|| wrong_type(format!("options.{name}"), "true or false", &v)),
         }
     }
 
@@ -210,6 +266,8 @@ impl Options {
 
     /// The angle unit of the `degrees` option.
     pub(crate) fn unit(&self) -> Result<crate::AngleUnit, Error> {
-        Ok(crate::AngleUnit::from_degrees_flag(self.boolean("degrees")?.unwrap_or(false)))
+        Ok(crate::AngleUnit::from_degrees_flag(
+            self.boolean("degrees")?.unwrap_or(false),
+        ))
     }
 }

@@ -15,7 +15,10 @@ pub fn opt(code: &str) -> Option<JsValue> {
 
 /// The message of a thrown JS error.
 pub fn message(error: &JsValue) -> String {
-    error.dyn_ref::<js_sys::Error>().map(|e| String::from(e.message())).unwrap_or_else(|| format!("{error:?}"))
+    error
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_else(|| format!("{error:?}"))
 }
 
 /// Asserts a `TypeError` with exactly this message.
@@ -24,7 +27,11 @@ pub fn type_error<T>(result: Result<T, JsValue>, expected: &str) {
     match result {
         Ok(_) => panic!("expected TypeError {expected:?}, got Ok"),
         Err(e) => {
-            assert!(e.is_instance_of::<js_sys::TypeError>(), "not a TypeError: {}", message(&e));
+            assert!(
+                e.is_instance_of::<js_sys::TypeError>(),
+                "not a TypeError: {}",
+                message(&e)
+            );
             assert_eq!(message(&e), expected);
         }
     }
@@ -36,7 +43,11 @@ pub fn range_error<T>(result: Result<T, JsValue>, expected: &str) {
     match result {
         Ok(_) => panic!("expected RangeError {expected:?}, got Ok"),
         Err(e) => {
-            assert!(e.is_instance_of::<js_sys::RangeError>(), "not a RangeError: {}", message(&e));
+            assert!(
+                e.is_instance_of::<js_sys::RangeError>(),
+                "not a RangeError: {}",
+                message(&e)
+            );
             assert_eq!(message(&e), expected);
         }
     }
@@ -48,8 +59,16 @@ pub fn type_error_starting<T>(result: Result<T, JsValue>, prefix: &str) {
     match result {
         Ok(_) => panic!("expected TypeError {prefix:?}…, got Ok"),
         Err(e) => {
-            assert!(e.is_instance_of::<js_sys::TypeError>(), "not a TypeError: {}", message(&e));
-            assert!(message(&e).starts_with(prefix), "{:?} does not start with {prefix:?}", message(&e));
+            assert!(
+                e.is_instance_of::<js_sys::TypeError>(),
+                "not a TypeError: {}",
+                message(&e)
+            );
+            assert!(
+                message(&e).starts_with(prefix),
+                "{:?} does not start with {prefix:?}",
+                message(&e)
+            );
         }
     }
 }
@@ -57,7 +76,10 @@ pub fn type_error_starting<T>(result: Result<T, JsValue>, prefix: &str) {
 /// The numbers of a JS array or typed array.
 pub fn numbers(value: &JsValue) -> Vec<f64> {
     if js_sys::Array::is_array(value) {
-        js_sys::Array::from(value).iter().map(|v| v.as_f64().expect("a number")).collect()
+        js_sys::Array::from(value)
+            .iter()
+            .map(|v| v.as_f64().expect("a number"))
+            .collect()
     } else {
         js_sys::Float64Array::new(value).to_vec()
     }
