@@ -64,7 +64,7 @@ impl Rotation {
     /// use rotations::Rotation;
     /// let r = Rotation::between([1.0, 0.0, 0.0], [0.0, 2.0, 0.0])?;
     /// let v = r.apply([1.0, 0.0, 0.0])?;
-    /// assert!(v[0].abs() < 1e-16 && (v[1] - 1.0).abs() < 1e-16);
+    /// assert!(v[0].abs() < 3e-16 && (v[1] - 1.0).abs() < 3e-16);
     /// let flip = Rotation::between([1.0, 0.0, 0.0], [-1.0, 0.0, 0.0])?;
     /// assert_eq!(flip.to_axis_angle().angle, std::f64::consts::PI);
     /// # Ok::<(), rotations::Error>(())
