@@ -269,8 +269,12 @@ def accuracy_section(acc):
         for f in fails:
             inputs = ", ".join(repr(v) for v in f["input"])
             out = f["output"]
-            out_text = out[0] if len(out) < 2 else f"{out[0]} [{', '.join(repr(v) for v in out[1])}]" \
-                if isinstance(out[1], list) else f"{out[0]}: {out[1]}"
+            if len(out) < 2:
+                out_text = out[0]
+            elif isinstance(out[1], list):  # JSON has no NaN: the adapters write null
+                out_text = f"{out[0]} [{', '.join('NaN' if v is None else repr(v) for v in out[1])}]"
+            else:
+                out_text = f"{out[0]}: {out[1]}"
             rows.append([LIB_TITLES.get(f["library"], f["library"]), f["operation"] + (f" `{f['sequence']}`" if f["sequence"] else ""),
                          f["category"], f"`[{inputs}]`", f"`{out_text[:160]}`", f["failure"]])
         lines.append(table(["library", "operation", "family", "input", "output", "failure"], rows))
@@ -284,6 +288,16 @@ def fastest_peer(cells, peers):
         if v is not None and (best is None or v < best[1]):
             best = (p, v)
     return best
+
+
+def load_note(speed_node):
+    la = speed_node.get("loadavg")
+    if not la:
+        return ""
+    b, a = la["before"], la["after"]
+    return (f"Load average (1 min) when the Node run started: {b[0]:.2f}, when it ended: {a[0]:.2f}, "
+            f"on {os.cpu_count()} cores; a load above about 1 means other work shared the machine and "
+            "the times are noisier than the medians suggest.")
 
 
 def node_section(speed_node, speed_native):
@@ -436,7 +450,9 @@ def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date):
                     continue
                 mx = max((c["max"] for c in cells if c["max"] is not None), default=None)
                 f = sum(c["failures"] for c in cells)
-                row.append(sci(mx) + (f" **✗{f}**" if f else ""))
+                partial = [c for c in cells if c.get("of_sequences") and c["sequences"] < c["of_sequences"]]
+                row.append(sci(mx) + (f" **✗{f}**" if f else "")
+                           + (f" ({partial[0]['sequences']}/{partial[0]['of_sequences']} seq)" if partial else ""))
             rows.append(row)
         lines.append(table(["operation"] + [LIB_TITLES.get(n, n) for n in libs], rows))
     if speed_node:
@@ -513,13 +529,14 @@ def main(argv=None):
     if speed_node:
         doc += ["## Speed in Node", "",
                 f"One Node {speed_node['node']} process (bench/speed/node.mjs); every rep runs every column, in a "
-                "rotating order, each long enough (≥ 20 ms) for the clock, after a warm-up of ≥ 50 ms per column; "
+                "rotating order, each long enough (≥ 30 ms) for the clock, after a warm-up of ≥ 50 ms per column; "
                 "the table gives the median. Random unit quaternions, vectors in [−1, 1]³, ZYX angles "
                 f"away from lock; slerp at t = 0.3. Before timing, every column's output on {speed_node['check']['n']:,} "
                 "elements is checked against the batch API's (largest difference: "
                 + sci(max((v for op in speed_node["check"]["max_deviation"].values() for k, v in op.items()
                            if isinstance(v, (int, float)) and "f32" not in k), default=0))
                 + " for the f64 columns).", "",
+                load_note(speed_node), "",
                 node_section(speed_node, speed_native), ""]
     if speed_native:
         doc += ["## Speed natively (Rust, release, LTO)", "",

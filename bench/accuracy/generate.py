@@ -149,7 +149,7 @@ def main(argv=None):
     args.output.write_text(json.dumps(doc, allow_nan=False) + "\n", encoding="utf-8")
     counts = Counter(c["operation"] for c in cases)
     print(f"accuracy cases: {len(cases)} ({', '.join(f'{op} {n}' for op, n in counts.items())}) "
-          f"in {time.perf_counter() - start:.1f} s -> {args.output.relative_to(ROOT)}")
+          f"in {time.perf_counter() - start:.1f} s -> {args.output}")
 
 
 if __name__ == "__main__":

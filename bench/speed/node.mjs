@@ -12,6 +12,7 @@
 // allocates its buffers once here and whose closure only runs the kernel.
 
 import { writeFileSync } from "node:fs";
+import { loadavg } from "node:os";
 import * as rotations from "../../pkg/node/index.js";
 import * as THREE from "three";
 import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
@@ -439,7 +440,7 @@ function check(log) {
 // ---------------------------------------------------------------------------
 // the measuring loop
 
-const MIN_REP_NS = 20e6; // each rep runs a column long enough for the clock: >= 20 ms
+const MIN_REP_NS = 30e6; // each rep runs a column long enough for the clock: >= 30 ms
 const WARMUP_NS = 50e6; // and the warm-up at least this long (JIT tiers)
 
 const now = () => process.hrtime.bigint();
@@ -508,11 +509,13 @@ function main() {
   const repsSmall = Number(opt("--reps-small", "9"));
   const repsLarge = Number(opt("--reps-large", "5"));
   const sizes = opt("--sizes", "10000,1000000").split(",").map(Number);
+  const loadBefore = loadavg();
   const results = [];
   const agreement = check((s) => console.error(s));
   for (const n of sizes) results.push(measure(n, n <= 100000 ? repsSmall : repsLarge, (s) => console.error(s)));
   const doc = {
     node: process.version,
+    loadavg: { before: loadBefore, after: loadavg() }, // 1, 5, 15 minutes: other work on the machine
     columns: COLUMNS.map((c) => ({ name: c.name, group: c.group })),
     ops: OPS,
     check: { n: CHECK_N, tolerance: CHECK_TOLERANCE, reference: COLUMNS[0].name, max_deviation: agreement },
