@@ -10,14 +10,14 @@ use crate::{Error, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 
 /// A typed array argument, copied into Rust as `f64` (a Float32Array is
 /// widened by the JS engine, exactly), and whether results go back as `f32`.
-struct Numbers {
-    values: Vec<f64>,
-    single: bool,
+pub(crate) struct Numbers {
+    pub(crate) values: Vec<f64>,
+    pub(crate) single: bool,
 }
 
 const TYPED_EXPECTED: &str = "a Float64Array or a Float32Array";
 
-fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
+pub(crate) fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
     if value.is_instance_of::<Float64Array>() {
         Ok(Numbers {
             values: typed_array_numbers(value),
@@ -39,7 +39,7 @@ fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
 
 /// The result as a typed array of the input's element type; `f32` results
 /// are rounded once, by the JS engine.
-fn typed_result(values: &[f64], single: bool) -> JsValue {
+pub(crate) fn typed_result(values: &[f64], single: bool) -> JsValue {
     let wide = Float64Array::from(values);
     if single {
         Float32Array::new(&wide).into()

@@ -5,11 +5,17 @@
 
 mod batch;
 mod error;
+mod fitting;
 mod rotation;
+mod sequence;
 mod slerp;
+mod spline;
 mod types;
 mod values;
 
 pub use batch::{compose_quaternions, convert, rotate_vectors, slerp_quaternions};
+pub use fitting::{align_vectors, random_quaternions};
 pub use rotation::JsRotation;
+pub use sequence::{continuous_quaternions, unwrap_euler_angles_js};
 pub use slerp::JsSlerp;
+pub use spline::JsRotationSpline;

@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 use super::error::{to_js, OrThrow};
 use super::values::{
@@ -478,6 +479,58 @@ impl JsRotation {
             .or_throw(F)
     }
 
+    /// Slerp along the longer arc (the other way round). For rotations exactly
+    /// 180° apart it takes the arc `slerp` does not; between equal rotations
+    /// it throws a `RangeError` (the long way has no direction).
+    ///
+    /// @example
+    /// Rotation.identity().slerpLong(Rotation.fromRotationVector([0, 0, 0.5]), 0.5); // 180° − 0.25 rad about −z
+    #[wasm_bindgen(js_name = slerpLong)]
+    pub fn slerp_long(
+        &self,
+        other: &JsRotation,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+    ) -> Result<JsRotation, JsValue> {
+        const F: &str = "slerpLong";
+        let t = number("t", &t).or_throw(F)?;
+        self.inner
+            .slerp_long(&other.inner, t)
+            .map(Into::into)
+            .or_throw(F)
+    }
+
+    /// Normalised linear interpolation of the quaternions (shortest path): on
+    /// the same arc as `slerp` and cheaper, but not constant-speed.
+    ///
+    /// @example
+    /// a.nlerp(b, 0.5); // the same midpoint as a.slerp(b, 0.5)
+    pub fn nlerp(
+        &self,
+        other: &JsRotation,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+    ) -> Result<JsRotation, JsValue> {
+        const F: &str = "nlerp";
+        let t = number("t", &t).or_throw(F)?;
+        self.inner
+            .nlerp(&other.inner, t)
+            .map(Into::into)
+            .or_throw(F)
+    }
+
+    /// The fractional power `Rᵗ`: the same axis, `exponent` times the angle
+    /// (the angle taken in [0, π]); `pow(-1)` is the inverse.
+    ///
+    /// @example
+    /// Rotation.fromRotationVector([0, 0.6, 0]).pow(0.5).toRotationVector(); // [0, 0.3, 0]
+    pub fn pow(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] exponent: JsValue,
+    ) -> Result<JsRotation, JsValue> {
+        const F: &str = "pow";
+        let exponent = number("exponent", &exponent).or_throw(F)?;
+        self.inner.pow(exponent).map(Into::into).or_throw(F)
+    }
+
     /// True when the geodesic angle between the two is at most `tolerance`
     /// radians (default 1e-12); `q` and `-q` are equal.
     ///
@@ -514,5 +567,80 @@ impl JsRotation {
             n(q.y),
             n(q.z)
         )
+    }
+}
+
+const ROTATIONS_EXPECTED: &str =
+    "an array of Rotation objects or of numbers (x,y,z,w per rotation)";
+
+/// Reads rotations given as an array of `Rotation` objects (each read through
+/// its public `toQuaternionArray()`, so the caller's objects stay usable) or
+/// as flat x,y,z,w numbers.
+pub(crate) fn read_rotations(
+    function: &str,
+    argument: &'static str,
+    value: &JsValue,
+) -> Result<Vec<Rotation>, JsValue> {
+    if js_sys::Array::is_array(value) {
+        let array = js_sys::Array::from(value);
+        if array.length() > 0 && array.get(0).is_object() {
+            return array
+                .iter()
+                .enumerate()
+                .map(|(i, item)| read_rotation_object(function, argument, i, &item))
+                .collect();
+        }
+    }
+    let flat = super::values::numbers(argument, ROTATIONS_EXPECTED, value).or_throw(function)?;
+    let count = crate::batch::element_count(argument, flat.len(), 4, || {
+        "a quaternion (x,y,z,w)".to_owned()
+    })
+    .or_throw(function)?;
+    (0..count)
+        .map(|i| {
+            let q = [
+                flat[4 * i],
+                flat[4 * i + 1],
+                flat[4 * i + 2],
+                flat[4 * i + 3],
+            ];
+            Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw).map_err(|e| e.at_index(i))
+        })
+        .collect::<Result<Vec<_>, Error>>()
+        .or_throw(function)
+}
+
+fn read_rotation_object(
+    function: &str,
+    argument: &str,
+    index: usize,
+    item: &JsValue,
+) -> Result<Rotation, JsValue> {
+    let not_a_rotation = |actual: String| {
+        Err(Error::WrongType {
+            argument: format!("{argument}[{index}]"),
+            expected: "a Rotation",
+            actual,
+        })
+        .or_throw(function)
+    };
+    let method = js_sys::Reflect::get(item, &JsValue::from_str("toQuaternionArray"))
+        .unwrap_or(JsValue::UNDEFINED);
+    let Some(method) = method.dyn_ref::<js_sys::Function>() else {
+        return not_a_rotation(super::values::describe(item));
+    };
+    match method.call0(item) {
+        Ok(q) => {
+            let values =
+                fixed_numbers::<4>("quaternion", QUATERNION_EXPECTED, &q).or_throw(function)?;
+            Rotation::from_quaternion_array(values, QuaternionOrder::Xyzw).or_throw(function)
+        }
+        Err(e) => {
+            let message = e
+                .dyn_ref::<js_sys::Error>()
+                .map(|e| String::from(e.message()))
+                .unwrap_or_default();
+            not_a_rotation(format!("one that cannot be read ({message})"))
+        }
     }
 }

@@ -4,10 +4,9 @@ use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 use super::error::OrThrow;
-use super::rotation::JsRotation;
+use super::rotation::{read_rotations, JsRotation};
 use super::values::{number, numbers};
-use crate::batch::element_count;
-use crate::{Error, KeyframeSlerp, QuaternionOrder, Rotation};
+use crate::{KeyframeSlerp, QuaternionOrder};
 
 /// Piecewise slerp through keyframes at strictly increasing times, like
 /// scipy's `Slerp`. Times outside the keys throw a `RangeError` (as scipy raises).
@@ -23,39 +22,19 @@ pub struct JsSlerp {
 #[wasm_bindgen(js_class = Slerp)]
 impl JsSlerp {
     /// Keyframes: `times` (at least 2, strictly increasing) and one x,y,z,w
-    /// quaternion per time, flat (4 numbers per key).
+    /// quaternion per time, flat (4 numbers per key), or an array of `Rotation`s.
     ///
     /// @example
     /// new Slerp([0, 2], [0, 0, 0, 1, 1, 0, 0, 0]);
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] times: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] quaternions: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | Rotation[]")]
+        quaternions: JsValue,
     ) -> Result<JsSlerp, JsValue> {
         const F: &str = "Slerp";
         let times = numbers("times", "an array of numbers", &times).or_throw(F)?;
-        let flat = numbers(
-            "quaternions",
-            "an array of numbers (x,y,z,w per key)",
-            &quaternions,
-        )
-        .or_throw(F)?;
-        let count = element_count("quaternions", flat.len(), 4, || {
-            "a quaternion (x,y,z,w)".to_owned()
-        })
-        .or_throw(F)?;
-        let rotations = (0..count)
-            .map(|i| {
-                let q = [
-                    flat[4 * i],
-                    flat[4 * i + 1],
-                    flat[4 * i + 2],
-                    flat[4 * i + 3],
-                ];
-                Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw).map_err(|e| e.at_index(i))
-            })
-            .collect::<Result<Vec<_>, Error>>()
-            .or_throw(F)?;
+        let rotations = read_rotations(F, "quaternions", &quaternions)?;
         Ok(JsSlerp {
             inner: KeyframeSlerp::new(times, rotations).or_throw(F)?,
         })
