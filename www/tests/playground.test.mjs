@@ -147,6 +147,14 @@ test("a non-orthogonal matrix offers the nearest rotation, which the button appl
   close(await fields(page, "panel-quat"), Array.from(nearest.toQuaternionArray("xyzw")), 1e-8);
   assert.equal(await shown(page, "#matrix-error"), false);
   assert.match(await text(page, "#matrix-note"), /nearest rotation/);
+  // The link records the typed matrix and the choice; opening it does the same again.
+  await page.waitForFunction(() => location.hash.includes("ortho=1"));
+  const again = await open(env, await page.evaluate(() => location.hash));
+  close(await fields(again, "panel-matrix"), nearest.toMatrix().flat(), 1e-8);
+  await again.locator("#copy-code").click();
+  assert.match(await text(again, "#code"), /Rotation\.fromMatrix\(\[\[1, 0\.1, 0\], \[0, 1, 0\], \[0, 0, 1\]\], \{ orthonormalize: true \}\)/);
+  noProblems(again);
+  await again.close();
   noProblems(page);
   await page.close();
 });
@@ -204,6 +212,10 @@ test("the URL hash round-trips the state", async () => {
   assert.ok(await again.locator("input[name=units][value=rad]").isChecked());
   assert.ok(await again.locator("input[name=order][value=wxyz]").isChecked());
   assert.equal(await shown(again, "#link-error"), false);
+  // Editing the address bar's hash loads the new state.
+  await again.evaluate(() => { location.hash = "#units=deg&seq=ZYX&from=rotvec&r=0,0,45"; });
+  await again.waitForFunction(() => document.getElementById("rotvec-2").value === "45");
+  close(await fields(again, "panel-axis"), [0, 0, 1, 45]);
   noProblems(page);
   noProblems(again);
   await page.close();
