@@ -551,7 +551,8 @@ def main(argv=None):
             COMMAND + "   # installs what it needs (scripts/setup.sh, bench/setup.sh), builds pkg/, runs everything",
             "```", "",
             "Quicker runs for development: `BENCH_SIZES=10000 BENCH_REPS_SMALL=5 bench/run.sh` "
-            "(after `make pkg`). The intermediate results are in bench/out/*.json.", ""]
+            "(after `make pkg`). The intermediate results are in bench/out/*.json, every rep's time included "
+            "(`samples`).", ""]
     (ROOT / "BENCHMARKS.md").write_text("\n".join(doc), encoding="utf-8")
 
     if not args.no_readme:

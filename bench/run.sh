@@ -6,7 +6,7 @@
 #   BENCH_SIZES=10000 BENCH_REPS_SMALL=5 bench/run.sh     a quicker look while developing
 #
 # Environment: BENCH_SIZES (default 10000,1000000), BENCH_REPS_SMALL (reps at
-# N <= 100,000, default 9), BENCH_REPS_LARGE (default 5), BENCH_NO_README=1 to
+# N <= 100,000, default 11), BENCH_REPS_LARGE (default 7), BENCH_NO_README=1 to
 # leave README.md alone. Intermediate results go to bench/out/ (not committed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,8 +20,8 @@ out=bench/out
 py=bench/.venv/bin/python
 native=bench/native/target/release/rotations-bench-native
 sizes=${BENCH_SIZES:-10000,1000000}
-reps_small=${BENCH_REPS_SMALL:-9}
-reps_large=${BENCH_REPS_LARGE:-5}
+reps_small=${BENCH_REPS_SMALL:-11}
+reps_large=${BENCH_REPS_LARGE:-7}
 mkdir -p "$out"
 rm -f "$out"/*.json
 

@@ -61,8 +61,8 @@ OPERATIONS = {
 }
 CATEGORIES = {
     "random": "random",
-    "near_zero": "angle 1e-12 from 0",
-    "near_pi": "angle 1e-12 from π",
+    "near_zero": "angle 1e-12 from 0 (and some 1e-15 … 1e-8)",
+    "near_pi": "angle 1e-12 from π (and some 1e-15 … 1e-8)",
     "exactly_pi": "exactly π",
     "euler_near_lock": "middle angle 1e-10 from lock",
     "euler_at_lock": "at gimbal lock",

@@ -2,7 +2,7 @@
 // process, interleaved (every rep runs every column, in a rotating order), the
 // median of the reps after a warm-up. Nothing here asserts a time.
 //
-//   node bench/speed/node.mjs OUT.json [--reps-small 9] [--reps-large 5] [--sizes 10000,1000000]
+//   node bench/speed/node.mjs OUT.json [--reps-small 11] [--reps-large 7] [--sizes 10000,1000000]
 //
 // Adding a column is one adapter: a function (op, data) -> a closure that
 // processes all N elements of `data` once (or null: "n/a"), pushed onto COLUMNS.
@@ -489,7 +489,8 @@ function measure(n, reps, log) {
     COLUMNS.forEach((c, k) => {
       ns[c.name] = errors[k] ? { error: errors[k] } : typeof runs[k] === "function" ? median(times[k]) : null;
     });
-    ops[op.key] = { label: op.label, ns };
+    const samples = Object.fromEntries(COLUMNS.map((c, k) => [c.name, times[k]]));
+    ops[op.key] = { label: op.label, ns, samples };
     log(`node N=${n} ${op.label}: ` + COLUMNS.map((c) => {
       const x = ns[c.name];
       return `${c.name} ${x === null ? "n/a" : typeof x === "number" ? x.toFixed(1) : "error"}`;
@@ -506,8 +507,8 @@ function main() {
     const k = args.indexOf(name);
     return k >= 0 ? args[k + 1] : dflt;
   };
-  const repsSmall = Number(opt("--reps-small", "9"));
-  const repsLarge = Number(opt("--reps-large", "5"));
+  const repsSmall = Number(opt("--reps-small", "11"));
+  const repsLarge = Number(opt("--reps-large", "7"));
   const sizes = opt("--sizes", "10000,1000000").split(",").map(Number);
   const loadBefore = loadavg();
   const results = [];

@@ -471,8 +471,8 @@ const COLUMNS: [&str; 6] = ["rotations f64", "rotations f32", "glam f64", "glam 
 const MIN_REP_SECONDS: f64 = 0.02;
 
 fn speed(out_path: &str, args: &[String]) {
-    let mut reps_small = 9usize;
-    let mut reps_large = 5usize;
+    let mut reps_small = 11usize;
+    let mut reps_large = 7usize;
     let mut sizes = vec![10_000usize, 1_000_000];
     let mut k = 0;
     while k < args.len() {
@@ -525,9 +525,10 @@ fn speed(out_path: &str, args: &[String]) {
             }
             drop(kernels);
             black_box((&o1, &o2, &o3, &o4, &o5, &o6));
+            let samples: BTreeMap<&str, Vec<f64>> = COLUMNS.iter().zip(times.iter()).map(|(&c, t)| (c, t.clone())).collect();
             let row: BTreeMap<&str, f64> = COLUMNS.iter().zip(times).map(|(&c, t)| (c, median(t))).collect();
             eprintln!("native N={n} {label}: {}", COLUMNS.iter().map(|c| format!("{c} {:.1}", row[c])).collect::<Vec<_>>().join(", "));
-            table.insert(op, json!({"label": label, "ns": row}));
+            table.insert(op, json!({"label": label, "ns": row, "samples": samples}));
         }
         results.push(json!({"n": n, "reps": reps, "ops": table}));
     }
