@@ -290,14 +290,14 @@ def fastest_peer(cells, peers):
     return best
 
 
-def load_note(speed_node):
-    la = speed_node.get("loadavg")
-    if not la:
+def load_note(speed, what):
+    la = speed.get("loadavg") if speed else None
+    if not la or not la.get("before") or not la.get("after"):
         return ""
     b, a = la["before"], la["after"]
-    return (f"Load average (1 min) when the Node run started: {b[0]:.2f}, when it ended: {a[0]:.2f}, "
-            f"on {os.cpu_count()} cores; a load above about 1 means other work shared the machine and "
-            "the times are noisier than the medians suggest.")
+    return (f"Load average (1 min) when the {what} run started: {b[0]:.2f}, when it ended: {a[0]:.2f}, "
+            f"on {os.cpu_count()} cores; above about 1, other work shared the machine and the times "
+            "are noisier than the medians suggest (ratios between two runs most of all).")
 
 
 def node_section(speed_node, speed_native):
@@ -536,12 +536,13 @@ def main(argv=None):
                 + sci(max((v for op in speed_node["check"]["max_deviation"].values() for k, v in op.items()
                            if isinstance(v, (int, float)) and "f32" not in k), default=0))
                 + " for the f64 columns).", "",
-                load_note(speed_node), "",
+                load_note(speed_node, "Node"), "",
                 node_section(speed_node, speed_native), ""]
     if speed_native:
         doc += ["## Speed natively (Rust, release, LTO)", "",
                 "bench/native: the same operations, interleaved and timed the same way "
                 f"(glam {vers.get('glam', '?')}, nalgebra {vers.get('nalgebra', '?')}).", "",
+                load_note(speed_native, "native"), "",
                 native_section(speed_native, speed_node), ""]
     if bundle_rows:
         doc += ["## Bundle size", "",

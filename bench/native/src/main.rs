@@ -461,6 +461,13 @@ fn memcpy_f64<'a>(_op: &str, src: &'a Vec<f64>, out: &'a mut Vec<f64>) -> Kernel
     Box::new(move || out.copy_from_slice(src))
 }
 
+/// The 1, 5 and 15 minute load averages (other work on the machine), if known.
+fn loadavg() -> Vec<f64> {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|t| t.split_whitespace().take(3).filter_map(|x| x.parse().ok()).collect())
+        .unwrap_or_default()
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let k = v.len();
@@ -485,6 +492,7 @@ fn speed(out_path: &str, args: &[String]) {
         }
         k += 2;
     }
+    let load_before = loadavg();
     let mut results = vec![];
     for &n in &sizes {
         let data = make_data(n);
@@ -532,7 +540,7 @@ fn speed(out_path: &str, args: &[String]) {
         }
         results.push(json!({"n": n, "reps": reps, "ops": table}));
     }
-    let doc = json!({"columns": COLUMNS, "ops": OPS.iter().map(|o| o.0).collect::<Vec<_>>(), "sizes": results,
+    let doc = json!({"loadavg": {"before": load_before, "after": loadavg()}, "columns": COLUMNS, "ops": OPS.iter().map(|o| o.0).collect::<Vec<_>>(), "sizes": results,
                      "glam": pinned("glam"), "nalgebra": pinned("nalgebra")});
     std::fs::write(out_path, serde_json::to_string_pretty(&doc).unwrap() + "\n").expect("write speed results");
 }
