@@ -155,6 +155,25 @@ fn matrix_of(map: impl Fn(DVec3) -> DVec3) -> DMat3 {
     DMat3::from_cols(map(DVec3::X), map(DVec3::Y), map(DVec3::Z))
 }
 
+/// The cubic from 0 (tangent `start`) to `rho` (tangent `end`) at `s` in [0, 1],
+/// tangents per unit of `s`: `h10 start + h01 rho + h11 end`.
+fn hermite(start: DVec3, rho: DVec3, end: DVec3, s: f64) -> DVec3 {
+    let r = 1.0 - s;
+    start * (s * r * r) + rho * (s * s * (3.0 - 2.0 * s)) + end * (s * s * (s - 1.0))
+}
+
+/// d/ds of [`hermite`].
+fn hermite_rate(start: DVec3, rho: DVec3, end: DVec3, s: f64) -> DVec3 {
+    start * ((1.0 - s) * (1.0 - 3.0 * s))
+        + rho * (6.0 * s * (1.0 - s))
+        + end * (s * (3.0 * s - 2.0))
+}
+
+/// d²/ds² of [`hermite`].
+fn hermite_acceleration(start: DVec3, rho: DVec3, end: DVec3, s: f64) -> DVec3 {
+    start * (6.0 * s - 4.0) + rho * (6.0 - 12.0 * s) + end * (6.0 * s - 2.0)
+}
+
 /// `(later − earlier) / scale` without overflow for times near ±f64::MAX
 /// (`scale` is a power of two, so the division is exact).
 fn scaled_difference(later: f64, earlier: f64, scale: f64) -> f64 {
@@ -166,8 +185,8 @@ fn scaled_difference(later: f64, earlier: f64, scale: f64) -> f64 {
     }
 }
 
-/// Rounds of the nonlinear fixed-point iteration at most.
-const MAX_ROUNDS: usize = 100;
+/// Newton iterations at most (it converges quadratically; a few are typical).
+const MAX_NEWTON_STEPS: usize = 60;
 
 /// A C² rotation spline through keyframes: continuous angular velocity and
 /// acceleration, zero angular acceleration at both ends (natural). See the
@@ -192,8 +211,10 @@ pub struct RotationSpline {
     rotations: Vec<Rotation>,
     /// Times are divided by this power of two inside.
     scale: f64,
-    /// Per segment: θ(τ) = c1 τ + c2 τ² + c3 τ³ (τ in scaled time).
-    coefficients: Vec<[DVec3; 3]>,
+    /// Per segment, the Hermite form of θ: `[Δ·ω_i, ρ_i, Δ·θ̇(Δ)]` and Δ
+    /// (scaled time), evaluated in the Hermite basis, which keeps full
+    /// accuracy where power-basis coefficients would cancel.
+    segments: Vec<([DVec3; 3], f64)>,
 }
 
 impl RotationSpline {
@@ -231,47 +252,34 @@ impl RotationSpline {
             .map(|r| matrix_of(|v| jacobian_inverse(*r, v)))
             .collect();
 
-        let mut omega = vec![DVec3::ZERO; n + 1];
-        let mut nonlinear = vec![DVec3::ZERO; n];
-        for _ in 0..MAX_ROUNDS {
-            let next = solve_rates(&dt, &rho, &jac, &jac_inv, &nonlinear);
-            let change = next
-                .iter()
-                .zip(&omega)
-                .map(|(a, b)| (*a - *b).length())
-                .fold(0.0, f64::max);
-            let size = next.iter().map(|w| w.length()).fold(0.0, f64::max);
-            omega = next;
-            for i in 0..n {
-                nonlinear[i] = jacobian_rate_term(rho[i], jac_inv[i] * omega[i + 1]);
-            }
-            if change <= 4.0 * f64::EPSILON * size {
-                break;
-            }
-        }
-        let coefficients: Vec<[DVec3; 3]> = (0..n)
+        let equations = RateEquations {
+            dt: &dt,
+            rho: &rho,
+            jac: &jac,
+            jac_inv: &jac_inv,
+        };
+        let omega = equations.solve()?;
+        let segments: Vec<([DVec3; 3], f64)> = (0..n)
             .map(|i| {
-                let d = dt[i];
-                let end_rate = jac_inv[i] * omega[i + 1];
-                let a = rho[i] - omega[i] * d;
-                let b = end_rate - omega[i];
-                [
-                    omega[i],
-                    (a * (3.0 / d) - b) / d,
-                    (b - a * (2.0 / d)) / (d * d),
-                ]
+                (
+                    [omega[i] * dt[i], rho[i], jac_inv[i] * omega[i + 1] * dt[i]],
+                    dt[i],
+                )
             })
             .collect();
-        if coefficients.iter().flatten().any(|c| !c.is_finite()) {
+        if segments
+            .iter()
+            .any(|(h, _)| h.iter().any(|c| !c.is_finite()))
+        {
             return Err(Error::Overflow {
-                argument: "spline coefficients (key times too close together)",
+                argument: "spline rates (key times too close together)",
             });
         }
         Ok(RotationSpline {
             times,
             rotations,
             scale,
-            coefficients,
+            segments,
         })
     }
 
@@ -280,15 +288,17 @@ impl RotationSpline {
         &self.times
     }
 
-    /// Segment, scaled local time, θ, θ̇ and θ̈ at time `t`.
+    /// Segment, θ, θ̇ and θ̈ (per scaled time) at time `t`.
     fn local(&self, t: f64) -> Result<(usize, DVec3, DVec3, DVec3), Error> {
         let i = segment(&self.times, t)?;
-        let tau = scaled_difference(t, self.times[i], self.scale);
-        let [c1, c2, c3] = self.coefficients[i];
-        let theta = ((c3 * tau + c2) * tau + c1) * tau;
-        let rate = (c3 * (3.0 * tau) + c2 * 2.0) * tau + c1;
-        let acceleration = c3 * (6.0 * tau) + c2 * 2.0;
-        Ok((i, theta, rate, acceleration))
+        let ([start, rho, end], d) = self.segments[i];
+        let s = (scaled_difference(t, self.times[i], self.scale) / d).clamp(0.0, 1.0);
+        Ok((
+            i,
+            hermite(start, rho, end, s),
+            hermite_rate(start, rho, end, s) / d,
+            hermite_acceleration(start, rho, end, s) / (d * d),
+        ))
     }
 
     fn rotation_at(&self, i: usize, theta: DVec3) -> Result<Rotation, Error> {
@@ -319,50 +329,144 @@ impl RotationSpline {
     }
 }
 
-/// Solves the block-tridiagonal system of the module documentation for the
-/// body angular velocities at the keys (block Thomas elimination; the
-/// diagonal blocks dominate, so no pivoting is needed).
-fn solve_rates(
-    dt: &[f64],
-    rho: &[DVec3],
-    jac: &[DMat3],
-    jac_inv: &[DMat3],
-    nonlinear: &[DVec3],
-) -> Vec<DVec3> {
-    let n = dt.len();
-    let identity = DMat3::IDENTITY;
-    let lower = |k: usize| jac[k - 1] * (2.0 / dt[k - 1]);
-    let upper = |k: usize| jac_inv[k] * (2.0 / dt[k]);
-    let diagonal = |k: usize| {
-        let left = if k > 0 { 4.0 / dt[k - 1] } else { 0.0 };
-        let right = if k < n { 4.0 / dt[k] } else { 0.0 };
-        identity * (left + right)
-    };
-    let rhs = |k: usize| {
+/// The equations for the body angular velocities at the keys (module
+/// documentation): block-tridiagonal in the rates, plus the nonlinear term
+/// `N_{k−1}(ω_k)`, which is quadratic in `ω_k`.
+struct RateEquations<'a> {
+    dt: &'a [f64],
+    rho: &'a [DVec3],
+    jac: &'a [DMat3],
+    jac_inv: &'a [DMat3],
+}
+
+impl RateEquations<'_> {
+    fn segments(&self) -> usize {
+        self.dt.len()
+    }
+
+    fn lower(&self, k: usize) -> DMat3 {
+        self.jac[k - 1] * (2.0 / self.dt[k - 1])
+    }
+
+    fn upper(&self, k: usize) -> DMat3 {
+        self.jac_inv[k] * (2.0 / self.dt[k])
+    }
+
+    fn diagonal(&self, k: usize) -> f64 {
+        let left = if k > 0 { 4.0 / self.dt[k - 1] } else { 0.0 };
+        let right = if k < self.segments() {
+            4.0 / self.dt[k]
+        } else {
+            0.0
+        };
+        left + right
+    }
+
+    fn rhs(&self, k: usize) -> DVec3 {
         let mut r = DVec3::ZERO;
         if k > 0 {
-            r += rho[k - 1] * (6.0 / (dt[k - 1] * dt[k - 1])) - nonlinear[k - 1];
+            r += self.rho[k - 1] * (6.0 / (self.dt[k - 1] * self.dt[k - 1]));
         }
-        if k < n {
-            r += rho[k] * (6.0 / (dt[k] * dt[k]));
+        if k < self.segments() {
+            r += self.rho[k] * (6.0 / (self.dt[k] * self.dt[k]));
         }
         r
-    };
-    let mut d = Vec::with_capacity(n + 1);
-    let mut r = Vec::with_capacity(n + 1);
-    d.push(diagonal(0));
-    r.push(rhs(0));
-    for k in 1..=n {
-        let m = lower(k) * d[k - 1].inverse();
-        d.push(diagonal(k) - m * upper(k - 1));
-        r.push(rhs(k) - m * r[k - 1]);
     }
-    let mut omega = vec![DVec3::ZERO; n + 1];
-    omega[n] = d[n].inverse() * r[n];
-    for k in (0..n).rev() {
-        omega[k] = d[k].inverse() * (r[k] - upper(k) * omega[k + 1]);
+
+    /// `N_{k−1}(ω_k)`, the end-of-segment nonlinear term of segment k − 1.
+    fn nonlinear(&self, k: usize, omega: DVec3) -> DVec3 {
+        jacobian_rate_term(self.rho[k - 1], self.jac_inv[k - 1] * omega)
     }
-    omega
+
+    /// `F(ω)`: zero at the solution.
+    fn residual(&self, omega: &[DVec3]) -> Vec<DVec3> {
+        let n = self.segments();
+        (0..=n)
+            .map(|k| {
+                let mut f = omega[k] * self.diagonal(k) - self.rhs(k);
+                if k > 0 {
+                    f += self.lower(k) * omega[k - 1] + self.nonlinear(k, omega[k]);
+                }
+                if k < n {
+                    f += self.upper(k) * omega[k + 1];
+                }
+                f
+            })
+            .collect()
+    }
+
+    /// The Newton step `δ` with `F'(ω) δ = −F`, by block elimination (the
+    /// diagonal blocks dominate, so no pivoting is needed). The derivative of
+    /// the quadratic term is exact: `f(v + u) − f(v) − f(u)` for quadratic `f`.
+    fn newton_step(&self, omega: &[DVec3], residual: &[DVec3]) -> Vec<DVec3> {
+        let n = self.segments();
+        let diagonal_block = |k: usize| {
+            let mut d = DMat3::IDENTITY * self.diagonal(k);
+            if k > 0 {
+                let (rho, jac_inv) = (self.rho[k - 1], self.jac_inv[k - 1]);
+                let v = jac_inv * omega[k];
+                let f = |x: DVec3| jacobian_rate_term(rho, x);
+                d += matrix_of(|e| {
+                    let u = jac_inv * e;
+                    f(v + u) - f(v) - f(u)
+                });
+            }
+            d
+        };
+        let mut d = Vec::with_capacity(n + 1);
+        let mut r = Vec::with_capacity(n + 1);
+        d.push(diagonal_block(0));
+        r.push(-residual[0]);
+        for k in 1..=n {
+            let m = self.lower(k) * d[k - 1].inverse();
+            d.push(diagonal_block(k) - m * self.upper(k - 1));
+            r.push(-residual[k] - m * r[k - 1]);
+        }
+        let mut step = vec![DVec3::ZERO; n + 1];
+        step[n] = d[n].inverse() * r[n];
+        for k in (0..n).rev() {
+            step[k] = d[k].inverse() * (r[k] - self.upper(k) * step[k + 1]);
+        }
+        step
+    }
+
+    /// Solves `F(ω) = 0` by Newton's method with backtracking, from ω = 0
+    /// (whose first step is the solution of the linear part).
+    fn solve(&self) -> Result<Vec<DVec3>, Error> {
+        let largest = |v: &[DVec3]| v.iter().map(|x| x.abs().max_element()).fold(0.0, f64::max);
+        let mut omega = vec![DVec3::ZERO; self.segments() + 1];
+        let mut residual = self.residual(&omega);
+        for _ in 0..MAX_NEWTON_STEPS {
+            let step = self.newton_step(&omega, &residual);
+            if !step.iter().all(|s| s.is_finite()) {
+                break;
+            }
+            let full: Vec<DVec3> = omega.iter().zip(&step).map(|(w, s)| *w + *s).collect();
+            if largest(&step) <= 8.0 * f64::EPSILON * largest(&full) {
+                return Ok(full);
+            }
+            let size = largest(&residual);
+            let mut lambda = 1.0;
+            loop {
+                let trial: Vec<DVec3> = omega
+                    .iter()
+                    .zip(&step)
+                    .map(|(w, s)| *w + *s * lambda)
+                    .collect();
+                let trial_residual = self.residual(&trial);
+                if largest(&trial_residual) < size || lambda < 1.0 / 1024.0 {
+                    omega = trial;
+                    residual = trial_residual;
+                    break;
+                }
+                lambda *= 0.5;
+            }
+        }
+        Err(Error::Undefined {
+            what: "the C² spline equations have no solution reachable from these keys (a rotation between \
+                   neighbouring keys is too fast for their spacing); add keys or use Slerp",
+        })
+    }
 }
 
 #[cfg(test)]
@@ -417,14 +521,22 @@ mod continuity_tests {
 
     /// Body angular velocity and acceleration at the end of segment i (τ = Δ_i).
     fn end_of_segment(s: &RotationSpline, i: usize) -> (DVec3, DVec3) {
-        let d = scaled_difference(s.times[i + 1], s.times[i], s.scale);
-        let [c1, c2, c3] = s.coefficients[i];
-        let theta = ((c3 * d + c2) * d + c1) * d;
-        let rate = (c3 * (3.0 * d) + c2 * 2.0) * d + c1;
-        let acc = c3 * (6.0 * d) + c2 * 2.0;
+        let ([start, rho, end], d) = s.segments[i];
+        let theta = hermite(start, rho, end, 1.0);
+        let rate = hermite_rate(start, rho, end, 1.0) / d;
+        let acc = hermite_acceleration(start, rho, end, 1.0) / (d * d);
         (
             jacobian(theta, rate),
             jacobian(theta, acc) + jacobian_rate_term(theta, rate),
+        )
+    }
+
+    /// Body angular velocity and acceleration at the start of segment i.
+    fn start_of_segment(s: &RotationSpline, i: usize) -> (DVec3, DVec3) {
+        let ([start, rho, end], d) = s.segments[i];
+        (
+            hermite_rate(start, rho, end, 0.0) / d,
+            hermite_acceleration(start, rho, end, 0.0) / (d * d),
         )
     }
 
@@ -433,23 +545,22 @@ mod continuity_tests {
     {
         let (times, rotations) = keys();
         let s = RotationSpline::new(times, rotations).unwrap();
-        for i in 0..s.coefficients.len() - 1 {
+        for i in 0..s.segments.len() - 1 {
             let (w_end, a_end) = end_of_segment(&s, i);
-            let [c1, c2, _] = s.coefficients[i + 1];
+            let (w_start, a_start) = start_of_segment(&s, i + 1);
             assert!(
-                (w_end - c1).length() < 1e-13,
-                "ω jumps at key {}: {w_end} vs {c1}",
+                (w_end - w_start).length() < 1e-13,
+                "ω jumps at key {}: {w_end} vs {w_start}",
                 i + 1
             );
             assert!(
-                (a_end - c2 * 2.0).length() < 1e-12,
-                "α jumps at key {}: {a_end} vs {}",
-                i + 1,
-                c2 * 2.0
+                (a_end - a_start).length() < 1e-12,
+                "α jumps at key {}: {a_end} vs {a_start}",
+                i + 1
             );
         }
-        assert!(s.coefficients[0][1].length() < 1e-13);
-        let (_, a_last) = end_of_segment(&s, s.coefficients.len() - 1);
+        assert!(start_of_segment(&s, 0).1.length() < 1e-13);
+        let (_, a_last) = end_of_segment(&s, s.segments.len() - 1);
         assert!(a_last.length() < 1e-12, "{a_last}");
     }
 }
