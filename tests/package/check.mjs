@@ -4,7 +4,19 @@
 // Symbol.dispose, the no-op init of the Node build, and the conversions.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import init, { Rotation, Slerp, convert, composeQuaternions, rotateVectors, slerpQuaternions } from "rotations";
+import init, {
+  Rotation,
+  Slerp,
+  RotationSpline,
+  convert,
+  composeQuaternions,
+  rotateVectors,
+  slerpQuaternions,
+  alignVectors,
+  randomQuaternions,
+  continuousQuaternions,
+  unwrapEulerAngles,
+} from "rotations";
 
 const close = (a, b, tolerance = 1e-15) => {
   assert.equal(a.length, b.length);
@@ -121,4 +133,44 @@ test("bad input throws TypeError or RangeError named after the function", () => 
   assert.throws(() => Rotation.fromAxisAngle([0, 0, 1], NaN), { name: "RangeError", message: "fromAxisAngle: angle is NaN; every number must be finite" });
   // and the module still works
   close(Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true }).apply([1, 0, 0]), [0, 1, 0]);
+});
+
+test("interpolation: slerp variants, pow, keyframes from Rotation objects, the C² spline", () => {
+  const a = Rotation.identity();
+  const b = Rotation.fromRotationVector([0, 0, 0.5]);
+  close(a.slerpLong(b, 0.5).toRotationVector(), [0, 0, -(Math.PI - 0.25)], 1e-14);
+  close(a.nlerp(b, 0.5).toRotationVector(), [0, 0, 0.25]);
+  close(Rotation.fromRotationVector([0, 0.6, 0]).pow(0.5).toRotationVector(), [0, 0.3, 0], 1e-16);
+  const keys = [a, b, Rotation.fromRotationVector([0.5, 0, 0.5])];
+  const s = new Slerp([0, 1, 2], keys);
+  close(s.at(0.5).toRotationVector(), [0, 0, 0.25]);
+  const spline = new RotationSpline([0, 1, 2], keys);
+  close(spline.at(1).toRotationVector(), [0, 0, 0.5]);
+  assert.equal(spline.angularVelocity(0.5).length, 3);
+  assert.equal(spline.sample(new Float64Array([0, 1, 2])).length, 12);
+  assert.equal(spline.angularVelocities([0, 2]).length, 6);
+  close(spline.angularAcceleration(0), [0, 0, 0], 1e-12);
+  // the key objects are still usable
+  close(keys[1].toRotationVector(), [0, 0, 0.5]);
+  assert.throws(() => spline.at(3), { name: "RangeError", message: "RotationSpline.at: t = 3 is outside [0, 2]; give a value in that range" });
+});
+
+test("fitting: mean, random, between, alignVectors", () => {
+  const m = Rotation.mean([Rotation.fromRotationVector([0, 0, 0.1]), Rotation.fromRotationVector([0, 0, 0.3])]);
+  close(m.toRotationVector(), [0, 0, 0.2]);
+  assert.equal(Rotation.random(7).angleTo(Rotation.random(7)), 0);
+  close(Array.from(randomQuaternions(2, 7).subarray(0, 4)), Rotation.random(7).toQuaternionArray(), 0);
+  close(Rotation.between([1, 0, 0], [0, 0, 5]).apply([1, 0, 0]), [0, 0, 1], 3e-16);
+  const truth = Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true });
+  const a = [[1, 0, 0], [0, 1, 0], [0.3, 0.4, 0.5]];
+  const fit = alignVectors(a, a.map((v) => truth.apply(v)));
+  assert.ok(fit.rotation instanceof Rotation);
+  assert.ok(fit.rotation.angleTo(truth) < 1e-14 && fit.rms < 1e-14);
+});
+
+test("sequences: sign-continuous quaternions and unwrapped Euler angles", () => {
+  close(Array.from(continuousQuaternions(new Float64Array([0, 0, 0, 1, 0, 0, -0.1, -0.99]))), [0, 0, 0, 1, 0, 0, 0.1, 0.99], 0);
+  const unwrapped = unwrapEulerAngles(new Float32Array([179, 0, 0, -179, 0, 0]), { degrees: true });
+  assert.ok(unwrapped instanceof Float32Array);
+  close(Array.from(unwrapped), [179, 0, 0, 181, 0, 0], 0);
 });
