@@ -219,6 +219,48 @@ impl Error {
         }
     }
 
+    /// A stable machine-readable name of the kind of error, e.g.
+    /// `"not-orthogonal"` (JavaScript errors carry it as `error.code`). For an
+    /// error in one batch element, the code of the inner error.
+    ///
+    /// ```
+    /// use rotations::Error;
+    /// assert_eq!(Error::NotOrthogonal { error: 0.1, tolerance: 1e-6 }.code(), "not-orthogonal");
+    /// ```
+    pub fn code(&self) -> &'static str {
+        match self {
+            Error::NonFinite { .. } => "non-finite",
+            Error::ZeroLength { .. } => "zero-length",
+            Error::Overflow { .. } => "overflow",
+            Error::BadDeterminant { .. } => "not-a-rotation",
+            Error::NotOrthogonal { .. } => "not-orthogonal",
+            Error::InvalidTolerance { .. } => "invalid-tolerance",
+            Error::UnknownSequence { .. } => "unknown-sequence",
+            Error::UnknownFormat { .. } => "unknown-format",
+            Error::UnknownOption { .. } => "unknown-option-value",
+            Error::UnknownOptionName { .. } => "unknown-option",
+            Error::InapplicableOption { .. } => "inapplicable-option",
+            Error::WrongLength { .. } => "wrong-length",
+            Error::NotMultiple { .. } => "wrong-length",
+            Error::LengthMismatch { .. } => "length-mismatch",
+            Error::WrongType { .. } => "wrong-type",
+            Error::TooFewKeys { .. } => "too-few-keys",
+            Error::NotIncreasing { .. } => "not-increasing",
+            Error::OutOfRange { .. } => "out-of-range",
+            Error::Empty { .. } => "empty",
+            Error::Undefined { .. } => "undefined",
+            Error::AtIndex { error, .. } => error.code(),
+        }
+    }
+
+    /// The batch element an error is about, if any.
+    pub fn index(&self) -> Option<usize> {
+        match self {
+            Error::AtIndex { index, .. } => Some(*index),
+            _ => None,
+        }
+    }
+
     /// Wraps this error as the error of batch element `index`.
     pub fn at_index(self, index: usize) -> Error {
         Error::AtIndex {

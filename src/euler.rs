@@ -201,6 +201,10 @@ pub struct EulerAngles {
     /// True when the middle angle is within [`GIMBAL_LOCK_TOLERANCE`] of a
     /// singular value; the third angle is then exactly 0.
     pub gimbal_lock: bool,
+    /// How far the middle angle is from the nearest singular value, in
+    /// radians (0 to π/2), computed from the quaternion, so it keeps full
+    /// relative accuracy close to lock: a measure of "near gimbal lock".
+    pub lock_distance: f64,
 }
 
 /// Half-angle quaternion of a rotation by `angle` about a coordinate axis.
@@ -222,7 +226,7 @@ enum ZeroAtLock {
 /// Angles `(α, β, γ)` with `q = q_i(α) q_j(β) q_k(γ)` (intrinsic order),
 /// by Bernardes & Viollet (2022): permute the quaternion so that the
 /// sequence reads as a proper one, then atan2 only.
-fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], bool) {
+fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], f64) {
     let (i, j, k) = (axes[0].index(), axes[1].index(), axes[2].index());
     let proper = i == k;
     let other = 3 - i - j; // the axis not in {i, j}
@@ -269,7 +273,7 @@ fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], b
     };
     let middle = if proper { middle } else { middle - FRAC_PI_2 };
     let angles = [wrap_to_pi(first), middle, wrap_to_pi(third)].map(positive_zero);
-    (angles, lock)
+    (angles, distance)
 }
 
 impl Rotation {
@@ -314,18 +318,19 @@ impl Rotation {
     pub fn to_euler(&self, sequence: EulerSequence) -> EulerAngles {
         let q = self.unit();
         let [a, b, c] = sequence.axes;
-        let (angles, gimbal_lock) = match sequence.kind {
+        let (angles, lock_distance) = match sequence.kind {
             EulerKind::Intrinsic => intrinsic_angles(q, [a, b, c], ZeroAtLock::Third),
             EulerKind::Extrinsic => {
                 // Extrinsic "abc" with angles (α, β, γ) is intrinsic "CBA" with (γ, β, α).
-                let ([g, m, f], lock) = intrinsic_angles(q, [c, b, a], ZeroAtLock::First);
-                ([f, m, g], lock)
+                let ([g, m, f], distance) = intrinsic_angles(q, [c, b, a], ZeroAtLock::First);
+                ([f, m, g], distance)
             }
         };
         EulerAngles {
             sequence,
             angles,
-            gimbal_lock,
+            gimbal_lock: lock_distance <= GIMBAL_LOCK_TOLERANCE,
+            lock_distance,
         }
     }
 }

@@ -349,3 +349,133 @@ fn wrong_types_read_well() {
         "quaternion must be an object {w, x, y, z} or an array of 4 numbers, got a string"
     );
 }
+
+#[test]
+fn every_error_has_a_stable_code() {
+    let cases: Vec<(Error, &str)> = vec![
+        (
+            Error::NonFinite {
+                argument: "x".to_owned(),
+                value: f64::NAN,
+            },
+            "non-finite",
+        ),
+        (Error::ZeroLength { argument: "axis" }, "zero-length"),
+        (Error::Overflow { argument: "x" }, "overflow"),
+        (
+            Error::BadDeterminant { determinant: -1.0 },
+            "not-a-rotation",
+        ),
+        (
+            Error::NotOrthogonal {
+                error: 1.0,
+                tolerance: 1e-6,
+            },
+            "not-orthogonal",
+        ),
+        (Error::InvalidTolerance { value: -1.0 }, "invalid-tolerance"),
+        (
+            Error::UnknownSequence {
+                sequence: "ZZY".to_owned(),
+                reason: "r",
+            },
+            "unknown-sequence",
+        ),
+        (
+            Error::UnknownFormat {
+                format: "f".to_owned(),
+            },
+            "unknown-format",
+        ),
+        (
+            Error::UnknownOption {
+                option: "order",
+                value: "v".to_owned(),
+                allowed: "a",
+            },
+            "unknown-option-value",
+        ),
+        (
+            Error::UnknownOptionName {
+                name: "degree".to_owned(),
+                known: "degrees",
+            },
+            "unknown-option",
+        ),
+        (
+            Error::InapplicableOption {
+                name: "order",
+                reason: "r",
+            },
+            "inapplicable-option",
+        ),
+        (
+            Error::WrongLength {
+                argument: "q",
+                expected: 4,
+                actual: 3,
+            },
+            "wrong-length",
+        ),
+        (
+            Error::NotMultiple {
+                argument: "a",
+                stride: 4,
+                actual: 5,
+                what: "w".to_owned(),
+            },
+            "wrong-length",
+        ),
+        (
+            Error::LengthMismatch {
+                first: "a",
+                first_count: 1,
+                second: "b",
+                second_count: 2,
+            },
+            "length-mismatch",
+        ),
+        (
+            Error::WrongType {
+                argument: "a".to_owned(),
+                expected: "e",
+                actual: "x".to_owned(),
+            },
+            "wrong-type",
+        ),
+        (Error::TooFewKeys { count: 1 }, "too-few-keys"),
+        (
+            Error::NotIncreasing {
+                argument: "times",
+                index: 1,
+                value: 0.0,
+                previous: 0.0,
+            },
+            "not-increasing",
+        ),
+        (
+            Error::OutOfRange {
+                argument: "t".to_owned(),
+                value: 2.0,
+                min: 0.0,
+                max: 1.0,
+            },
+            "out-of-range",
+        ),
+        (
+            Error::Empty {
+                argument: "rotations",
+                needs: "n",
+            },
+            "empty",
+        ),
+        (Error::Undefined { what: "w" }, "undefined"),
+    ];
+    for (error, code) in cases {
+        assert_eq!(error.code(), code, "{error}");
+        assert_eq!(error.index(), None);
+        let wrapped = error.clone().at_index(3);
+        assert_eq!((wrapped.code(), wrapped.index()), (code, Some(3)));
+        assert_eq!(wrapped.class(), error.class());
+    }
+}

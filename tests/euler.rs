@@ -119,3 +119,30 @@ fn display_and_parse() {
     assert_eq!(s.kind(), EulerKind::Extrinsic);
     assert!(EulerSequence::ALL.iter().filter(|s| s.is_proper()).count() == 12);
 }
+
+#[test]
+fn lock_distance_measures_how_near_lock_is() {
+    for s in EulerSequence::ALL {
+        for middle in s.singular_middle_angles() {
+            for away in [1e-10, 1e-3, 0.5] {
+                let m = if middle > 0.0 {
+                    middle - away
+                } else {
+                    middle + away
+                };
+                let e = Rotation::from_euler(s, [0.4, m, -0.9]).unwrap().to_euler(s);
+                assert!(
+                    (e.lock_distance - away).abs() <= 1e-15 + 1e-6 * away,
+                    "{s} {m}: {}",
+                    e.lock_distance
+                );
+            }
+        }
+        // Halfway between the singular values the distance is largest.
+        let halfway = if s.is_proper() { FRAC_PI_2 } else { 0.0 };
+        let e = Rotation::from_euler(s, [0.4, halfway, -0.9])
+            .unwrap()
+            .to_euler(s);
+        assert!((e.lock_distance - FRAC_PI_2).abs() < 1e-15, "{s}");
+    }
+}

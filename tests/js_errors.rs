@@ -315,3 +315,39 @@ fn the_module_keeps_working_after_errors() {
         1e-15,
     );
 }
+
+#[wasm_bindgen_test]
+fn errors_carry_a_code_and_the_element_index() {
+    let e = Rotation::from_matrix(js("[[1, 0.031, 0], [0, 1, 0], [0, 0, 1]]"), None)
+        .err()
+        .unwrap();
+    assert_eq!(
+        get(&e, "code").as_string().as_deref(),
+        Some("not-orthogonal")
+    );
+    assert!(get(&e, "index").is_undefined());
+    let e = Rotation::from_matrix(js("[[1, 0, 0], [0, 1, 0], [0, 0, -1]]"), None)
+        .err()
+        .unwrap();
+    assert_eq!(
+        get(&e, "code").as_string().as_deref(),
+        Some("not-a-rotation")
+    );
+    let e = convert(
+        js("new Float64Array([0, 0, 0, 1, 0, 0, 0, 0])"),
+        js("'quaternion'"),
+        js("'matrix'"),
+        None,
+    )
+    .err()
+    .unwrap();
+    assert_eq!(get(&e, "code").as_string().as_deref(), Some("zero-length"));
+    assert_eq!(get(&e, "index").as_f64(), Some(1.0));
+    let e = Rotation::from_euler(js("'ZYY'"), js("[0, 0, 0]"), None)
+        .err()
+        .unwrap();
+    assert_eq!(
+        get(&e, "code").as_string().as_deref(),
+        Some("unknown-sequence")
+    );
+}

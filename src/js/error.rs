@@ -6,13 +6,27 @@ use crate::{Error, ErrorClass};
 
 /// The JS exception for `error` raised by the JS function `function`: a
 /// `TypeError` or `RangeError` (DESIGN's rules) whose message is
-/// `"<function>: <core message>"`.
+/// `"<function>: <core message>"`, with `code` (e.g. `"not-orthogonal"`) and,
+/// for an error in one batch element, `index`.
 pub(crate) fn js_error(function: &str, error: &Error) -> JsValue {
     let message = format!("{function}: {error}");
-    match error.class() {
+    let exception: JsValue = match error.class() {
         ErrorClass::Type => js_sys::TypeError::new(&message).into(),
         ErrorClass::Range => js_sys::RangeError::new(&message).into(),
+    };
+    let _ = js_sys::Reflect::set(
+        &exception,
+        &JsValue::from_str("code"),
+        &JsValue::from_str(error.code()),
+    );
+    if let Some(index) = error.index() {
+        let _ = js_sys::Reflect::set(
+            &exception,
+            &JsValue::from_str("index"),
+            &JsValue::from_f64(index as f64),
+        );
     }
+    exception
 }
 
 /// `?`-friendly conversion of core results for a named JS function.

@@ -45,6 +45,7 @@ struct EulerResult {
     sequence: String,
     angles: [f64; 3],
     gimbal_lock: bool,
+    lock_distance: f64,
 }
 
 #[derive(Serialize)]
@@ -378,6 +379,8 @@ impl JsRotation {
     /// angle in [−π, π], the middle in [−π/2, π/2] (Tait-Bryan) or [0, π]
     /// (proper). `gimbalLock` is true within 4ε of the singular middle angle;
     /// the third angle is then exactly 0 and the first carries the rotation.
+    /// `lockDistance` is how far the middle angle is from the nearest singular
+    /// value (0 to π/2, or degrees), exact near lock: a "near lock" measure.
     ///
     /// @example
     /// Rotation.fromEuler("ZYX", [0, 90, 0], { degrees: true }).toEuler("ZYX").gimbalLock; // true
@@ -400,6 +403,7 @@ impl JsRotation {
                 sequence: sequence.to_string(),
                 angles: e.angles.map(|a| unit.from_radians(a)),
                 gimbal_lock: e.gimbal_lock,
+                lock_distance: unit.from_radians(e.lock_distance),
             },
         )
     }

@@ -12,6 +12,16 @@ export type Quaternion = { w: number; x: number; y: number; z: number };
 export type Matrix3 = [Vec3, Vec3, Vec3];
 /** A unit axis and an angle about it (right-hand rule). */
 export type AxisAngle = { axis: Vec3; angle: number };
-/** Euler angles in a sequence ("ZYX" intrinsic, "xyz" extrinsic), with the gimbal-lock flag. */
-export type Euler = { sequence: string; angles: Vec3; gimbalLock: boolean };
+/**
+ * Euler angles in a sequence ("ZYX" intrinsic, "xyz" extrinsic), with the gimbal-lock flag and
+ * the distance of the middle angle from the nearest singular value (same unit as the angles).
+ */
+export type Euler = { sequence: string; angles: Vec3; gimbalLock: boolean; lockDistance: number };
+/** The errors the library throws are TypeError or RangeError with these extra fields. */
+export type RotationsErrorFields = {
+  /** A stable name of the kind of error, e.g. "not-orthogonal", "not-a-rotation", "unknown-sequence". */
+  code: string;
+  /** For an error in one element of a batch, that element's index. */
+  index?: number;
+};
 "#;

@@ -128,7 +128,10 @@ test("bad input throws TypeError or RangeError named after the function", () => 
     name: "RangeError",
     message: "fromMatrix: not orthogonal (max |RRᵀ - I| = 3.1e-2 > tolerance 1e-6); pass { orthonormalize: true } for the nearest rotation",
   });
-  assert.throws(() => Rotation.fromQuaternion("1,0,0,0"), { name: "TypeError" });
+  assert.throws(() => Rotation.fromQuaternion("1,0,0,0"), { name: "TypeError", code: "wrong-type" });
+  assert.throws(() => Rotation.fromMatrix([[2, 0, 0], [0, 1, 0], [0, 0, 1]]), { name: "RangeError", code: "not-orthogonal" });
+  assert.throws(() => convert(new Float64Array([0, 0, 0, 1, 0, 0, 0, 0]), "quaternion", "matrix"), { code: "zero-length", index: 1 });
+  assert.ok(Math.abs(Rotation.fromEuler("ZYX", [0, 89, 0], { degrees: true }).toEuler("ZYX", { degrees: true }).lockDistance - 1) < 1e-12);
   assert.throws(() => convert(new Float64Array(3), "quaternion", "matrix"), { name: "TypeError" });
   assert.throws(() => Rotation.fromAxisAngle([0, 0, 1], NaN), { name: "RangeError", message: "fromAxisAngle: angle is NaN; every number must be finite" });
   // and the module still works

@@ -7,13 +7,11 @@ import { byId } from "./dom.js";
 
 const NEAR_DEGREES = 3;
 
-/** Update the indicator for a rotation and sequence; the library says whether it is locked. */
+/** Update the indicator for a rotation and sequence; the library says whether and how near it is locked. */
 export function showLock(rotation, seq) {
-  const { angles, gimbalLock } = rotation.toEuler(seq, { degrees: true });
-  const middle = angles[1];
-  const proper = isProper(seq);
-  const singular = proper ? "0° or 180°" : "±90°";
-  const distance = proper ? Math.min(Math.abs(middle), Math.abs(180 - middle)) : 90 - Math.abs(middle);
+  // The library measures how far the middle angle is from its singular value.
+  const { gimbalLock, lockDistance: distance } = rotation.toEuler(seq, { degrees: true });
+  const singular = isProper(seq) ? "0° or 180°" : "±90°";
   const status = byId("lock-status");
   status.classList.remove("locked", "near", "free");
   if (gimbalLock) {

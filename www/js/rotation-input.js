@@ -168,7 +168,9 @@ export class RotationInput {
     this.inputs.forEach((input, i) =>
       input.setAttribute("aria-invalid", String(bad.length ? bad.includes(i) : true)));
     if (this.revertBtn) this.revertBtn.hidden = false;
-    if (this.nearestBtn) this.nearestBtn.hidden = !this.nearestExists(values, bad);
+    // The library marks a matrix with a nearest rotation as "not-orthogonal"
+    // (a reflection or a singular matrix is "not-a-rotation").
+    if (this.nearestBtn) this.nearestBtn.hidden = !(this.format === "matrix" && !bad.length && err.code === "not-orthogonal");
   }
 
   clearError() {
@@ -177,17 +179,6 @@ export class RotationInput {
     this.inputs.forEach((input) => input.removeAttribute("aria-invalid"));
     if (this.revertBtn) this.revertBtn.hidden = true;
     if (this.nearestBtn) this.nearestBtn.hidden = true;
-  }
-
-  /** A non-orthogonal matrix with det > 0 has a nearest rotation: ask the library. */
-  nearestExists(values, bad) {
-    if (this.format !== "matrix" || bad.length) return false;
-    try {
-      this.spec.build(values, this.getCtx(), { orthonormalize: true }).free();
-      return true;
-    } catch {
-      return false;
-    }
   }
 
   useNearest() {
