@@ -90,8 +90,8 @@ impl Rotation {
             let k = (0..3).fold(0, |k, i| if a[i].abs() < a[k].abs() { i } else { k });
             let mut e = [0.0; 3];
             e[k] = 1.0;
-            let [x, y, z] =
-                norm::normalize(cross(a, e)).ok_or(Error::ZeroLength { argument: "from" })?;
+            let [x, y, z] = norm::normalize(cross(a, e))
+                .ok_or_else(|| Error::ZeroLength { argument: "from" })?;
             return Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, 0.0)));
         }
         // w = |a||b| + a·b, written without cancellation when a·b < 0.
@@ -100,8 +100,8 @@ impl Rotation {
         } else {
             dot(c, c) / (lengths - d)
         };
-        let [w, x, y, z] =
-            norm::normalize([w, c[0], c[1], c[2]]).ok_or(Error::ZeroLength { argument: "from" })?;
+        let [w, x, y, z] = norm::normalize([w, c[0], c[1], c[2]])
+            .ok_or_else(|| Error::ZeroLength { argument: "from" })?;
         Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))
     }
 

@@ -51,7 +51,8 @@ impl Rotation {
             finite(|| format!("axis[{i}]"), *value)?;
         }
         finite(|| "angle".to_owned(), angle)?;
-        let [x, y, z] = norm::normalize(axis).ok_or(Error::ZeroLength { argument: "axis" })?;
+        let [x, y, z] =
+            norm::normalize(axis).ok_or_else(|| Error::ZeroLength { argument: "axis" })?;
         let (s, c) = (0.5 * angle).sin_cos();
         Ok(Rotation::from_unit(DQuat::from_xyzw(
             x * s,

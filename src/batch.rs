@@ -103,8 +103,7 @@ impl Format {
                 Rotation::from_quaternion_array([values[0], values[1], values[2], values[3]], order)
             }
             Format::Matrix(layout) => {
-                let mut flat = [0.0; 9];
-                flat.copy_from_slice(values);
+                let flat: [f64; 9] = std::array::from_fn(|k| values[k]);
                 Rotation::from_matrix_array(&flat, layout, options.matrix)
             }
             Format::RotationVector => Rotation::from_rotation_vector(
@@ -123,24 +122,38 @@ impl Format {
 
     /// Writes one rotation into exactly `stride()` numbers.
     pub fn write(&self, rotation: &Rotation, options: &ConvertOptions, out: &mut [f64]) {
+        let padded = self.write_padded(rotation, options);
+        for (o, v) in out.iter_mut().zip(padded) {
+            *o = v;
+        }
+    }
+
+    /// One rotation as `stride()` numbers, padded with zeros to nine
+    /// (fixed-size, so the batch loops copy nothing at run-time lengths).
+    fn write_padded(&self, rotation: &Rotation, options: &ConvertOptions) -> [f64; 9] {
         let unit = options.unit;
+        let mut out = [0.0; 9];
+        let mut put = |values: &[f64]| {
+            for (o, v) in out.iter_mut().zip(values) {
+                *o = *v;
+            }
+        };
         match *self {
-            Format::Quaternion(order) => out.copy_from_slice(&rotation.to_quaternion_array(order)),
-            Format::Matrix(layout) => out.copy_from_slice(&rotation.to_matrix_array(layout)),
+            Format::Quaternion(order) => put(&rotation.to_quaternion_array(order)),
+            Format::Matrix(layout) => put(&rotation.to_matrix_array(layout)),
             Format::RotationVector => {
-                out.copy_from_slice(&rotation.to_rotation_vector().map(|v| unit.from_radians(v)))
+                put(&rotation.to_rotation_vector().map(|v| unit.from_radians(v)))
             }
             Format::AxisAngle => {
                 let a = rotation.to_axis_angle();
-                out.copy_from_slice(&[a.axis[0], a.axis[1], a.axis[2], unit.from_radians(a.angle)]);
+                put(&[a.axis[0], a.axis[1], a.axis[2], unit.from_radians(a.angle)]);
             }
-            Format::Euler(sequence) => out.copy_from_slice(
-                &rotation
-                    .to_euler(sequence)
-                    .angles
-                    .map(|v| unit.from_radians(v)),
-            ),
+            Format::Euler(sequence) => put(&rotation
+                .to_euler(sequence)
+                .angles
+                .map(|v| unit.from_radians(v))),
         }
+        out
     }
 }
 
@@ -299,20 +312,39 @@ pub fn convert_into<T: Element>(
         format!("format \"{}\"", from.name())
     })?;
     check_output_length(output.len(), n * out_stride)?;
-    let mut values = [0.0; 9];
-    let mut written = [0.0; 9];
-    for i in 0..n {
-        for (v, x) in values
-            .iter_mut()
-            .zip(&input[i * in_stride..(i + 1) * in_stride])
-        {
-            *v = x.to_f64();
+    match (in_stride, out_stride) {
+        (3, 3) => convert_loop::<T, 3, 3>(input, from, to, options, output),
+        (3, 4) => convert_loop::<T, 3, 4>(input, from, to, options, output),
+        (3, 9) => convert_loop::<T, 3, 9>(input, from, to, options, output),
+        (4, 3) => convert_loop::<T, 4, 3>(input, from, to, options, output),
+        (4, 4) => convert_loop::<T, 4, 4>(input, from, to, options, output),
+        (4, 9) => convert_loop::<T, 4, 9>(input, from, to, options, output),
+        (9, 3) => convert_loop::<T, 9, 3>(input, from, to, options, output),
+        (9, 4) => convert_loop::<T, 9, 4>(input, from, to, options, output),
+        _ => convert_loop::<T, 9, 9>(input, from, to, options, output),
+    }
+}
+
+/// The conversion loop for fixed strides `I` in and `O` out (compile-time
+/// sizes, so the per-element copies are plain moves).
+fn convert_loop<T: Element, const I: usize, const O: usize>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    output: &mut [T],
+) -> Result<(), Error> {
+    for (i, (source, target)) in input
+        .chunks_exact(I)
+        .zip(output.chunks_exact_mut(O))
+        .enumerate()
+    {
+        let values: [f64; I] = std::array::from_fn(|k| source[k].to_f64());
+        let rotation = from.read(&values, options).map_err(|e| e.at_index(i))?;
+        let written = to.write_padded(&rotation, options);
+        for (t, v) in target.iter_mut().zip(written) {
+            *t = T::from_f64(v);
         }
-        let rotation = from
-            .read(&values[..in_stride], options)
-            .map_err(|e| e.at_index(i))?;
-        to.write(&rotation, options, &mut written[..out_stride]);
-        narrow(&written[..out_stride], output, i * out_stride);
     }
     Ok(())
 }

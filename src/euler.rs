@@ -290,8 +290,10 @@ impl Rotation {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn from_euler(sequence: EulerSequence, angles: [f64; 3]) -> Result<Rotation, Error> {
-        for (i, value) in angles.iter().enumerate() {
-            finite(|| format!("angles[{i}]"), *value)?;
+        if !angles.iter().all(|a| a.is_finite()) {
+            for (i, value) in angles.iter().enumerate() {
+                finite(|| format!("angles[{i}]"), *value)?;
+            }
         }
         let [a, b, c] = sequence.axes;
         let qa = elementary(a, angles[0]);

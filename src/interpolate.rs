@@ -49,7 +49,7 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
             });
         }
         let towards = b - a * a.dot(b);
-        let u = norm::normalize(towards.to_array()).ok_or(Error::Undefined {
+        let u = norm::normalize(towards.to_array()).ok_or_else(|| Error::Undefined {
             what: "the long path between two equal rotations has no direction; use slerp for the short one",
         })?;
         let (s, c) = angle.sin_cos();
@@ -127,7 +127,7 @@ impl Rotation {
         let (a, b) = (self.unit(), other.unit());
         let b = if a.dot(b) < 0.0 { -b } else { b };
         let q = a * (1.0 - t) + b * t;
-        let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).ok_or(Error::Undefined {
+        let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).ok_or_else(|| Error::Undefined {
             what: "nlerp passes through the zero quaternion at this t; use slerp to extrapolate this far",
         })?;
         Ok(Rotation::from_unit(DQuat::from_xyzw(x, y, z, w)))

@@ -290,6 +290,52 @@ fn quaternion_of_nearest_rotation(m: &Matrix3, orthogonality_error: f64) -> DQua
     nearest_quaternion(m)
 }
 
+/// The rotation matrix of a unit quaternion, rows (`v' = R v`); no −0.0 entries.
+#[inline]
+pub(crate) fn matrix_of_unit_quaternion(q: DQuat) -> Matrix3 {
+    let (w, x, y, z) = (q.w, q.x, q.y, q.z);
+    let (xx, yy, zz) = (x * x, y * y, z * z);
+    let (xy, xz, yz) = (x * y, x * z, y * z);
+    let (wx, wy, wz) = (w * x, w * y, w * z);
+    let m = [
+        [1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy)],
+        [2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx)],
+        [2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy)],
+    ];
+    m.map(|row| row.map(crate::angle::positive_zero))
+}
+
+/// The rotation of a matrix that is a rotation to rounding (orthogonality
+/// error ≤ 32ε and ≤ `tolerance`, `det > 0`): the fast path of
+/// [`Rotation::from_matrix_with`], `None` for everything else (non-finite
+/// entries included, as they fail the comparisons).
+#[inline]
+pub(crate) fn plain_rotation_of_matrix(m: &Matrix3, tolerance: f64) -> Option<Rotation> {
+    let row = |i: usize| m[i];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (r0, r1, r2) = (row(0), row(1), row(2));
+    let error = (dot(r0, r0) - 1.0)
+        .abs()
+        .max((dot(r1, r1) - 1.0).abs())
+        .max((dot(r2, r2) - 1.0).abs())
+        .max(dot(r0, r1).abs())
+        .max(dot(r0, r2).abs())
+        .max(dot(r1, r2).abs());
+    // `f64::max` ignores NaN, so test every entry's finiteness through the sum.
+    let finite =
+        (r0[0] + r0[1] + r0[2] + r1[0] + r1[1] + r1[2] + r2[0] + r2[1] + r2[2]).is_finite();
+    if finite
+        && error <= ROUNDING_ORTHOGONALITY_ERROR
+        && error <= tolerance
+        && tolerance.is_finite()
+        && determinant(m) > 0.0
+    {
+        Some(Rotation::from_unit(quaternion_from_rotation_matrix(m)))
+    } else {
+        None
+    }
+}
+
 /// The rotation matrix nearest to `m` (Frobenius norm): cleans a drifted
 /// matrix back onto SO(3). Refuses non-finite entries and `det <= 0`.
 ///
@@ -338,7 +384,18 @@ impl Rotation {
     /// assert!(r.to_axis_angle().angle < 0.01);
     /// # Ok::<(), rotations::Error>(())
     /// ```
+    #[inline]
     pub fn from_matrix_with(m: &Matrix3, options: MatrixOptions) -> Result<Rotation, Error> {
+        match plain_rotation_of_matrix(m, options.tolerance) {
+            Some(r) => Ok(r),
+            None => Rotation::from_unusual_matrix(m, options),
+        }
+    }
+
+    /// `from_matrix_with` for everything but a rotation matrix to rounding.
+    #[cold]
+    #[inline(never)]
+    fn from_unusual_matrix(m: &Matrix3, options: MatrixOptions) -> Result<Rotation, Error> {
         let tolerance = check_tolerance(options.tolerance)?;
         let check = check_matrix(m)?;
         // The sign of the determinant is scale-free; decide on a scaled copy so
@@ -390,18 +447,9 @@ impl Rotation {
     /// let m = Rotation::identity().to_matrix();
     /// assert_eq!(m, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
     /// ```
+    #[inline]
     pub fn to_matrix(&self) -> Matrix3 {
-        let q = self.unit();
-        let (w, x, y, z) = (q.w, q.x, q.y, q.z);
-        let (xx, yy, zz) = (x * x, y * y, z * z);
-        let (xy, xz, yz) = (x * y, x * z, y * z);
-        let (wx, wy, wz) = (w * x, w * y, w * z);
-        let m = [
-            [1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy)],
-            [2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx)],
-            [2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy)],
-        ];
-        m.map(|row| row.map(crate::angle::positive_zero))
+        matrix_of_unit_quaternion(self.unit())
     }
 
     /// The rotation matrix as nine flat numbers in the given layout.

@@ -34,18 +34,31 @@ pub(crate) fn norm(values: &[f64]) -> f64 {
     scaled.sqrt() / scale
 }
 
+/// `values / |values|` when the sum of squares needs no rescaling (the
+/// common case), else `None`; `None` also for NaN or infinite components, so
+/// it doubles as the fast validity check of the batch kernels. One division
+/// and a multiply per component: within an ulp of dividing each component.
+#[inline]
+pub(crate) fn normalize_plain<const N: usize>(values: [f64; N]) -> Option<[f64; N]> {
+    let s = sum_of_squares(&values);
+    if s > SAFE_MIN && s < SAFE_MAX {
+        let inverse = 1.0 / s.sqrt();
+        Some(values.map(|v| v * inverse))
+    } else {
+        None
+    }
+}
+
 /// `values / |values|`, or `None` when every component is zero.
 /// Inputs must be finite.
 pub(crate) fn normalize<const N: usize>(values: [f64; N]) -> Option<[f64; N]> {
-    let s = sum_of_squares(&values);
-    if s > SAFE_MIN && s < SAFE_MAX {
-        let n = s.sqrt();
-        return Some(values.map(|v| v / n));
+    if let Some(unit) = normalize_plain(values) {
+        return Some(unit);
     }
     if values.iter().all(|v| *v == 0.0) {
         return None;
     }
-    let scale = safe_scale(s);
+    let scale = safe_scale(sum_of_squares(&values));
     let scaled = values.map(|v| v * scale);
     let n = sum_of_squares(&scaled).sqrt();
     Some(scaled.map(|v| v / n))

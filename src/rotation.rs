@@ -179,7 +179,20 @@ impl Rotation {
     /// assert_eq!(r.to_quaternion(), Quaternion { w: 1.0, x: 0.0, y: 0.0, z: 0.0 });
     /// # Ok::<(), rotations::Error>(())
     /// ```
+    #[inline]
     pub fn from_quaternion(q: Quaternion) -> Result<Rotation, Error> {
+        match norm::normalize_plain([q.w, q.x, q.y, q.z]) {
+            Some([w, x, y, z]) => Ok(Rotation {
+                quaternion: DQuat::from_xyzw(x, y, z, w),
+            }),
+            None => Rotation::from_unusual_quaternion(q),
+        }
+    }
+
+    /// `from_quaternion` for non-finite, zero, tiny or huge quaternions.
+    #[cold]
+    #[inline(never)]
+    fn from_unusual_quaternion(q: Quaternion) -> Result<Rotation, Error> {
         let names = [
             "quaternion.w",
             "quaternion.x",
@@ -190,7 +203,7 @@ impl Rotation {
         for (name, value) in names.iter().zip(values) {
             finite(|| (*name).to_owned(), value)?;
         }
-        let [w, x, y, z] = norm::normalize(values).ok_or(Error::ZeroLength {
+        let [w, x, y, z] = norm::normalize(values).ok_or_else(|| Error::ZeroLength {
             argument: "quaternion",
         })?;
         Ok(Rotation {
@@ -385,10 +398,8 @@ pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
 
 /// Restores unit norm after a product (rounding drift only, never zero).
 pub(crate) fn renormalize(q: DQuat) -> DQuat {
-    let n = q.length();
-    if n.is_finite() && n > 0.0 {
-        q / n
-    } else {
-        q
+    match norm::normalize_plain([q.x, q.y, q.z, q.w]) {
+        Some([x, y, z, w]) => DQuat::from_xyzw(x, y, z, w),
+        None => q,
     }
 }

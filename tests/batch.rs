@@ -119,6 +119,15 @@ fn compose_rotate_and_slerp_match_the_scalar_api_and_broadcast() {
     let vectors: Vec<f64> = (0..rotations.len() * 3).map(|i| (i as f64).sin()).collect();
     let rotated = rotate_vectors(&q, &vectors).unwrap();
     let slerped = slerp_quaternions(first, &q, 0.3).unwrap();
+    // The scalar API on the same inputs the batch reads.
+    let read = |i: usize| {
+        Rotation::from_quaternion_array(
+            [q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]],
+            rotations::QuaternionOrder::Xyzw,
+        )
+        .unwrap()
+    };
+    let rotations: Vec<Rotation> = (0..rotations.len()).map(read).collect();
     for (i, r) in rotations.iter().enumerate() {
         let expected = r
             .compose(&rotations[0])
