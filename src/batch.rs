@@ -16,7 +16,6 @@
 use crate::angle::AngleUnit;
 use crate::error::{finite, Error};
 use crate::euler::EulerSequence;
-use crate::interpolate::{slerp_unit, SlerpPath};
 use crate::matrix::{MatrixLayout, MatrixOptions};
 use crate::rotation::{QuaternionOrder, Rotation};
 
@@ -169,6 +168,9 @@ pub struct ConvertOptions {
 
 /// A number type the kernels read and write: `f64` or `f32`.
 pub trait Element: Copy + Default + sealed::Sealed {
+    /// The orthogonality error a rotation matrix stored in this type has from
+    /// rounding alone: 32ε of the type.
+    const MATRIX_ROUNDING: f64;
     /// Widens to `f64` (exact).
     fn to_f64(self) -> f64;
     /// Rounds from `f64`.
@@ -182,6 +184,7 @@ mod sealed {
 }
 
 impl Element for f64 {
+    const MATRIX_ROUNDING: f64 = 32.0 * f64::EPSILON;
     #[inline]
     fn to_f64(self) -> f64 {
         self
@@ -193,6 +196,7 @@ impl Element for f64 {
 }
 
 impl Element for f32 {
+    const MATRIX_ROUNDING: f64 = 32.0 * f32::EPSILON as f64;
     #[inline]
     fn to_f64(self) -> f64 {
         f64::from(self)
@@ -274,29 +278,6 @@ fn check_output_length(len: usize, expected: usize) -> Result<(), Error> {
     }
 }
 
-/// Widens `N` numbers starting at `start` into an `f64` array.
-#[inline]
-fn widen<T: Element, const N: usize>(values: &[T], start: usize) -> [f64; N] {
-    let mut out = [0.0; N];
-    for (o, v) in out.iter_mut().zip(&values[start..start + N]) {
-        *o = v.to_f64();
-    }
-    out
-}
-
-/// Rounds `values` into `out` starting at `start`.
-#[inline]
-fn narrow<T: Element>(values: &[f64], out: &mut [T], start: usize) {
-    for (o, v) in out[start..start + values.len()].iter_mut().zip(values) {
-        *o = T::from_f64(*v);
-    }
-}
-
-fn quaternion_at<T: Element>(values: &[T], element: usize) -> Result<Rotation, Error> {
-    Rotation::from_quaternion_array(widen(values, 4 * element), QuaternionOrder::Xyzw)
-        .map_err(|e| e.at_index(element))
-}
-
 /// Converts N rotations from one format to another, into `output` (which
 /// must hold exactly N × `to.stride()` numbers). An invalid element stops the
 /// conversion with an [`Error::AtIndex`] naming it.
@@ -312,6 +293,9 @@ pub fn convert_into<T: Element>(
         format!("format \"{}\"", from.name())
     })?;
     check_output_length(output.len(), n * out_stride)?;
+    if let Some(result) = crate::kernels::convert_fast(input, from, to, options, output) {
+        return result;
+    }
     match (in_stride, out_stride) {
         (3, 3) => convert_loop::<T, 3, 3>(input, from, to, options, output),
         (3, 4) => convert_loop::<T, 3, 4>(input, from, to, options, output),
@@ -382,16 +366,13 @@ pub fn compose_quaternions_into<T: Element>(
 ) -> Result<(), Error> {
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
-    for i in 0..n {
-        let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
-        let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
-        narrow(
-            &ra.compose(&rb).to_quaternion_array(QuaternionOrder::Xyzw),
-            output,
-            4 * i,
-        );
-    }
-    Ok(())
+    crate::kernels::compose_loop(
+        a.as_chunks().0,
+        na,
+        b.as_chunks().0,
+        nb,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (canonical output).
@@ -419,13 +400,13 @@ pub fn rotate_vectors_into<T: Element>(
 ) -> Result<(), Error> {
     let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
     check_output_length(output.len(), 3 * n)?;
-    for i in 0..n {
-        let r = quaternion_at(quaternions, if nq == 1 { 0 } else { i })?;
-        let v: [f64; 3] = widen(vectors, 3 * if nv == 1 { 0 } else { i });
-        let rotated = r.apply(v).map_err(|e| e.at_index(i))?;
-        narrow(&rotated, output, 3 * i);
-    }
-    Ok(())
+    crate::kernels::rotate_loop(
+        quaternions.as_chunks().0,
+        nq,
+        vectors.as_chunks().0,
+        nv,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Rotates vectors (x,y,z) by x,y,z,w quaternions, element by element.
@@ -455,15 +436,14 @@ pub fn slerp_quaternions_into<T: Element>(
     finite(|| "t".to_owned(), t)?;
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
-    for i in 0..n {
-        let ra = quaternion_at(a, if na == 1 { 0 } else { i })?;
-        let rb = quaternion_at(b, if nb == 1 { 0 } else { i })?;
-        let q = Rotation::from_unit(
-            slerp_unit(ra.unit(), rb.unit(), t, SlerpPath::Shortest).map_err(|e| e.at_index(i))?,
-        );
-        narrow(&q.to_quaternion_array(QuaternionOrder::Xyzw), output, 4 * i);
-    }
-    Ok(())
+    crate::kernels::slerp_loop(
+        a.as_chunks().0,
+        na,
+        b.as_chunks().0,
+        nb,
+        t,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t`, shortest path.

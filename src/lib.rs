@@ -39,6 +39,7 @@ mod eigen;
 mod error;
 mod euler;
 mod interpolate;
+mod kernels;
 pub mod matrix;
 mod mean;
 mod norm;

@@ -306,11 +306,16 @@ pub(crate) fn matrix_of_unit_quaternion(q: DQuat) -> Matrix3 {
 }
 
 /// The rotation of a matrix that is a rotation to rounding (orthogonality
-/// error ≤ 32ε and ≤ `tolerance`, `det > 0`): the fast path of
+/// error ≤ `rounding` — 32ε of the numbers' type — and ≤ `tolerance`,
+/// `det > 0`): the fast path of
 /// [`Rotation::from_matrix_with`], `None` for everything else (non-finite
 /// entries included, as they fail the comparisons).
 #[inline]
-pub(crate) fn plain_rotation_of_matrix(m: &Matrix3, tolerance: f64) -> Option<Rotation> {
+pub(crate) fn plain_rotation_of_matrix(
+    m: &Matrix3,
+    tolerance: f64,
+    rounding: f64,
+) -> Option<Rotation> {
     let row = |i: usize| m[i];
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let (r0, r1, r2) = (row(0), row(1), row(2));
@@ -325,7 +330,7 @@ pub(crate) fn plain_rotation_of_matrix(m: &Matrix3, tolerance: f64) -> Option<Ro
     let finite =
         (r0[0] + r0[1] + r0[2] + r1[0] + r1[1] + r1[2] + r2[0] + r2[1] + r2[2]).is_finite();
     if finite
-        && error <= ROUNDING_ORTHOGONALITY_ERROR
+        && error <= rounding
         && error <= tolerance
         && tolerance.is_finite()
         && determinant(m) > 0.0
@@ -386,7 +391,20 @@ impl Rotation {
     /// ```
     #[inline]
     pub fn from_matrix_with(m: &Matrix3, options: MatrixOptions) -> Result<Rotation, Error> {
-        match plain_rotation_of_matrix(m, options.tolerance) {
+        Rotation::from_matrix_rounded(m, options, ROUNDING_ORTHOGONALITY_ERROR)
+    }
+
+    /// `from_matrix_with` for a matrix read from numbers whose own rounding
+    /// leaves an orthogonality error up to `rounding` (32ε of `f32` for
+    /// Float32 data): up to there Shepperd is used directly, since the answer
+    /// is rounded to that precision anyway.
+    #[inline]
+    pub(crate) fn from_matrix_rounded(
+        m: &Matrix3,
+        options: MatrixOptions,
+        rounding: f64,
+    ) -> Result<Rotation, Error> {
+        match plain_rotation_of_matrix(m, options.tolerance, rounding) {
             Some(r) => Ok(r),
             None => Rotation::from_unusual_matrix(m, options),
         }

@@ -107,6 +107,27 @@ const batch = (precision) => (op, d) => {
   return null;
 };
 
+// This package's zero-copy API: inputs and outputs live in wasm memory
+// (WasmArray), filled once here; the timed closure only runs the kernel.
+const wasmArrays = (precision) => (op, d) => {
+  const { WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto } = rotations;
+  const type = precision === "f64" ? "float64" : "float32";
+  const a = d[precision];
+  const put = (values) => WasmArray.from(values);
+  const out = new WasmArray(d.n * OPS.find((o) => o.key === op).out, type);
+  const q = put(a.q), q2 = put(a.q2), m = put(a.m), v = put(a.v), e = put(a.e);
+  const run = {
+    q2m: () => convertInto(q, "quaternion", out, "matrix"),
+    m2q: () => convertInto(m, "matrix", out, "quaternion"),
+    qmul: () => composeQuaternionsInto(q, q2, out),
+    rotate: () => rotateVectorsInto(q, v, out),
+    slerp: () => slerpQuaternionsInto(q, q2, T, out),
+    e2q: () => convertInto(e, "euler-ZYX", out, "quaternion"),
+    q2e: () => convertInto(q, "quaternion", out, "euler-ZYX"),
+  }[op];
+  return () => { run(); return (sink = out.array); };
+};
+
 // This package's object API, per element: create, call, free.
 function objectApi(op, d) {
   const { Rotation } = rotations;
@@ -368,6 +389,8 @@ function threeColumn(op, d) {
 export const COLUMNS = [
   { name: "rotations batch f64", group: "rotations", make: batch("f64") },
   { name: "rotations batch f32", group: "rotations", make: batch("f32") },
+  { name: "rotations WasmArray f64", group: "rotations", make: wasmArrays("f64") },
+  { name: "rotations WasmArray f32", group: "rotations", make: wasmArrays("f32") },
   { name: "rotations object API", group: "rotations", make: objectApi },
   { name: "plain JS", group: "peer", make: plainJs },
   { name: "gl-matrix", group: "peer", make: glMatrixColumn, layouts: { q2m: "column-major" } },

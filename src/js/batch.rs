@@ -93,25 +93,7 @@ pub fn convert(
     const F: &str = "convert";
     let from = Format::parse(&string("from", &from).or_throw(F)?).or_throw(F)?;
     let to = Format::parse(&string("to", &to).or_throw(F)?).or_throw(F)?;
-    let options = Options::read(
-        options,
-        &["degrees", "orthonormalize", "tolerance"],
-        "degrees, orthonormalize, tolerance",
-    )
-    .or_throw(F)?;
-    let options = ConvertOptions {
-        unit: options.unit().or_throw(F)?,
-        matrix: MatrixOptions {
-            orthonormalize: options
-                .boolean("orthonormalize")
-                .or_throw(F)?
-                .unwrap_or(false),
-            tolerance: options
-                .number("tolerance")
-                .or_throw(F)?
-                .unwrap_or(DEFAULT_MATRIX_TOLERANCE),
-        },
-    };
+    let options = convert_options(F, options)?;
     let input = typed("input", &input).or_throw(F)?;
     let out = batch::convert(&input.values, from, to, &options).or_throw(F)?;
     Ok(typed_result(&out, input.single))
@@ -169,5 +151,31 @@ pub fn slerp_quaternions(
     let t = number("t", &t).or_throw(F)?;
     pairwise(F, ("a", &a), ("b", &b), |a, b| {
         batch::slerp_quaternions(a, b, t)
+    })
+}
+
+/// The options of `convert` and `convertInto`.
+pub(crate) fn convert_options(
+    function: &str,
+    options: Option<JsValue>,
+) -> Result<ConvertOptions, JsValue> {
+    let options = Options::read(
+        options,
+        &["degrees", "orthonormalize", "tolerance"],
+        "degrees, orthonormalize, tolerance",
+    )
+    .or_throw(function)?;
+    Ok(ConvertOptions {
+        unit: options.unit().or_throw(function)?,
+        matrix: MatrixOptions {
+            orthonormalize: options
+                .boolean("orthonormalize")
+                .or_throw(function)?
+                .unwrap_or(false),
+            tolerance: options
+                .number("tolerance")
+                .or_throw(function)?
+                .unwrap_or(DEFAULT_MATRIX_TOLERANCE),
+        },
     })
 }

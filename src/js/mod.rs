@@ -12,6 +12,7 @@ mod slerp;
 mod spline;
 mod types;
 mod values;
+mod wasm_array;
 
 pub use batch::{compose_quaternions, convert, rotate_vectors, slerp_quaternions};
 pub use fitting::{align_vectors, random_quaternions};
@@ -19,3 +20,7 @@ pub use rotation::JsRotation;
 pub use sequence::{continuous_quaternions, unwrap_euler_angles_js};
 pub use slerp::JsSlerp;
 pub use spline::JsRotationSpline;
+pub use wasm_array::{
+    compose_quaternions_into, convert_into, rotate_vectors_into, slerp_quaternions_into,
+    JsWasmArray,
+};

@@ -1,0 +1,237 @@
+//! Tight loops for the batch conversions people run on large arrays:
+//! quaternion ↔ matrix and quaternion ↔ Euler angles. Each element goes
+//! through the scalar API (whose plain path is inlined and whose unusual
+//! inputs go to a cold path), with fixed-size reads and writes and the
+//! order and layout fixed per loop, so the loop body is straight-line code.
+//! Results and errors are exactly those of [`batch::convert_into`](crate::batch::convert_into).
+
+use crate::batch::{ConvertOptions, Element, Format};
+use crate::error::Error;
+use crate::euler::EulerSequence;
+use crate::interpolate::{slerp_unit, SlerpPath};
+use crate::matrix::MatrixLayout;
+use crate::rotation::{QuaternionOrder, Rotation};
+
+#[inline(always)]
+fn load<T: Element, const N: usize>(source: &[T; N]) -> [f64; N] {
+    source.map(|v| v.to_f64())
+}
+
+#[inline(always)]
+fn store<T: Element, const N: usize>(target: &mut [T; N], values: [f64; N]) {
+    for (t, v) in target.iter_mut().zip(values) {
+        *t = T::from_f64(v);
+    }
+}
+
+#[inline(always)]
+fn matrix_out(m: [[f64; 3]; 3], column_major: bool) -> [f64; 9] {
+    if column_major {
+        [
+            m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2],
+        ]
+    } else {
+        [
+            m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+        ]
+    }
+}
+
+#[inline(always)]
+fn matrix_in(v: [f64; 9], column_major: bool) -> [[f64; 3]; 3] {
+    if column_major {
+        [[v[0], v[3], v[6]], [v[1], v[4], v[7]], [v[2], v[5], v[8]]]
+    } else {
+        [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]
+    }
+}
+
+fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: bool>(
+    input: &[[T; 4]],
+    output: &mut [[T; 9]],
+) -> Result<(), Error> {
+    let order = if WXYZ {
+        QuaternionOrder::Wxyz
+    } else {
+        QuaternionOrder::Xyzw
+    };
+    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
+        let r = Rotation::from_quaternion(order.read(load(source))).map_err(|e| e.at_index(i))?;
+        store(target, matrix_out(r.to_matrix(), COLUMN_MAJOR));
+    }
+    Ok(())
+}
+
+fn matrices_to_quaternions<T: Element, const COLUMN_MAJOR: bool, const WXYZ: bool>(
+    input: &[[T; 9]],
+    options: &ConvertOptions,
+    output: &mut [[T; 4]],
+) -> Result<(), Error> {
+    let order = if WXYZ {
+        QuaternionOrder::Wxyz
+    } else {
+        QuaternionOrder::Xyzw
+    };
+    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
+        let m = matrix_in(load(source), COLUMN_MAJOR);
+        let r = Rotation::from_matrix_rounded(&m, options.matrix, T::MATRIX_ROUNDING)
+            .map_err(|e| e.at_index(i))?;
+        store(target, r.to_quaternion_array(order));
+    }
+    Ok(())
+}
+
+fn eulers_to_quaternions<T: Element, const WXYZ: bool>(
+    input: &[[T; 3]],
+    sequence: EulerSequence,
+    options: &ConvertOptions,
+    output: &mut [[T; 4]],
+) -> Result<(), Error> {
+    let order = if WXYZ {
+        QuaternionOrder::Wxyz
+    } else {
+        QuaternionOrder::Xyzw
+    };
+    let unit = options.unit;
+    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
+        let angles = load(source).map(|a| unit.to_radians(a));
+        let r = Rotation::from_euler(sequence, angles).map_err(|e| e.at_index(i))?;
+        store(target, r.to_quaternion_array(order));
+    }
+    Ok(())
+}
+
+fn quaternions_to_eulers<T: Element, const WXYZ: bool>(
+    input: &[[T; 4]],
+    sequence: EulerSequence,
+    options: &ConvertOptions,
+    output: &mut [[T; 3]],
+) -> Result<(), Error> {
+    let order = if WXYZ {
+        QuaternionOrder::Wxyz
+    } else {
+        QuaternionOrder::Xyzw
+    };
+    let unit = options.unit;
+    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
+        let r = Rotation::from_quaternion(order.read(load(source))).map_err(|e| e.at_index(i))?;
+        store(
+            target,
+            r.to_euler(sequence).angles.map(|a| unit.from_radians(a)),
+        );
+    }
+    Ok(())
+}
+
+/// The rotation of x,y,z,w quaternion `i` (errors name the element).
+#[inline(always)]
+fn quaternion_element<T: Element>(values: &[T; 4], i: usize) -> Result<Rotation, Error> {
+    Rotation::from_quaternion(QuaternionOrder::Xyzw.read(load(values))).map_err(|e| e.at_index(i))
+}
+
+/// `a[i] · b[i]`, either side broadcast when it holds one quaternion.
+pub(crate) fn compose_loop<T: Element>(
+    a: &[[T; 4]],
+    na: usize,
+    b: &[[T; 4]],
+    nb: usize,
+    output: &mut [[T; 4]],
+) -> Result<(), Error> {
+    for (i, target) in output.iter_mut().enumerate() {
+        let ra = quaternion_element(&a[if na == 1 { 0 } else { i }], i)?;
+        let rb = quaternion_element(&b[if nb == 1 { 0 } else { i }], i)?;
+        store(
+            target,
+            ra.compose(&rb).to_quaternion_array(QuaternionOrder::Xyzw),
+        );
+    }
+    Ok(())
+}
+
+/// `q[i] v[i]`, either side broadcast when it holds one element.
+pub(crate) fn rotate_loop<T: Element>(
+    q: &[[T; 4]],
+    nq: usize,
+    v: &[[T; 3]],
+    nv: usize,
+    output: &mut [[T; 3]],
+) -> Result<(), Error> {
+    for (i, target) in output.iter_mut().enumerate() {
+        let r = quaternion_element(&q[if nq == 1 { 0 } else { i }], i)?;
+        let rotated = r
+            .apply(load(&v[if nv == 1 { 0 } else { i }]))
+            .map_err(|e| e.at_index(i))?;
+        store(target, rotated);
+    }
+    Ok(())
+}
+
+/// Shortest-path slerp of `a[i]` towards `b[i]` by `t` (finite).
+pub(crate) fn slerp_loop<T: Element>(
+    a: &[[T; 4]],
+    na: usize,
+    b: &[[T; 4]],
+    nb: usize,
+    t: f64,
+    output: &mut [[T; 4]],
+) -> Result<(), Error> {
+    for (i, target) in output.iter_mut().enumerate() {
+        let ra = quaternion_element(&a[if na == 1 { 0 } else { i }], i)?;
+        let rb = quaternion_element(&b[if nb == 1 { 0 } else { i }], i)?;
+        let q =
+            slerp_unit(ra.unit(), rb.unit(), t, SlerpPath::Shortest).map_err(|e| e.at_index(i))?;
+        store(
+            target,
+            Rotation::from_unit(q).to_quaternion_array(QuaternionOrder::Xyzw),
+        );
+    }
+    Ok(())
+}
+
+/// Runs the tight loop for `from → to` if there is one. Lengths must have
+/// been checked (whole elements, output of the right size).
+pub(crate) fn convert_fast<T: Element>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    output: &mut [T],
+) -> Option<Result<(), Error>> {
+    use MatrixLayout::{ColumnMajor, RowMajor};
+    use QuaternionOrder::{Wxyz, Xyzw};
+    Some(match (from, to) {
+        (Format::Quaternion(order), Format::Matrix(layout)) => {
+            let (i, o) = (input.as_chunks::<4>().0, output.as_chunks_mut::<9>().0);
+            match (order, layout) {
+                (Xyzw, RowMajor) => quaternions_to_matrices::<T, false, false>(i, o),
+                (Xyzw, ColumnMajor) => quaternions_to_matrices::<T, false, true>(i, o),
+                (Wxyz, RowMajor) => quaternions_to_matrices::<T, true, false>(i, o),
+                (Wxyz, ColumnMajor) => quaternions_to_matrices::<T, true, true>(i, o),
+            }
+        }
+        (Format::Matrix(layout), Format::Quaternion(order)) => {
+            let (i, o) = (input.as_chunks::<9>().0, output.as_chunks_mut::<4>().0);
+            match (layout, order) {
+                (RowMajor, Xyzw) => matrices_to_quaternions::<T, false, false>(i, options, o),
+                (RowMajor, Wxyz) => matrices_to_quaternions::<T, false, true>(i, options, o),
+                (ColumnMajor, Xyzw) => matrices_to_quaternions::<T, true, false>(i, options, o),
+                (ColumnMajor, Wxyz) => matrices_to_quaternions::<T, true, true>(i, options, o),
+            }
+        }
+        (Format::Euler(sequence), Format::Quaternion(order)) => {
+            let (i, o) = (input.as_chunks::<3>().0, output.as_chunks_mut::<4>().0);
+            match order {
+                Xyzw => eulers_to_quaternions::<T, false>(i, sequence, options, o),
+                Wxyz => eulers_to_quaternions::<T, true>(i, sequence, options, o),
+            }
+        }
+        (Format::Quaternion(order), Format::Euler(sequence)) => {
+            let (i, o) = (input.as_chunks::<4>().0, output.as_chunks_mut::<3>().0);
+            match order {
+                Xyzw => quaternions_to_eulers::<T, false>(i, sequence, options, o),
+                Wxyz => quaternions_to_eulers::<T, true>(i, sequence, options, o),
+            }
+        }
+        _ => return None,
+    })
+}
