@@ -4,6 +4,7 @@ use glam::DQuat;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, Error};
+use crate::fastmath;
 use crate::norm;
 use crate::rotation::{canonical, Rotation};
 
@@ -30,7 +31,7 @@ fn half_sinc(theta: f64) -> f64 {
         // Taylor series; the next term (θ⁴/3840) is below 1e-23 here.
         0.5 - theta * theta / 48.0
     } else {
-        (0.5 * theta).sin() / theta
+        fastmath::sin(0.5 * theta) / theta
     }
 }
 
@@ -53,7 +54,7 @@ impl Rotation {
         finite(|| "angle".to_owned(), angle)?;
         let [x, y, z] =
             norm::normalize(axis).ok_or_else(|| Error::ZeroLength { argument: "axis" })?;
-        let (s, c) = (0.5 * angle).sin_cos();
+        let (s, c) = fastmath::sin_cos(0.5 * angle);
         Ok(Rotation::from_unit(DQuat::from_xyzw(
             x * s,
             y * s,
@@ -87,7 +88,7 @@ impl Rotation {
         }
         let k = half_sinc(theta);
         let [x, y, z] = vector.map(|v| v * k);
-        let q = DQuat::from_xyzw(x, y, z, (0.5 * theta).cos());
+        let q = DQuat::from_xyzw(x, y, z, fastmath::cos(0.5 * theta));
         // |q| = 1 to rounding except when k·v underflowed (subnormal input);
         // renormalising is exact to one ulp either way.
         let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).unwrap_or([1.0, 0.0, 0.0, 0.0]);
@@ -118,7 +119,7 @@ impl Rotation {
         }
         AxisAngle {
             axis: v.map(|c| c / s),
-            angle: 2.0 * s.atan2(q.w),
+            angle: 2.0 * fastmath::atan2(s, q.w),
         }
     }
 
@@ -137,7 +138,7 @@ impl Rotation {
         if s == 0.0 {
             return [0.0; 3];
         }
-        let k = 2.0 * s.atan2(q.w) / s;
+        let k = 2.0 * fastmath::atan2(s, q.w) / s;
         v.map(|c| c * k)
     }
 }

@@ -13,6 +13,7 @@ use glam::DQuat;
 
 use crate::angle::{positive_zero, wrap_to_pi};
 use crate::error::{finite, Error};
+use crate::fastmath;
 use crate::rotation::Rotation;
 
 /// A coordinate axis.
@@ -208,8 +209,9 @@ pub struct EulerAngles {
 }
 
 /// Half-angle quaternion of a rotation by `angle` about a coordinate axis.
+#[inline(always)]
 fn elementary(axis: Axis, angle: f64) -> DQuat {
-    let (s, c) = (0.5 * angle).sin_cos();
+    let (s, c) = fastmath::sin_cos(0.5 * angle);
     let mut v = [0.0; 3];
     v[axis.index()] = s;
     DQuat::from_xyzw(v[0], v[1], v[2], c)
@@ -247,13 +249,15 @@ fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], f
             v[i] + sign * v[k],
         )
     };
-    let outer = a.hypot(b);
-    let inner = c.hypot(d);
-    let middle = 2.0 * inner.atan2(outer); // in [0, π]
-    let p = b.atan2(a);
-    let m = d.atan2(c);
+    // a, b, c, d are at most √2: no overflow, and an underflow would only
+    // lose angles below 1e-154.
+    let outer = (a * a + b * b).sqrt();
+    let inner = (c * c + d * d).sqrt();
+    let middle = 2.0 * fastmath::atan2(inner, outer); // in [0, π]
+    let p = fastmath::atan2(b, a);
+    let m = fastmath::atan2(d, c);
     let near_zero_middle = inner <= outer; // β near 0 (proper) or −π/2 (Tait-Bryan)
-    let distance = 2.0 * outer.min(inner).atan2(outer.max(inner));
+    let distance = 2.0 * fastmath::atan2(outer.min(inner), outer.max(inner));
     let lock = distance <= GIMBAL_LOCK_TOLERANCE;
     // In σ/δ terms: first + third = 2σ, first − third = 2δ (proper);
     // first − g = 2p, first + g = 2m (Tait-Bryan).

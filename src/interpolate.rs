@@ -3,6 +3,7 @@
 use glam::DQuat;
 
 use crate::error::{finite, Error};
+use crate::fastmath;
 use crate::norm;
 use crate::rotation::Rotation;
 
@@ -17,7 +18,10 @@ pub enum SlerpPath {
 
 /// The angle between two unit quaternions on S³, signs as given: in [0, π].
 fn arc_angle(a: DQuat, b: DQuat) -> f64 {
-    2.0 * norm::norm(&(a - b).to_array()).atan2(norm::norm(&(a + b).to_array()))
+    2.0 * fastmath::atan2(
+        norm::norm(&(a - b).to_array()),
+        norm::norm(&(a + b).to_array()),
+    )
 }
 
 /// Spherical linear interpolation of two unit quaternions. For the shortest
@@ -39,8 +43,8 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
     let q = if omega == 0.0 {
         a * (1.0 - t) + b * t
     } else if (0.0..=1.0).contains(&t) && omega <= 0.75 * std::f64::consts::PI {
-        let s = omega.sin();
-        a * (((1.0 - t) * omega).sin() / s) + b * ((t * omega).sin() / s)
+        let s = fastmath::sin(omega);
+        a * (fastmath::sin((1.0 - t) * omega) / s) + b * (fastmath::sin(t * omega) / s)
     } else {
         let angle = t * omega;
         if !angle.is_finite() {
@@ -52,7 +56,7 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
         let u = norm::normalize(towards.to_array()).ok_or_else(|| Error::Undefined {
             what: "the long path between two equal rotations has no direction; use slerp for the short one",
         })?;
-        let (s, c) = angle.sin_cos();
+        let (s, c) = fastmath::sin_cos(angle);
         a * c + DQuat::from_array(u) * s
     };
     let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).unwrap_or([a.w, a.x, a.y, a.z]);

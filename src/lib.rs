@@ -38,6 +38,7 @@ pub mod batch;
 mod eigen;
 mod error;
 mod euler;
+mod fastmath;
 mod interpolate;
 mod kernels;
 pub mod matrix;

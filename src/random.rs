@@ -40,8 +40,8 @@ impl Iterator for RandomRotations {
 
     fn next(&mut self) -> Option<Rotation> {
         let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
-        let (s1, c1) = (std::f64::consts::TAU * u2).sin_cos();
-        let (s2, c2) = (std::f64::consts::TAU * u3).sin_cos();
+        let (s1, c1) = crate::fastmath::sin_cos(std::f64::consts::TAU * u2);
+        let (s2, c2) = crate::fastmath::sin_cos(std::f64::consts::TAU * u3);
         let (r1, r2) = ((1.0 - u1).sqrt(), u1.sqrt());
         Some(Rotation::from_unit(crate::rotation::renormalize(
             DQuat::from_xyzw(r1 * s1, r1 * c1, r2 * s2, r2 * c2),

@@ -393,7 +393,7 @@ pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
     let b = if a.dot(b) < 0.0 { -b } else { b };
     let difference = norm::norm(&(a - b).to_array());
     let sum = norm::norm(&(a + b).to_array());
-    2.0 * difference.atan2(sum)
+    2.0 * crate::fastmath::atan2(difference, sum)
 }
 
 /// Restores unit norm after a product (rounding drift only, never zero).
