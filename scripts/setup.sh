@@ -5,6 +5,7 @@
 #   scripts/setup.sh rust      the wasm32 target and wasm-bindgen-cli (matching Cargo.toml)
 #   scripts/setup.sh node      the npm dev tools of package.json (npm ci)
 #   scripts/setup.sh browser   Debian's chromium for the browser tests
+#   scripts/setup.sh fuzz      cargo-fuzz (libFuzzer driver) for scripts/fuzz.sh
 #   scripts/setup.sh all       all of the above (the default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -44,10 +45,21 @@ setup_browser() {
   fi
 }
 
+# cargo-fuzz, pinned; it runs on stable Rust with RUSTC_BOOTSTRAP=1 (scripts/fuzz.sh).
+CARGO_FUZZ_VERSION=0.13.2
+
+setup_fuzz() {
+  if ! cargo fuzz --version 2>/dev/null | grep -qx "cargo-fuzz $CARGO_FUZZ_VERSION"; then
+    echo "setup: installing cargo-fuzz $CARGO_FUZZ_VERSION (a minute, once)"
+    cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION" --locked --force
+  fi
+}
+
 case "${1:-all}" in
   rust) setup_rust ;;
   node) setup_node ;;
   browser) setup_browser ;;
-  all) setup_rust; setup_node; setup_browser ;;
-  *) echo "usage: $0 [rust|node|browser|all]" >&2; exit 2 ;;
+  fuzz) setup_fuzz ;;
+  all) setup_rust; setup_node; setup_browser; setup_fuzz ;;
+  *) echo "usage: $0 [rust|node|browser|fuzz|all]" >&2; exit 2 ;;
 esac

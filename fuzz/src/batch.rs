@@ -1,0 +1,397 @@
+//! The batch kernels (`rotations::batch::*`, `rotations::sequence::*`) fed
+//! the fuzzer's bytes reinterpreted as `f64` or `f32`, against the scalar API
+//! element by element: the same success or failure (and the index of the
+//! first bad element), the same rotations, the output conventions, and no
+//! non-finite number out.
+
+use rotations::batch::{self, ConvertOptions, Element, Format};
+use rotations::sequence::{make_quaternions_continuous, unwrap_euler_angles};
+use rotations::{
+    AngleUnit, Error, EulerSequence, MatrixLayout, MatrixOptions, QuaternionOrder, Rotation,
+    DEFAULT_MATRIX_TOLERANCE,
+};
+use std::f64::consts::PI;
+
+use crate::check::*;
+use crate::{Input, STRICT};
+
+/// Every format: 6 named ones and the 24 Euler sequences.
+pub fn formats() -> Vec<Format> {
+    let mut all = vec![
+        Format::Quaternion(QuaternionOrder::Xyzw),
+        Format::Quaternion(QuaternionOrder::Wxyz),
+        Format::Matrix(MatrixLayout::RowMajor),
+        Format::Matrix(MatrixLayout::ColumnMajor),
+        Format::RotationVector,
+        Format::AxisAngle,
+    ];
+    all.extend(EulerSequence::ALL.map(Format::Euler));
+    all
+}
+
+/// The element type under test, with how closely its outputs can match.
+pub trait Number: Element + std::fmt::Debug + PartialEq {
+    /// Rotation error allowed between a batch output and the scalar result (rad).
+    const ANGLE: f64;
+    /// Relative error allowed per rotated vector component.
+    const RELATIVE: f64;
+    const MAX: f64;
+    fn decode(bytes: &[u8]) -> Vec<Self>;
+}
+
+impl Number for f64 {
+    const ANGLE: f64 = 1e-14;
+    const RELATIVE: f64 = 2e-15;
+    const MAX: f64 = f64::MAX;
+    fn decode(bytes: &[u8]) -> Vec<f64> {
+        crate::as_f64s(bytes)
+    }
+}
+
+impl Number for f32 {
+    // One rounding to f32 of each output number (≈ 6e-8 relative), seen
+    // through up to three Euler angles of up to 180°.
+    const ANGLE: f64 = 2e-6;
+    const RELATIVE: f64 = 2e-7;
+    const MAX: f64 = f32::MAX as f64;
+    fn decode(bytes: &[u8]) -> Vec<f32> {
+        crate::as_f32s(bytes)
+    }
+}
+
+fn widen<T: Element>(values: &[T]) -> Vec<f64> {
+    values.iter().map(|v| v.to_f64()).collect()
+}
+
+/// Options for reading an output back: matrices rounded to f32 are accepted.
+fn read_back(options: &ConvertOptions) -> ConvertOptions {
+    ConvertOptions {
+        unit: options.unit,
+        matrix: MatrixOptions { orthonormalize: true, tolerance: 0.0 },
+    }
+}
+
+/// The output conventions of one element in `format`.
+fn check_convention(format: Format, values: &[f64], options: &ConvertOptions, slack: f64, what: &str) {
+    assert!(all_finite(values), "{what}: non-finite output {values:?}");
+    let half_turn = match options.unit {
+        AngleUnit::Radians => PI,
+        AngleUnit::Degrees => 180.0,
+    } * (1.0 + slack);
+    match format {
+        Format::Quaternion(order) => {
+            let w = match order {
+                QuaternionOrder::Xyzw => values[3],
+                QuaternionOrder::Wxyz => values[0],
+            };
+            assert!(w >= 0.0, "{what}: quaternion not canonical (w < 0): {values:?}");
+        }
+        Format::Matrix(_) => {
+            assert!(max_abs(values) <= 1.0 + slack, "{what}: matrix entry beyond 1: {values:?}");
+        }
+        Format::RotationVector => {
+            assert!(norm(values) <= half_turn, "{what}: rotation vector longer than a half turn: {values:?}");
+        }
+        Format::AxisAngle => {
+            assert!((0.0..=half_turn).contains(&values[3]), "{what}: angle outside [0, π]: {values:?}");
+        }
+        Format::Euler(sequence) => {
+            assert!(values.iter().all(|a| a.abs() <= half_turn), "{what}: {sequence} angle outside [-π, π]: {values:?}");
+        }
+    }
+}
+
+/// What the scalar API says about element `i`.
+type Scalar = Result<Rotation, Error>;
+
+fn first_failure(results: &[Scalar]) -> Option<(usize, &Error)> {
+    results.iter().enumerate().find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)))
+}
+
+/// A batch error must be the scalar error of the first bad element.
+fn check_batch_error(e: &Error, expected: Option<(usize, &Error)>, what: &str) {
+    check_error(e);
+    let (index, scalar) = expected.unwrap_or_else(|| panic!("{what}: the batch failed ({e}) but every element is valid"));
+    assert_eq!(e.index(), Some(index), "{what}: error {e} names element {:?}, the first bad one is {index}", e.index());
+    assert_eq!(e.code(), scalar.code(), "{what}: error {e} vs the scalar error {scalar}");
+}
+
+pub fn run<T: Number>(data: &[u8]) {
+    let mut input = Input::new(data);
+    let op = input.byte();
+    let formats = formats();
+    let from = formats[input.byte() as usize % formats.len()];
+    let to = formats[input.byte() as usize % formats.len()];
+    let options = ConvertOptions {
+        unit: if input.bool() { AngleUnit::Degrees } else { AngleUnit::Radians },
+        matrix: MatrixOptions {
+            orthonormalize: input.bool(),
+            tolerance: match input.byte() % 4 {
+                0 => DEFAULT_MATRIX_TOLERANCE,
+                1 => f64::from_bits(input.u64()),
+                2 => 0.0,
+                _ => 1e-3,
+            },
+        },
+    };
+    let t = match input.byte() % 4 {
+        0 => f64::from_bits(input.u64()),
+        1 => f64::from(input.byte()) / 255.0,
+        2 => crate::SPECIAL[input.byte() as usize % crate::SPECIAL.len()],
+        _ => 0.5,
+    };
+    let split = input.byte();
+    let values: Vec<T> = T::decode(input.rest());
+    let cut = if values.is_empty() { 0 } else { split as usize % (values.len() + 1) };
+    let (a, b) = values.split_at(cut);
+
+    match op % 7 {
+        0 => convert::<T>(&values, from, to, &options, None),
+        1 => convert::<T>(&values, from, to, &options, Some(split as usize % 5)),
+        2 => pairwise::<T>(a, b, 4, "compose_quaternions", |ra, rb, _| Ok(wxyz(&ra.compose(rb))), |a, b| batch::compose_quaternions(a, b)),
+        3 => rotate::<T>(a, b),
+        4 if !t.is_finite() => {
+            let e = batch::slerp_quaternions(a, b, t).expect_err("slerp_quaternions with a non-finite t");
+            check_error(&e);
+            assert_eq!(e.index(), None, "a bad t is not an element's error");
+        }
+        4 => pairwise::<T>(a, b, 4, "slerp_quaternions", |ra, rb, _| ra.slerp(rb, t).map(|r| wxyz(&r)), |a, b| batch::slerp_quaternions(a, b, t)),
+        5 => continuous(&widen(&values)),
+        _ => unwrap(&widen(&values), options.unit),
+    }
+}
+
+fn convert<T: Number>(input: &[T], from: Format, to: Format, options: &ConvertOptions, wrong_output: Option<usize>) {
+    let what = format!("convert {} → {}", from.name(), to.name());
+    let (si, so) = (from.stride(), to.stride());
+    let wide = widen(input);
+    if input.len() % si != 0 {
+        let e = batch::convert(input, from, to, options).expect_err(&what);
+        check_error(&e);
+        return;
+    }
+    let n = input.len() / si;
+    let scalar: Vec<Scalar> = wide.chunks(si).map(|c| from.read(c, options)).collect();
+    let result = match wrong_output {
+        None => batch::convert(input, from, to, options),
+        Some(extra) => {
+            // convert_into with an output of the right or a wrong length.
+            let len = if extra == 0 { n * so } else { n * so + extra };
+            let mut out = vec![T::from_f64(0.0); len];
+            let r = batch::convert_into(input, from, to, options, &mut out);
+            if len != n * so {
+                let e = r.expect_err("convert_into accepted an output of the wrong length");
+                check_error(&e);
+                return;
+            }
+            r.map(|()| out)
+        }
+    };
+    match result {
+        Ok(out) => {
+            assert!(first_failure(&scalar).is_none(), "{what}: accepted element {:?}", first_failure(&scalar));
+            assert_eq!(out.len(), n * so, "{what}: output length");
+            let back_options = read_back(options);
+            for (i, (chunk, truth)) in out.chunks(so).zip(&scalar).enumerate() {
+                let truth = truth.as_ref().unwrap();
+                let values = widen(chunk);
+                let label = format!("{what}, element {i}");
+                check_convention(to, &values, options, 4.0 * T::ANGLE, &label);
+                let got = to
+                    .read(&values, &back_options)
+                    .unwrap_or_else(|e| panic!("{label}: the output {values:?} does not read back: {e}"));
+                let error = angle_between(&got, truth);
+                assert!(error <= T::ANGLE, "{label}: {error:e} rad from the scalar result; input {:?}, output {values:?}", &wide[i * si..(i + 1) * si]);
+            }
+        }
+        Err(e) => check_batch_error(&e, first_failure(&scalar), &what),
+    }
+}
+
+/// Element counts of a pairwise operation: equal, or one side a single element.
+fn paired(na: usize, nb: usize) -> Option<usize> {
+    if na == nb || nb == 1 {
+        Some(na)
+    } else if na == 1 {
+        Some(nb)
+    } else {
+        None
+    }
+}
+
+fn quaternions_of(values: &[f64]) -> Vec<Scalar> {
+    values
+        .chunks(4)
+        .map(|c| Rotation::from_quaternion_array([c[0], c[1], c[2], c[3]], QuaternionOrder::Xyzw))
+        .collect()
+}
+
+/// A kernel over two x,y,z,w quaternion arrays against its scalar form.
+fn pairwise<T: Number>(
+    a: &[T],
+    b: &[T],
+    _stride: usize,
+    what: &str,
+    scalar_op: impl Fn(&Rotation, &Rotation, usize) -> Result<Q, Error>,
+    kernel: impl Fn(&[T], &[T]) -> Result<Vec<T>, Error>,
+) {
+    let result = kernel(a, b);
+    if a.len() % 4 != 0 || b.len() % 4 != 0 {
+        check_error(&result.expect_err(what));
+        return;
+    }
+    let (qa, qb) = (quaternions_of(&widen(a)), quaternions_of(&widen(b)));
+    let Some(n) = paired(qa.len(), qb.len()) else {
+        check_error(&result.expect_err(what));
+        return;
+    };
+    let pick = |side: &[Scalar], i: usize| side[if side.len() == 1 { 0 } else { i }].clone();
+    let scalar: Vec<Result<Q, Error>> = (0..n)
+        .map(|i| {
+            let ra = pick(&qa, i)?;
+            let rb = pick(&qb, i)?;
+            scalar_op(&ra, &rb, i)
+        })
+        .collect();
+    let first = scalar.iter().enumerate().find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
+    match result {
+        Ok(out) => {
+            assert!(first.is_none(), "{what}: accepted a bad element {first:?}");
+            assert_eq!(out.len(), 4 * n);
+            for (i, (chunk, truth)) in out.chunks(4).zip(&scalar).enumerate() {
+                let v = widen(chunk);
+                let label = format!("{what}, element {i}");
+                assert!(all_finite(&v), "{label}: non-finite output {v:?}");
+                assert!(v[3] >= 0.0, "{label}: not canonical (w < 0): {v:?}");
+                let got = [v[3], v[0], v[1], v[2]];
+                let error = geodesic(got, *truth.as_ref().unwrap());
+                assert!(error <= T::ANGLE, "{label}: {error:e} rad from the scalar result");
+            }
+        }
+        Err(e) => check_batch_error(&e, first, what),
+    }
+}
+
+fn rotate<T: Number>(q: &[T], v: &[T]) {
+    let what = "rotate_vectors";
+    let result = batch::rotate_vectors(q, v);
+    if q.len() % 4 != 0 || v.len() % 3 != 0 {
+        check_error(&result.expect_err(what));
+        return;
+    }
+    let rotations = quaternions_of(&widen(q));
+    let vectors: Vec<[f64; 3]> = widen(v).chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let Some(n) = paired(rotations.len(), vectors.len()) else {
+        check_error(&result.expect_err(what));
+        return;
+    };
+    let scalar: Vec<Result<[f64; 3], Error>> = (0..n)
+        .map(|i| {
+            let r = rotations[if rotations.len() == 1 { 0 } else { i }].clone()?;
+            r.apply(vectors[if vectors.len() == 1 { 0 } else { i }])
+        })
+        .collect();
+    let first = scalar.iter().enumerate().find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
+    // KNOWN BUG (f32): a rotated vector beyond f32::MAX is written as ±inf
+    // instead of an Overflow error, e.g. rotate_vectors::<f32>(&[0, 0,
+    // 0.38268343, 0.9238795], &[3e38, 3e38, 0]) gives [.., inf, 0].
+    let narrowing_overflow = scalar.iter().position(|r| {
+        r.as_ref().is_ok_and(|v| v.iter().any(|x| x.abs() > T::MAX && T::from_f64(*x).to_f64().is_infinite()))
+    });
+    match result {
+        Ok(out) => {
+            assert!(first.is_none(), "{what}: accepted a bad element {first:?}");
+            for (i, (chunk, truth)) in out.chunks(3).zip(&scalar).enumerate() {
+                let got = widen(chunk);
+                let truth = truth.as_ref().unwrap();
+                let label = format!("{what}, element {i}");
+                if !STRICT && narrowing_overflow.is_some() && !all_finite(&got) {
+                    continue;
+                }
+                assert!(all_finite(&got), "{label}: non-finite output {got:?} for {truth:?}");
+                let size = norm(truth);
+                for k in 0..3 {
+                    let slack = T::RELATIVE * size + 2.0 * f64::from(f32::from_bits(1));
+                    assert!((got[k] - truth[k]).abs() <= slack, "{label}: {got:?} vs the scalar {truth:?}");
+                }
+            }
+        }
+        Err(e) => check_batch_error(&e, first, what),
+    }
+}
+
+/// `make_quaternions_continuous`: the same rotations, no sign flips between neighbours.
+fn continuous(values: &[f64]) {
+    let mut out = values.to_vec();
+    match make_quaternions_continuous(&mut out) {
+        Ok(()) => {
+            assert!(values.len() % 4 == 0 && all_finite(values), "accepted {values:?}");
+            for (i, (before, after)) in values.chunks(4).zip(out.chunks(4)).enumerate() {
+                let same = before == after;
+                let negated = before.iter().zip(after).all(|(x, y)| *y == -*x);
+                assert!(same || negated, "quaternion {i} changed beyond a sign: {before:?} → {after:?}");
+                if i == 0 {
+                    assert!(same, "the first quaternion changed");
+                }
+            }
+            for (i, pair) in out.chunks(4).collect::<Vec<_>>().windows(2).enumerate() {
+                let (Some(p), Some(c)) = (unit([pair[0][0], pair[0][1], pair[0][2], pair[0][3]]), unit([pair[1][0], pair[1][1], pair[1][2], pair[1][3]])) else {
+                    continue;
+                };
+                let d = dot(p, c);
+                // KNOWN BUG: the sign test uses the raw dot product, which
+                // underflows (|q| below ~1e-154) or overflows (above ~1e154),
+                // so such quaternions are left flipped, e.g.
+                // make_quaternions_continuous(&mut [0, 0, 1e-200, 0, 0, 0, -1e-200, 0]) keeps the −.
+                let size = max_abs(pair[0]) * max_abs(pair[1]);
+                if !crate::STRICT && !(1e-290..=1e290).contains(&size) {
+                    continue;
+                }
+                assert!(d >= -1e-12, "quaternions {i} and {} still flip sign (unit dot {d:e}): {pair:?}", i + 1);
+            }
+        }
+        Err(e) => {
+            check_error(&e);
+            assert!(values.len() % 4 != 0 || !all_finite(values), "refused {values:?}: {e}");
+        }
+    }
+}
+
+/// `unwrap_euler_angles`: whole turns added, no jumps over half a turn, finite.
+fn unwrap(values: &[f64], unit: AngleUnit) {
+    let turn = match unit {
+        AngleUnit::Radians => 2.0 * PI,
+        AngleUnit::Degrees => 360.0,
+    };
+    let mut out = values.to_vec();
+    match unwrap_euler_angles(&mut out, unit) {
+        Ok(()) => {
+            assert!(values.len() % 3 == 0 && all_finite(values), "accepted {values:?}");
+            assert_eq!(out[..values.len().min(3)], values[..values.len().min(3)], "the first frame changed");
+            // KNOWN BUG: the jump between neighbours overflows for angles near
+            // ±f64::MAX and the output becomes ±inf, e.g.
+            // unwrap_euler_angles(&mut [1e308, 0, 0, -1e308, 0, 0], Radians) → [.., inf, ..].
+            let jump_overflows = max_abs(values) > 0.25 * f64::MAX;
+            if !STRICT && jump_overflows {
+                return;
+            }
+            assert!(all_finite(&out), "unwrap_euler_angles gave {out:?} for {values:?}");
+            if max_abs(values) < 1e12 {
+                for (i, (a, b)) in values.iter().zip(&out).enumerate() {
+                    let turns = (b - a) / turn;
+                    let rounding = 1e-9 + 8.0 * f64::EPSILON * (a.abs() + b.abs()) / turn;
+                    assert!((turns - turns.round()).abs() <= rounding, "angle {i} moved by {turns} turns");
+                }
+                for w in out.chunks(3).collect::<Vec<_>>().windows(2) {
+                    for k in 0..3 {
+                        assert!((w[1][k] - w[0][k]).abs() <= 0.5 * turn * (1.0 + 1e-9), "a jump is left: {w:?}");
+                    }
+                }
+            }
+        }
+        Err(e) => {
+            check_error(&e);
+            assert!(values.len() % 3 != 0 || !all_finite(values), "refused {values:?}: {e}");
+        }
+    }
+}
