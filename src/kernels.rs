@@ -5,11 +5,15 @@
 //! order and layout fixed per loop, so the loop body is straight-line code.
 //! Results and errors are exactly those of [`batch::convert_into`](crate::batch::convert_into).
 
+use glam::{DQuat, DVec3};
+
 use crate::batch::{ConvertOptions, Element, Format};
 use crate::error::Error;
 use crate::euler::EulerSequence;
 use crate::interpolate::{slerp_unit, SlerpPath};
+use crate::matrix::matrix_of_quaternion;
 use crate::matrix::MatrixLayout;
+use crate::rotation::rotate_by_quaternion;
 use crate::rotation::{QuaternionOrder, Rotation};
 
 #[inline(always)]
@@ -56,8 +60,17 @@ fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: boo
         QuaternionOrder::Xyzw
     };
     for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
-        let r = Rotation::from_quaternion(order.read(load(source))).map_err(|e| e.at_index(i))?;
-        store(target, matrix_out(r.to_matrix(), COLUMN_MAJOR));
+        let q = order.read(load(source));
+        let raw = DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+        // The plain case needs no normalisation: the matrix formula divides by |q|².
+        let m = if plain_norm(raw) {
+            matrix_of_quaternion(raw)
+        } else {
+            Rotation::from_quaternion(q)
+                .map_err(|e| e.at_index(i))?
+                .to_matrix()
+        };
+        store(target, matrix_out(m, COLUMN_MAJOR));
     }
     Ok(())
 }
@@ -129,7 +142,21 @@ fn quaternion_element<T: Element>(values: &[T; 4], i: usize) -> Result<Rotation,
     Rotation::from_quaternion(QuaternionOrder::Xyzw.read(load(values))).map_err(|e| e.at_index(i))
 }
 
-/// `a[i] · b[i]`, either side broadcast when it holds one quaternion.
+/// True when `|q|²` is finite and needs no rescaling (the plain case).
+#[inline(always)]
+fn plain_norm(q: DQuat) -> bool {
+    let n2 = q.length_squared();
+    n2 > 1e-290 && n2 < 1e290
+}
+
+#[inline(always)]
+fn raw_quaternion<T: Element>(values: &[T; 4]) -> DQuat {
+    let [x, y, z, w] = load(values);
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+/// `a[i] · b[i]`, either side broadcast when it holds one quaternion. The
+/// plain case multiplies the quaternions as given and normalises once.
 pub(crate) fn compose_loop<T: Element>(
     a: &[[T; 4]],
     na: usize,
@@ -138,17 +165,30 @@ pub(crate) fn compose_loop<T: Element>(
     output: &mut [[T; 4]],
 ) -> Result<(), Error> {
     for (i, target) in output.iter_mut().enumerate() {
-        let ra = quaternion_element(&a[if na == 1 { 0 } else { i }], i)?;
-        let rb = quaternion_element(&b[if nb == 1 { 0 } else { i }], i)?;
-        store(
-            target,
-            ra.compose(&rb).to_quaternion_array(QuaternionOrder::Xyzw),
+        let (qa, qb) = (
+            raw_quaternion(&a[if na == 1 { 0 } else { i }]),
+            raw_quaternion(&b[if nb == 1 { 0 } else { i }]),
         );
+        let product = if plain_norm(qa) && plain_norm(qb) {
+            Rotation::from_dquat(qa * qb).ok()
+        } else {
+            None
+        };
+        let r = match product {
+            Some(r) => r,
+            None => {
+                let ra = Rotation::from_dquat(qa).map_err(|e| e.at_index(i))?;
+                let rb = Rotation::from_dquat(qb).map_err(|e| e.at_index(i))?;
+                ra.compose(&rb)
+            }
+        };
+        store(target, r.to_quaternion_array(QuaternionOrder::Xyzw));
     }
     Ok(())
 }
 
-/// `q[i] v[i]`, either side broadcast when it holds one element.
+/// `q[i] v[i]`, either side broadcast when it holds one element. The plain
+/// case rotates by the quaternion as given (the formula divides by |q|²).
 pub(crate) fn rotate_loop<T: Element>(
     q: &[[T; 4]],
     nq: usize,
@@ -157,10 +197,21 @@ pub(crate) fn rotate_loop<T: Element>(
     output: &mut [[T; 3]],
 ) -> Result<(), Error> {
     for (i, target) in output.iter_mut().enumerate() {
-        let r = quaternion_element(&q[if nq == 1 { 0 } else { i }], i)?;
-        let rotated = r
-            .apply(load(&v[if nv == 1 { 0 } else { i }]))
-            .map_err(|e| e.at_index(i))?;
+        let raw = raw_quaternion(&q[if nq == 1 { 0 } else { i }]);
+        let vector = load(&v[if nv == 1 { 0 } else { i }]);
+        let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
+        let rotated = if plain_norm(raw)
+            && largest < 1e150
+            && (largest > 1e-150 || largest == 0.0)
+            && vector.iter().all(|x| x.is_finite())
+        {
+            rotate_by_quaternion(raw, DVec3::from_array(vector))
+                .to_array()
+                .map(|x| x + 0.0)
+        } else {
+            let r = Rotation::from_dquat(raw).map_err(|e| e.at_index(i))?;
+            r.apply(vector).map_err(|e| e.at_index(i))?
+        };
         store(target, rotated);
     }
     Ok(())

@@ -290,17 +290,19 @@ fn quaternion_of_nearest_rotation(m: &Matrix3, orthogonality_error: f64) -> DQua
     nearest_quaternion(m)
 }
 
-/// The rotation matrix of a unit quaternion, rows (`v' = R v`); no −0.0 entries.
+/// The rotation matrix of any non-zero quaternion (not necessarily unit),
+/// rows (`v' = R v`): `I + s·(…)` with `s = 2/|q|²`; no −0.0 entries.
 #[inline]
-pub(crate) fn matrix_of_unit_quaternion(q: DQuat) -> Matrix3 {
+pub(crate) fn matrix_of_quaternion(q: DQuat) -> Matrix3 {
     let (w, x, y, z) = (q.w, q.x, q.y, q.z);
-    let (xx, yy, zz) = (x * x, y * y, z * z);
-    let (xy, xz, yz) = (x * y, x * z, y * z);
-    let (wx, wy, wz) = (w * x, w * y, w * z);
+    let s = 2.0 / (x * x + y * y + z * z + w * w);
+    let (xx, yy, zz) = (x * x * s, y * y * s, z * z * s);
+    let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
+    let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
     let m = [
-        [1.0 - 2.0 * (yy + zz), 2.0 * (xy - wz), 2.0 * (xz + wy)],
-        [2.0 * (xy + wz), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - wx)],
-        [2.0 * (xz - wy), 2.0 * (yz + wx), 1.0 - 2.0 * (xx + yy)],
+        [1.0 - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, 1.0 - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, 1.0 - (xx + yy)],
     ];
     m.map(|row| row.map(crate::angle::positive_zero))
 }
@@ -467,7 +469,7 @@ impl Rotation {
     /// ```
     #[inline]
     pub fn to_matrix(&self) -> Matrix3 {
-        matrix_of_unit_quaternion(self.unit())
+        matrix_of_quaternion(self.unit())
     }
 
     /// The rotation matrix as nine flat numbers in the given layout.

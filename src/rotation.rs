@@ -125,10 +125,22 @@ impl Default for Rotation {
 
 /// Negates `q` when needed so that `w > 0`, or for `w == 0` the first
 /// non-zero of x, y, z is positive. No component is −0.0 afterwards.
+#[inline]
 pub(crate) fn canonical(q: DQuat) -> DQuat {
-    let flip = if q.w != 0.0 {
-        q.w < 0.0
-    } else if q.x != 0.0 {
+    if q.w != 0.0 {
+        // Branch-free: multiply by the sign of w (adding 0.0 clears −0.0).
+        let s = 1.0f64.copysign(q.w);
+        DQuat::from_xyzw(q.x * s + 0.0, q.y * s + 0.0, q.z * s + 0.0, q.w * s + 0.0)
+    } else {
+        canonical_half_turn(q)
+    }
+}
+
+/// `canonical` for w = 0: the first non-zero of x, y, z decides.
+#[cold]
+#[inline(never)]
+fn canonical_half_turn(q: DQuat) -> DQuat {
+    let flip = if q.x != 0.0 {
         q.x < 0.0
     } else if q.y != 0.0 {
         q.y < 0.0
@@ -322,7 +334,28 @@ impl Rotation {
     /// assert!(v[0].abs() < 1e-15 && (v[2] + 1.0).abs() < 1e-15);
     /// # Ok::<(), rotations::Error>(())
     /// ```
+    #[inline]
     pub fn apply(&self, vector: [f64; 3]) -> Result<[f64; 3], Error> {
+        let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
+        // The plain case: finite (NaN fails the comparisons) and far from
+        // overflow and underflow.
+        if largest < 1e150
+            && (largest > 1e-150 || largest == 0.0)
+            && vector.iter().all(|v| v.is_finite())
+        {
+            return Ok(
+                rotate_by_quaternion(self.quaternion, DVec3::from_array(vector))
+                    .to_array()
+                    .map(positive_zero),
+            );
+        }
+        self.apply_unusual(vector)
+    }
+
+    /// `apply` for non-finite, huge or tiny vectors.
+    #[cold]
+    #[inline(never)]
+    fn apply_unusual(&self, vector: [f64; 3]) -> Result<[f64; 3], Error> {
         for (i, value) in vector.iter().enumerate() {
             finite(|| format!("vector[{i}]"), *value)?;
         }
@@ -337,7 +370,7 @@ impl Rotation {
             1.0
         };
         let v = DVec3::from_array(vector) * scale;
-        let rotated = (self.quaternion * v) / scale;
+        let rotated = rotate_by_quaternion(self.quaternion, v) / scale;
         let out = rotated.to_array().map(positive_zero);
         if out.iter().all(|x| x.is_finite()) {
             Ok(out)
@@ -394,6 +427,16 @@ pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
     let difference = norm::norm(&(a - b).to_array());
     let sum = norm::norm(&(a + b).to_array());
     2.0 * crate::fastmath::atan2(difference, sum)
+}
+
+/// `R v` for the rotation of any non-zero quaternion `q` (not necessarily
+/// unit): `v + s·(w (u × v) + u × (u × v))` with `s = 2/|q|²`.
+#[inline]
+pub(crate) fn rotate_by_quaternion(q: DQuat, v: DVec3) -> DVec3 {
+    let u = DVec3::new(q.x, q.y, q.z);
+    let s = 2.0 / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    let uv = u.cross(v);
+    v + (uv * q.w + u.cross(uv)) * s
 }
 
 /// Restores unit norm after a product (rounding drift only, never zero).

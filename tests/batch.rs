@@ -132,11 +132,36 @@ fn compose_rotate_and_slerp_match_the_scalar_api_and_broadcast() {
         let expected = r
             .compose(&rotations[0])
             .to_quaternion_array(rotations::QuaternionOrder::Xyzw);
-        assert_eq!(&composed[4 * i..4 * i + 4], &expected);
+        // The batch multiplies the quaternions as given and normalises once;
+        // the scalar API normalises each first: the same rotation to an ulp.
+        let c = &composed[4 * i..4 * i + 4];
+        let batch_rotation = Rotation::from_quaternion_array(
+            [c[0], c[1], c[2], c[3]],
+            rotations::QuaternionOrder::Xyzw,
+        )
+        .unwrap();
+        let scalar_rotation =
+            Rotation::from_quaternion_array(expected, rotations::QuaternionOrder::Xyzw).unwrap();
+        assert!(
+            batch_rotation.angle_to(&scalar_rotation) <= 4.0 * f64::EPSILON,
+            "compose element {i}"
+        );
+        assert!(
+            c.iter()
+                .zip(&expected)
+                .all(|(a, b)| (a - b).abs() <= 2.0 * f64::EPSILON),
+            "canonical sign, element {i}"
+        );
         let v = r
             .apply([vectors[3 * i], vectors[3 * i + 1], vectors[3 * i + 2]])
             .unwrap();
-        assert_eq!(&rotated[3 * i..3 * i + 3], &v);
+        // The batch rotates by the quaternion as given (dividing by |q|²).
+        for (a, b) in rotated[3 * i..3 * i + 3].iter().zip(v) {
+            assert!(
+                (a - b).abs() <= 4.0 * f64::EPSILON,
+                "rotate element {i}: {a} vs {b}"
+            );
+        }
         let s = rotations[0]
             .slerp(r, 0.3)
             .unwrap()
