@@ -5,7 +5,10 @@
 //     "compose: other must be a Rotation, got an object";
 //   - a freed instance (as `this` or as an argument): `TypeError`
 //     "toQuaternion: this Rotation was freed; ...";
-//   - free() twice is a no-op.
+//   - free() twice is a no-op;
+//   - the wasm file loaded by default is the SIMD build where the engine
+//     supports WebAssembly SIMD, the baseline build (rotations_nosimd_bg.wasm)
+//     elsewhere.
 // No math here, only argument checks. The script fails loudly if the glue
 // does not look as expected, so a wasm-bindgen upgrade cannot skip it silently.
 //
@@ -91,5 +94,21 @@ for (const line of lines) {
 if (patchedAsserts === 0 || patchedMethods === 0) {
   throw new Error(`${path}: nothing patched (asserts ${patchedAsserts}, methods ${patchedMethods})`);
 }
-writeFileSync(path, out.join("\n"));
+// Default wasm file: SIMD where supported.
+const SIMD_CHOICE = `// The smallest module using a SIMD instruction: valid only where
+// WebAssembly SIMD is supported.
+function _wasmFile() {
+    const probe = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 8, 1, 6, 0, 65, 0, 253, 15, 11]);
+    return WebAssembly.validate(probe) ? 'rotations_bg.wasm' : 'rotations_nosimd_bg.wasm';
+}
+`;
+let text = out.join("\n");
+const defaultUrl = "new URL('rotations_bg.wasm', import.meta.url)";
+const occurrences = text.split(defaultUrl).length - 1;
+if (occurrences !== 1) {
+  throw new Error(`${path}: expected one default wasm URL, found ${occurrences}`);
+}
+text = text.replace(defaultUrl, "new URL(_wasmFile(), import.meta.url)");
+text = text.replace(ASSERT_PATCHED, SIMD_CHOICE + "\n" + ASSERT_PATCHED);
+writeFileSync(path, text);
 console.log(`patched ${path}: ${patchedAsserts} class checks, ${patchedMethods} methods`);

@@ -24,6 +24,7 @@ const pkg = {
       default: browser,
     },
     "./rotations_bg.wasm": "./web/rotations_bg.wasm",
+    "./rotations_nosimd_bg.wasm": "./web/rotations_nosimd_bg.wasm",
     "./package.json": "./package.json",
   },
   files: ["web/", "node/", "README.md", "LICENSE"],

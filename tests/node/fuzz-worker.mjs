@@ -86,6 +86,20 @@ function refill() {
   }
 }
 refill();
+// Pool bookkeeping only: an instance freed by a call (free(), [Symbol.dispose]
+// or anything that consumes it) moves to the freed list. `__wbg_ptr` is
+// wasm-bindgen's field; the checks themselves never look at it.
+const isLive = (x) => x.__wbg_ptr !== 0;
+
+function settle() {
+  for (const name of classes.keys()) {
+    for (const x of pool[name].filter((y) => !isLive(y))) {
+      pool[name].splice(pool[name].indexOf(x), 1);
+      pool.freed[name].push(x);
+      if (pool.freed[name].length > 4) pool.freed[name].shift();
+    }
+  }
+}
 const inPool = (x) => [...classes.keys()].some((n) => pool[n].includes(x) || pool.freed[n].includes(x));
 const values = new Values(rng, mod, classes, () => pool, strict);
 
@@ -111,9 +125,7 @@ function inspect(value, path, problems, depth = 0) {
     }
     if (!inPool(value)) free(value);
   } else if ([...classes.values()].some((C) => value instanceof C)) {
-    if (mod.WasmArray && value instanceof mod.WasmArray) {
-      try { inspect(value.array, `${path}.array`, problems, depth + 1); } catch (e) { problems.push(`${path}.array throws ${e?.message}`); }
-    }
+    // (A WasmArray holds the caller's numbers, whatever they are: not checked.)
     if (!inPool(value)) free(value);
   } else if (value && typeof value === "object" && !(value instanceof Promise)) {
     for (const [k, v] of Object.entries(value)) inspect(v, `${path}.${k}`, problems, depth + 1);
@@ -194,7 +206,7 @@ function pickTarget() {
 
 const started = performance.now();
 for (let index = 0; report.calls < calls; index++) {
-  if (index % 50 === 0) refill();
+  if (pool.Rotation.length < 3 || index % 50 === 0) refill();
   const target = pickTarget();
   const sig = sigs.get(target.kind === "method" || target.kind === "getter" ? `${target.owner}.prototype.${String(target.key)}` : target.label) ?? [];
   // Arguments: the declared count, sometimes fewer or more; each plausible
@@ -234,6 +246,25 @@ for (let index = 0; report.calls < calls; index++) {
     thrown = e;
   }
   report.calls++;
+  if (threw && !(thrown instanceof TypeError || thrown instanceof RangeError) && !strict) {
+    // KNOWN BUG: a JS exception from an argument (a throwing getter or Proxy,
+    // the fuzzer's SENTINEL) unwinds through wasm, so the receiver and the
+    // instances passed stay borrowed: a later free() throws "attempted to take
+    // ownership of Rust value while it was borrowed". Retire them unused.
+    const involved = [receiver, ...args.filter((a) => typeof a === "object" && a !== null)];
+    for (const name of classes.keys()) {
+      for (const x of involved) {
+        const i = pool[name].indexOf(x);
+        if (i >= 0) { pool[name].splice(i, 1); report.known["exception-leaves-borrowed"] = (report.known["exception-leaves-borrowed"] ?? 0) + 1; }
+      }
+    }
+    for (const name of classes.keys()) {
+      pool[name] = pool[name].filter((x) => !args.some((a) => {
+        try { return Array.isArray(a) && a.includes(x); } catch { return true; } // a hostile array: retire to be safe
+      }));
+    }
+  }
+  settle();
   if (threw) {
     const bad = badException(thrown, target);
     if (bad) {
@@ -242,7 +273,12 @@ for (let index = 0; report.calls < calls; index++) {
     } else outcome(target.label, thrown === SENTINEL ? "sentinel" : thrown.constructor.name);
   } else {
     const problems = [];
-    inspect(result, "result", problems);
+    // A WasmArray's numbers are the caller's data; only what a call wrote
+    // into an `output` WasmArray is a result.
+    if (!(target.owner === "WasmArray" && target.kind === "getter")) inspect(result, "result", problems);
+    sig.forEach((p, i) => {
+      if (p.name === "output" && mod.WasmArray && args[i] instanceof mod.WasmArray && isLive(args[i])) inspect(args[i].array, "output.array", problems);
+    });
     const known = problems.length && !strict && KNOWN.find((k) => k.test(target, args, problems));
     if (known) {
       report.known[known.id] = (report.known[known.id] ?? 0) + 1;

@@ -4,6 +4,7 @@
 // Symbol.dispose, the no-op init of the Node build, and the conversions.
 import { test } from "node:test";
 import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
 import init, {
   Rotation,
   Slerp,
@@ -16,6 +17,11 @@ import init, {
   randomQuaternions,
   continuousQuaternions,
   unwrapEulerAngles,
+  WasmArray,
+  convertInto,
+  composeQuaternionsInto,
+  rotateVectorsInto,
+  slerpQuaternionsInto,
 } from "rotations";
 
 const close = (a, b, tolerance = 1e-15) => {
@@ -176,4 +182,48 @@ test("sequences: sign-continuous quaternions and unwrapped Euler angles", () => 
   const unwrapped = unwrapEulerAngles(new Float32Array([179, 0, 0, -179, 0, 0]), { degrees: true });
   assert.ok(unwrapped instanceof Float32Array);
   close(Array.from(unwrapped), [179, 0, 0, 181, 0, 0], 0);
+});
+
+test("the SIMD and baseline wasm builds compute the same bits", async () => {
+  // The Node entry loaded the SIMD build (this Node supports it); load the
+  // baseline build through the browser glue and compare.
+  const web = await import(new URL("./node_modules/rotations/web/rotations.js", import.meta.url));
+  web.initSync({ module: readFileSync(new URL("./node_modules/rotations/web/rotations_nosimd_bg.wasm", import.meta.url)) });
+  const q = randomQuaternions(2000, 11);
+  for (const to of ["matrix", "euler-ZYX", "euler-zxz", "rotation-vector", "axis-angle"]) {
+    assert.deepEqual(Array.from(web.convert(q, "quaternion", to)), Array.from(convert(q, "quaternion", to)), to);
+  }
+  const e = convert(q, "quaternion", "euler-XYZ");
+  assert.deepEqual(Array.from(web.convert(e, "euler-XYZ", "quaternion")), Array.from(convert(e, "euler-XYZ", "quaternion")));
+  const m = convert(q, "quaternion", "matrix");
+  assert.deepEqual(Array.from(web.convert(m, "matrix", "quaternion")), Array.from(convert(m, "matrix", "quaternion")));
+  assert.deepEqual(Array.from(web.composeQuaternions(q, q.slice().reverse())), Array.from(composeQuaternions(q, q.slice().reverse())));
+  assert.deepEqual(Array.from(web.slerpQuaternions(q, q.slice().reverse(), 0.3)), Array.from(slerpQuaternions(q, q.slice().reverse(), 0.3)));
+});
+
+test("WasmArray: zero-copy batch work in wasm memory", () => {
+  const n = 100;
+  const q = randomQuaternions(n, 3);
+  const input = WasmArray.from(q);
+  const output = new WasmArray(9 * n);
+  assert.equal(input.type, "float64");
+  assert.equal(output.length, 9 * n);
+  convertInto(input, "quaternion", output, "matrix");
+  assert.deepEqual(Array.from(output.array), Array.from(convert(q, "quaternion", "matrix")));
+  const q32 = new WasmArray(4 * n, "float32");
+  q32.array.set(q);
+  const m32 = new WasmArray(9 * n, "float32");
+  convertInto(q32, "quaternion", m32, "matrix");
+  assert.ok(m32.array instanceof Float32Array);
+  const product = new WasmArray(4 * n);
+  composeQuaternionsInto(input, input, product);
+  const rotated = new WasmArray(3);
+  rotateVectorsInto(WasmArray.from(new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2])), WasmArray.from(new Float64Array([1, 0, 0])), rotated);
+  close(Array.from(rotated.array), [0, 1, 0], 3e-16);
+  slerpQuaternionsInto(input, input, 0.5, product);
+  assert.throws(() => convertInto(input, "quaternion", input, "quaternion-wxyz"), { name: "TypeError", message: "convertInto: output must be a different WasmArray from the inputs, got the same WasmArray as input" });
+  assert.throws(() => convertInto(input, "quaternion", m32, "matrix"), { name: "TypeError", code: "wrong-type" });
+  assert.throws(() => convertInto(input, "quaternion", new WasmArray(5), "matrix"), { name: "TypeError", message: "convertInto: output needs 900 numbers, got 5" });
+  assert.throws(() => convertInto(q, "quaternion", output, "matrix"), { name: "TypeError", message: /^convertInto: input must be a WasmArray/ });
+  for (const a of [input, output, q32, m32, product, rotated]) a.free();
 });
