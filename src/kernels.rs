@@ -7,13 +7,17 @@
 
 use glam::{DQuat, DVec3};
 
+use wide::f64x2;
+
 use crate::batch::{ConvertOptions, Element, Format};
+use crate::lanes::{lanes, pair, Quat, Real};
+use crate::rotation::Quaternion;
 use crate::error::Error;
 use crate::euler::EulerSequence;
 use crate::interpolate::{slerp_unit, SlerpPath};
-use crate::matrix::matrix_of_quaternion;
+use crate::matrix::{matrix_lanes, matrix_of_quaternion};
 use crate::matrix::MatrixLayout;
-use crate::rotation::rotate_by_quaternion;
+use crate::rotation::{canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_lanes};
 use crate::rotation::{QuaternionOrder, Rotation};
 
 #[inline(always)]
@@ -26,6 +30,51 @@ fn store<T: Element, const N: usize>(target: &mut [T; N], values: [f64; N]) {
     for (t, v) in target.iter_mut().zip(values) {
         *t = T::from_f64(v);
     }
+}
+
+/// Runs `pair` on two elements at a time and `single` on the remainder and
+/// on any pair that `pair` declines (it returns false when a lane needs the
+/// general path). Elements are numbered for errors.
+#[inline(always)]
+fn paired<I, O>(
+    input: &[I],
+    output: &mut [O],
+    mut pair: impl FnMut(&[I; 2], &mut [O; 2]) -> bool,
+    mut single: impl FnMut(usize, &I, &mut O) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let (in_pairs, in_rest) = input.as_chunks::<2>();
+    let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
+    for (k, (source, target)) in in_pairs.iter().zip(out_pairs.iter_mut()).enumerate() {
+        if !pair(source, target) {
+            let [t0, t1] = target;
+            single(2 * k, &source[0], t0)?;
+            single(2 * k + 1, &source[1], t1)?;
+        }
+    }
+    let base = 2 * in_pairs.len();
+    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
+        single(base + j, source, target)?;
+    }
+    Ok(())
+}
+
+/// Two quaternions as lanes.
+#[inline(always)]
+fn quaternion_pair(a: Quaternion, b: Quaternion) -> Quat<f64x2> {
+    Quat { w: pair(a.w, b.w), x: pair(a.x, b.x), y: pair(a.y, b.y), z: pair(a.z, b.z) }
+}
+
+/// The plain-norm mask of two quaternions.
+#[inline(always)]
+fn plain_pair(q: Quat<f64x2>) -> bool {
+    let n2 = q.norm_squared();
+    f64x2::all(n2.gt(f64x2::splat(1e-290)) & n2.lt(f64x2::splat(1e290)))
+}
+
+/// Lane `l` of a matrix of lanes.
+#[inline(always)]
+fn matrix_lane(m: [[f64x2; 3]; 3], l: usize) -> [[f64; 3]; 3] {
+    m.map(|row| row.map(|v| lanes(v)[l]))
 }
 
 #[inline(always)]
@@ -54,25 +103,33 @@ fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: boo
     input: &[[T; 4]],
     output: &mut [[T; 9]],
 ) -> Result<(), Error> {
-    let order = if WXYZ {
-        QuaternionOrder::Wxyz
-    } else {
-        QuaternionOrder::Xyzw
-    };
-    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
-        let q = order.read(load(source));
-        let raw = DQuat::from_xyzw(q.x, q.y, q.z, q.w);
-        // The plain case needs no normalisation: the matrix formula divides by |q|².
-        let m = if plain_norm(raw) {
-            matrix_of_quaternion(raw)
-        } else {
-            Rotation::from_quaternion(q)
-                .map_err(|e| e.at_index(i))?
-                .to_matrix()
-        };
-        store(target, matrix_out(m, COLUMN_MAJOR));
-    }
-    Ok(())
+    let order = if WXYZ { QuaternionOrder::Wxyz } else { QuaternionOrder::Xyzw };
+    paired(
+        input,
+        output,
+        |source, target| {
+            let q = quaternion_pair(order.read(load(&source[0])), order.read(load(&source[1])));
+            if !plain_pair(q) {
+                return false;
+            }
+            let m = matrix_lanes(q);
+            store(&mut target[0], matrix_out(matrix_lane(m, 0), COLUMN_MAJOR));
+            store(&mut target[1], matrix_out(matrix_lane(m, 1), COLUMN_MAJOR));
+            true
+        },
+        |i, source, target| {
+            let q = order.read(load(source));
+            let raw = DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+            // The plain case needs no normalisation: the matrix formula divides by |q|².
+            let m = if plain_norm(raw) {
+                matrix_of_quaternion(raw)
+            } else {
+                Rotation::from_quaternion(q).map_err(|e| e.at_index(i))?.to_matrix()
+            };
+            store(target, matrix_out(m, COLUMN_MAJOR));
+            Ok(())
+        },
+    )
 }
 
 fn matrices_to_quaternions<T: Element, const COLUMN_MAJOR: bool, const WXYZ: bool>(
@@ -164,16 +221,9 @@ pub(crate) fn compose_loop<T: Element>(
     nb: usize,
     output: &mut [[T; 4]],
 ) -> Result<(), Error> {
-    for (i, target) in output.iter_mut().enumerate() {
-        let (qa, qb) = (
-            raw_quaternion(&a[if na == 1 { 0 } else { i }]),
-            raw_quaternion(&b[if nb == 1 { 0 } else { i }]),
-        );
-        let product = if plain_norm(qa) && plain_norm(qb) {
-            Rotation::from_dquat(qa * qb).ok()
-        } else {
-            None
-        };
+    let single = |i: usize, target: &mut [T; 4]| -> Result<(), Error> {
+        let (qa, qb) = (raw_quaternion(&a[if na == 1 { 0 } else { i }]), raw_quaternion(&b[if nb == 1 { 0 } else { i }]));
+        let product = if plain_norm(qa) && plain_norm(qb) { Rotation::from_dquat(qa * qb).ok() } else { None };
         let r = match product {
             Some(r) => r,
             None => {
@@ -183,6 +233,34 @@ pub(crate) fn compose_loop<T: Element>(
             }
         };
         store(target, r.to_quaternion_array(QuaternionOrder::Xyzw));
+        Ok(())
+    };
+    let mut done = 0;
+    if na == nb {
+        // Two elements at a time, in lanes; the same operations as `single`.
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        for (k, target) in pairs.iter_mut().enumerate() {
+            let (i, j) = (2 * k, 2 * k + 1);
+            let read = |v: &[T; 4]| QuaternionOrder::Xyzw.read(load(v));
+            let qa = quaternion_pair(read(&a[i]), read(&a[j]));
+            let qb = quaternion_pair(read(&b[i]), read(&b[j]));
+            let (unit, plain) = normalize_lanes(qa.mul(qb));
+            let ok = plain_pair(qa) && plain_pair(qb) && f64x2::all(plain) && f64x2::all(!unit.w.eq(f64x2::splat(0.0)));
+            if ok {
+                let c = canonical_lanes(unit);
+                let [x, y, z, w] = [c.x, c.y, c.z, c.w].map(lanes);
+                store(&mut target[0], [x[0], y[0], z[0], w[0]]);
+                store(&mut target[1], [x[1], y[1], z[1], w[1]]);
+            } else {
+                let [t0, t1] = target;
+                single(i, t0)?;
+                single(j, t1)?;
+            }
+        }
+        done = 2 * pairs.len();
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
     }
     Ok(())
 }
@@ -196,7 +274,7 @@ pub(crate) fn rotate_loop<T: Element>(
     nv: usize,
     output: &mut [[T; 3]],
 ) -> Result<(), Error> {
-    for (i, target) in output.iter_mut().enumerate() {
+    let single = |i: usize, target: &mut [T; 3]| -> Result<(), Error> {
         let raw = raw_quaternion(&q[if nq == 1 { 0 } else { i }]);
         let vector = load(&v[if nv == 1 { 0 } else { i }]);
         let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
@@ -205,14 +283,42 @@ pub(crate) fn rotate_loop<T: Element>(
             && (largest > 1e-150 || largest == 0.0)
             && vector.iter().all(|x| x.is_finite())
         {
-            rotate_by_quaternion(raw, DVec3::from_array(vector))
-                .to_array()
-                .map(|x| x + 0.0)
+            rotate_by_quaternion(raw, DVec3::from_array(vector)).to_array().map(|x| x + 0.0)
         } else {
             let r = Rotation::from_dquat(raw).map_err(|e| e.at_index(i))?;
             r.apply(vector).map_err(|e| e.at_index(i))?
         };
         store(target, rotated);
+        Ok(())
+    };
+    let mut done = 0;
+    if nq == nv {
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        for (k, target) in pairs.iter_mut().enumerate() {
+            let (i, j) = (2 * k, 2 * k + 1);
+            let read = |v: &[T; 4]| QuaternionOrder::Xyzw.read(load(v));
+            let quaternion = quaternion_pair(read(&q[i]), read(&q[j]));
+            let (vi, vj) = (load(&v[i]), load(&v[j]));
+            let vector = [0, 1, 2].map(|c| pair(vi[c], vj[c]));
+            // Plain: finite (x − x = 0), far from overflow and underflow.
+            let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
+            let zero = f64x2::splat(0.0);
+            let finite = (vector[0] - vector[0]).eq(zero) & (vector[1] - vector[1]).eq(zero) & (vector[2] - vector[2]).eq(zero);
+            let in_range = largest.lt(f64x2::splat(1e150)) & (largest.gt(f64x2::splat(1e-150)) | largest.eq(zero));
+            if plain_pair(quaternion) && f64x2::all(finite & in_range) {
+                let rotated = rotate_lanes(quaternion, vector).map(|x| lanes(x.positive_zero()));
+                store(&mut target[0], [rotated[0][0], rotated[1][0], rotated[2][0]]);
+                store(&mut target[1], [rotated[0][1], rotated[1][1], rotated[2][1]]);
+            } else {
+                let [t0, t1] = target;
+                single(i, t0)?;
+                single(j, t1)?;
+            }
+        }
+        done = 2 * pairs.len();
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
     }
     Ok(())
 }

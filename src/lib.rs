@@ -41,6 +41,7 @@ mod euler;
 mod fastmath;
 mod interpolate;
 mod kernels;
+mod lanes;
 pub mod matrix;
 mod mean;
 mod norm;

@@ -6,6 +6,7 @@
 use glam::DQuat;
 
 use crate::eigen::dominant_eigenvector;
+use crate::lanes::{Quat, Real};
 use crate::error::{check_tolerance, finite, Error};
 use crate::norm;
 use crate::rotation::Rotation;
@@ -294,17 +295,24 @@ fn quaternion_of_nearest_rotation(m: &Matrix3, orthogonality_error: f64) -> DQua
 /// rows (`v' = R v`): `I + s·(…)` with `s = 2/|q|²`; no −0.0 entries.
 #[inline]
 pub(crate) fn matrix_of_quaternion(q: DQuat) -> Matrix3 {
+    matrix_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z })
+}
+
+/// [`matrix_of_quaternion`] per lane.
+#[inline(always)]
+pub(crate) fn matrix_lanes<R: Real>(q: Quat<R>) -> [[R; 3]; 3] {
     let (w, x, y, z) = (q.w, q.x, q.y, q.z);
-    let s = 2.0 / (x * x + y * y + z * z + w * w);
+    let s = R::splat(2.0) / (x * x + y * y + z * z + w * w);
+    let one = R::splat(1.0);
     let (xx, yy, zz) = (x * x * s, y * y * s, z * z * s);
     let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
     let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
     let m = [
-        [1.0 - (yy + zz), xy - wz, xz + wy],
-        [xy + wz, 1.0 - (xx + zz), yz - wx],
-        [xz - wy, yz + wx, 1.0 - (xx + yy)],
+        [one - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, one - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, one - (xx + yy)],
     ];
-    m.map(|row| row.map(crate::angle::positive_zero))
+    m.map(|row| row.map(|v| v.positive_zero()))
 }
 
 /// The rotation of a matrix that is a rotation to rounding (orthogonality

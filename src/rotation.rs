@@ -6,6 +6,7 @@ use std::ops::Mul;
 
 use crate::angle::positive_zero;
 use crate::error::{check_tolerance, finite, Error};
+use crate::lanes::{Quat, Real};
 use crate::norm;
 
 /// A quaternion with named components, Hamilton convention (`ij = k`), `w` the scalar part.
@@ -128,12 +129,34 @@ impl Default for Rotation {
 #[inline]
 pub(crate) fn canonical(q: DQuat) -> DQuat {
     if q.w != 0.0 {
-        // Branch-free: multiply by the sign of w (adding 0.0 clears −0.0).
-        let s = 1.0f64.copysign(q.w);
-        DQuat::from_xyzw(q.x * s + 0.0, q.y * s + 0.0, q.z * s + 0.0, q.w * s + 0.0)
+        let c = canonical_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z });
+        DQuat::from_xyzw(c.x, c.y, c.z, c.w)
     } else {
         canonical_half_turn(q)
     }
+}
+
+/// `canonical` for lanes whose `w` is not zero: multiply by the sign of `w`
+/// (branch-free), adding 0.0 to clear −0.0.
+#[inline(always)]
+pub(crate) fn canonical_lanes<R: Real>(q: Quat<R>) -> Quat<R> {
+    let s = q.w.sign();
+    Quat {
+        w: (q.w * s).positive_zero(),
+        x: (q.x * s).positive_zero(),
+        y: (q.y * s).positive_zero(),
+        z: (q.z * s).positive_zero(),
+    }
+}
+
+/// `q / |q|` per lane, and per lane whether `|q|²` needed no rescaling (the
+/// plain case: finite, in (1e-290, 1e290)); other lanes must take the
+/// general path. One division and a multiply per component.
+#[inline(always)]
+pub(crate) fn normalize_lanes<R: Real>(q: Quat<R>) -> (Quat<R>, R::Mask) {
+    let n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    let plain = n2.gt(R::splat(1e-290)) & n2.lt(R::splat(1e290));
+    (q.scale(R::splat(1.0) / n2.sqrt()), plain)
 }
 
 /// `canonical` for w = 0: the first non-zero of x, y, z decides.
@@ -193,11 +216,11 @@ impl Rotation {
     /// ```
     #[inline]
     pub fn from_quaternion(q: Quaternion) -> Result<Rotation, Error> {
-        match norm::normalize_plain([q.w, q.x, q.y, q.z]) {
-            Some([w, x, y, z]) => Ok(Rotation {
-                quaternion: DQuat::from_xyzw(x, y, z, w),
-            }),
-            None => Rotation::from_unusual_quaternion(q),
+        let (unit, plain) = normalize_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z });
+        if plain {
+            Ok(Rotation { quaternion: DQuat::from_xyzw(unit.x, unit.y, unit.z, unit.w) })
+        } else {
+            Rotation::from_unusual_quaternion(q)
         }
     }
 
@@ -433,16 +456,27 @@ pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
 /// unit): `v + s·(w (u × v) + u × (u × v))` with `s = 2/|q|²`.
 #[inline]
 pub(crate) fn rotate_by_quaternion(q: DQuat, v: DVec3) -> DVec3 {
-    let u = DVec3::new(q.x, q.y, q.z);
-    let s = 2.0 / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-    let uv = u.cross(v);
-    v + (uv * q.w + u.cross(uv)) * s
+    let [x, y, z] = rotate_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z }, [v.x, v.y, v.z]);
+    DVec3::new(x, y, z)
+}
+
+/// [`rotate_by_quaternion`] per lane.
+#[inline(always)]
+pub(crate) fn rotate_lanes<R: Real>(q: Quat<R>, v: [R; 3]) -> [R; 3] {
+    let cross = |a: [R; 3], b: [R; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let u = [q.x, q.y, q.z];
+    let s = R::splat(2.0) / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    let uv = cross(u, v);
+    let uuv = cross(u, uv);
+    [0, 1, 2].map(|k| v[k] + (uv[k] * q.w + uuv[k]) * s)
 }
 
 /// Restores unit norm after a product (rounding drift only, never zero).
 pub(crate) fn renormalize(q: DQuat) -> DQuat {
-    match norm::normalize_plain([q.x, q.y, q.z, q.w]) {
-        Some([x, y, z, w]) => DQuat::from_xyzw(x, y, z, w),
-        None => q,
+    let (unit, plain) = normalize_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z });
+    if plain {
+        DQuat::from_xyzw(unit.x, unit.y, unit.z, unit.w)
+    } else {
+        q
     }
 }

@@ -210,3 +210,42 @@ fn degrees_apply_to_angles_on_both_sides() {
     .unwrap();
     assert_eq!(out, vec![0.0, 0.0, 1.0, 180.0]);
 }
+
+#[test]
+fn two_at_a_time_gives_the_same_bits_as_one_at_a_time() {
+    // The kernels run element pairs in SIMD lanes and single elements (and
+    // pairs with an unusual lane) in scalar code: the same operations, so the
+    // same bits, whichever way an element goes.
+    let mut q: Vec<f64> = (0..44).map(|i| ((i as f64) * 0.77).sin() * 3.0).collect();
+    q[20..24].copy_from_slice(&[0.0, 0.0, 0.0, 1e-200]); // an unusual element inside a pair
+    let v: Vec<f64> = (0..33).map(|i| ((i as f64) * 1.3).cos()).collect();
+    let options = ConvertOptions::default();
+    let pairs = |from: &str, to: &str, data: &[f64], stride: usize| {
+        let (f, t) = (Format::parse(from).unwrap(), Format::parse(to).unwrap());
+        let all = convert(data, f, t, &options).unwrap();
+        let out = t.stride();
+        for i in 0..data.len() / stride {
+            let one = convert(&data[stride * i..stride * (i + 1)], f, t, &options).unwrap();
+            assert_eq!(&all[out * i..out * (i + 1)], &one[..], "{from} -> {to}, element {i}");
+        }
+    };
+    pairs("quaternion", "matrix", &q, 4);
+    pairs("quaternion", "matrix-column-major", &q, 4);
+    pairs("quaternion-wxyz", "matrix", &q, 4);
+    pairs("quaternion", "euler-ZYX", &q, 4);
+    pairs("quaternion", "euler-xzx", &q, 4);
+    pairs("euler-ZYX", "quaternion", &v, 3);
+    pairs("euler-yxy", "quaternion-wxyz", &v, 3);
+    let m = convert(&q, Format::parse("quaternion").unwrap(), Format::parse("matrix").unwrap(), &options).unwrap();
+    pairs("matrix", "quaternion", &m, 9);
+    let q2: Vec<f64> = q.iter().rev().copied().collect();
+    let composed = compose_quaternions(&q, &q2).unwrap();
+    let rotated = rotate_vectors(&q[..44], &v).unwrap();
+    let slerped = slerp_quaternions(&q, &q2, 0.3).unwrap();
+    for i in 0..11 {
+        let (a, b) = (&q[4 * i..4 * i + 4], &q2[4 * i..4 * i + 4]);
+        assert_eq!(&composed[4 * i..4 * i + 4], &compose_quaternions(a, b).unwrap()[..], "compose {i}");
+        assert_eq!(&rotated[3 * i..3 * i + 3], &rotate_vectors(a, &v[3 * i..3 * i + 3]).unwrap()[..], "rotate {i}");
+        assert_eq!(&slerped[4 * i..4 * i + 4], &slerp_quaternions(a, b, 0.3).unwrap()[..], "slerp {i}");
+    }
+}

@@ -245,7 +245,7 @@ export class Values {
   hostile(depth = 0) {
     const rng = this.rng;
     const pool = this.pool();
-    switch (rng.int(22)) {
+    switch (rng.int(23)) {
       case 0: case 1: return this.number();
       case 2: return this.string();
       case 3: return rng.pick([[null, "null"], [undefined, "undefined"], [true, "true"], [false, "false"]]);
@@ -306,6 +306,11 @@ export class Values {
       }
       case 19: return this.flat(rng.pick(FORMATS), rng.pick([Float64Array, Float32Array, Array]));
       case 20: return this.options();
+      case 21: {
+        const arrays = pool.WasmArray ?? [];
+        if (arrays.length && rng.chance(0.5)) return [rng.pick(arrays).array, "a view into wasm memory (a WasmArray's .array)"];
+        return this.typed();
+      }
       default: return rng.pick([[globalThis, "globalThis"], [this.mod, "the module namespace"], [this.classes.get("Rotation") ?? {}, "the Rotation class"]]);
     }
   }

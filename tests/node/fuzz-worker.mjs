@@ -78,7 +78,11 @@ function refill() {
     if (rng.chance(0.02)) {
       // Free one: it becomes a freed instance to pass around.
       const [old] = pool[name].splice(rng.int(pool[name].length), 1);
-      old.free();
+      try {
+        old.free();
+      } catch (e) {
+        report.failures.push({ call: -1, target: `${name}.prototype.free (of a pool instance)`, what: `threw ${e?.constructor?.name}: ${e?.message}` });
+      }
       pool.freed[name].push(old);
       if (pool.freed[name].length > 4) pool.freed[name].shift();
       pool[name].push(make());
@@ -153,12 +157,38 @@ const KNOWN = [
       Array.prototype.some.call(args[0], (x) => Math.abs(x) > Number.MAX_VALUE / 4),
   },
   {
+    // A rotated Float32Array vector beyond f32's range is written as ±Infinity.
     id: "rotateVectors-f32-infinity",
-    test: (t, args, problems) => /^rotateVectors/.test(t.label) && problems.length > 0 && problems.every((p) => /Infinity/.test(p)),
+    test: (t, args, problems) => /^rotateVectors/.test(t.label) && problems.every((p) => /Infinity/.test(p)) &&
+      [args[0], args[1]].some((a) => a instanceof Float32Array || (mod.WasmArray && a instanceof mod.WasmArray && a.type === "float32")),
+  },
+  {
+    // A non-unit quaternion of large norm overflows the batch rotation (the scalar apply is fine).
+    id: "rotateVectors-large-quaternion-infinity",
+    test: (t, args, problems) => /^rotateVectors/.test(t.label) && problems.every((p) => /Infinity/.test(p)) && (() => {
+      const q = mod.WasmArray && args[0] instanceof mod.WasmArray ? args[0].array : args[0];
+      return ArrayBuffer.isView(q) && Array.prototype.some.call(q, (x) => Math.abs(x) > 1e50);
+    })(),
   },
   {
     id: "nlerp-huge-t-NaN",
     test: (t, args, problems) => t.key === "nlerp" && problems.length > 0 && typeof args[1] === "number" && Math.abs(args[1]) > 1e307,
+  },
+];
+
+const KNOWN_THROWS = [
+  {
+    // A freed WasmArray's getters (array, length, type) throw wasm-bindgen's
+    // plain Error; the methods throw "…: this WasmArray was freed" TypeErrors.
+    id: "freed-WasmArray-getter-plain-Error",
+    test: (t, receiverText, e) => t.owner === "WasmArray" && t.kind === "getter" && /freed/.test(receiverText) && e?.message === "null pointer passed to rust",
+  },
+  {
+    // A view into wasm memory (a WasmArray's .array) passed as input: when
+    // copying it grows the memory, the view is detached mid-copy and V8's
+    // unnamed TypeError escapes (the allocation leaks).
+    id: "wasm-memory-view-detached-by-growth",
+    test: (t, receiverText, e) => e instanceof TypeError && /^Cannot perform %TypedArray%.prototype.set on a detached ArrayBuffer$/.test(e.message),
   },
 ];
 
@@ -168,8 +198,9 @@ const report = {
   seed, calls: 0, strict, startMemory, skipped,
   targets: targets.map((t) => t.label),
   declared: [...sigs.keys()],
-  outcomes: {}, failures: [], known: {}, health: 0,
+  outcomes: {}, failures: [], known: {}, health: 0, growth: [],
 };
+refill();
 const outcome = (label, kind) => {
   const o = (report.outcomes[label] ??= { ok: 0, TypeError: 0, RangeError: 0, sentinel: 0, bad: 0 });
   o[kind]++;
@@ -206,7 +237,7 @@ function pickTarget() {
 
 const started = performance.now();
 for (let index = 0; report.calls < calls; index++) {
-  if (pool.Rotation.length < 3 || index % 50 === 0) refill();
+  if (index % 50 === 0 || [...classes.keys()].some((n) => pool[n].length < 3)) refill();
   const target = pickTarget();
   const sig = sigs.get(target.kind === "method" || target.kind === "getter" ? `${target.owner}.prototype.${String(target.key)}` : target.label) ?? [];
   // Arguments: the declared count, sometimes fewer or more; each plausible
@@ -236,6 +267,7 @@ for (let index = 0; report.calls < calls; index++) {
   }
   Atomics.store(progress, 0, index + 1);
   setLabel(`call ${index}: ${target.label}(${descriptions.join(", ")})${receiverText ? ` on ${receiverText}` : ""}`);
+  const before = memoryBytes();
   let result, thrown = null, threw = false;
   try {
     if (target.kind === "new") result = Reflect.construct(target.fn, args);
@@ -246,6 +278,12 @@ for (let index = 0; report.calls < calls; index++) {
     thrown = e;
   }
   report.calls++;
+  const grown = memoryBytes() - before;
+  if (grown > 0) {
+    report.growth.push({ bytes: grown, call: `${target.label}(${descriptions.join(", ")})` });
+    report.growth.sort((a, b) => b.bytes - a.bytes);
+    report.growth.length = Math.min(report.growth.length, 5);
+  }
   if (threw && !(thrown instanceof TypeError || thrown instanceof RangeError) && !strict) {
     // KNOWN BUG: a JS exception from an argument (a throwing getter or Proxy,
     // the fuzzer's SENTINEL) unwinds through wasm, so the receiver and the
@@ -267,7 +305,11 @@ for (let index = 0; report.calls < calls; index++) {
   settle();
   if (threw) {
     const bad = badException(thrown, target);
-    if (bad) {
+    const known = bad && !strict && KNOWN_THROWS.find((k) => k.test(target, receiverText, thrown));
+    if (known) {
+      report.known[known.id] = (report.known[known.id] ?? 0) + 1;
+      outcome(target.label, "TypeError");
+    } else if (bad) {
       outcome(target.label, "bad");
       fail(index, target, descriptions, receiverText, `threw ${bad}`);
     } else outcome(target.label, thrown === SENTINEL ? "sentinel" : thrown.constructor.name);

@@ -15,7 +15,7 @@ import { Worker } from "node:worker_threads";
 import { readFileSync } from "node:fs";
 
 const seed = Number(process.env.ROTATIONS_FUZZ_SEED ?? 20261214);
-const calls = Number(process.env.ROTATIONS_FUZZ_CALLS ?? 120000);
+const calls = Number(process.env.ROTATIONS_FUZZ_CALLS ?? 300000);
 const strict = process.env.ROTATIONS_FUZZ_STRICT === "1";
 const HANG_SECONDS = 60;
 
@@ -56,6 +56,7 @@ test(`${calls} seeded random calls (seed ${seed}${strict ? ", strict" : ""}): va
     console.log(`fuzz: ${name.padEnd(38)} ${String(o.ok).padStart(6)} ${String(o.TypeError).padStart(10)} ${String(o.RangeError).padStart(10)} ${String(o.sentinel).padStart(8)} ${String(o.bad).padStart(3)}`);
   }
   console.log(`fuzz: wasm memory ${report.startMemory} → ${report.endMemory} bytes; ${report.health} health checks`);
+  for (const g of report.growth) console.log(`fuzz: wasm memory grew by ${g.bytes} bytes in ${g.call.slice(0, 160)}`);
   const known = Object.entries(report.known);
   if (known.length) console.log(`fuzz: KNOWN BUGS tolerated (see tests/node/known-bugs.mjs): ${known.map(([k, n]) => `${k} ×${n}`).join(", ")}`);
   for (const f of report.failures) {

@@ -1,0 +1,195 @@
+//! Numbers one at a time (`f64`) or two at a time (`wide::f64x2`, which is
+//! WebAssembly SIMD in the SIMD build, SSE2 or NEON natively). The core
+//! formulas that the batch kernels run are written once, generic over
+//! [`Real`]: the scalar API instantiates them with `f64`, the kernels with
+//! `f64x2`, and since every lane does the same IEEE operations the two give
+//! the same bits.
+
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+use wide::f64x2;
+
+/// A number type of one or more lanes with the operations the formulas need.
+pub(crate) trait Real:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    /// A per-lane condition.
+    type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
+    fn splat(value: f64) -> Self;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    fn lt(self, other: Self) -> Self::Mask;
+    fn gt(self, other: Self) -> Self::Mask;
+    fn le(self, other: Self) -> Self::Mask;
+    fn eq(self, other: Self) -> Self::Mask;
+    /// Per lane: `if mask { a } else { b }`.
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+    /// Per lane: the sign bit is set (−0.0 and NaN with the sign bit included).
+    fn is_sign_negative(self) -> Self::Mask;
+    fn all(mask: Self::Mask) -> bool;
+    fn max(self, other: Self) -> Self;
+    fn min(self, other: Self) -> Self;
+    /// `+1` or `−1` by the sign bit.
+    #[inline(always)]
+    fn sign(self) -> Self {
+        Self::select(self.is_sign_negative(), Self::splat(-1.0), Self::splat(1.0))
+    }
+    /// Clears −0.0 (adds +0.0).
+    #[inline(always)]
+    fn positive_zero(self) -> Self {
+        self + Self::splat(0.0)
+    }
+}
+
+impl Real for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        value
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn lt(self, other: Self) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn gt(self, other: Self) -> bool {
+        self > other
+    }
+    #[inline(always)]
+    fn le(self, other: Self) -> bool {
+        self <= other
+    }
+    #[inline(always)]
+    fn eq(self, other: Self) -> bool {
+        self == other
+    }
+    #[inline(always)]
+    fn select(mask: bool, a: Self, b: Self) -> Self {
+        if mask {
+            a
+        } else {
+            b
+        }
+    }
+    #[inline(always)]
+    fn is_sign_negative(self) -> bool {
+        f64::is_sign_negative(self)
+    }
+    #[inline(always)]
+    fn all(mask: bool) -> bool {
+        mask
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        f64::max(self, other)
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        f64::min(self, other)
+    }
+}
+
+impl Real for f64x2 {
+    type Mask = f64x2;
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        f64x2::splat(value)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64x2::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64x2::abs(self)
+    }
+    #[inline(always)]
+    fn lt(self, other: Self) -> Self {
+        f64x2::simd_lt(self, other)
+    }
+    #[inline(always)]
+    fn gt(self, other: Self) -> Self {
+        f64x2::simd_gt(self, other)
+    }
+    #[inline(always)]
+    fn le(self, other: Self) -> Self {
+        f64x2::simd_le(self, other)
+    }
+    #[inline(always)]
+    fn eq(self, other: Self) -> Self {
+        f64x2::simd_eq(self, other)
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        mask.bitselect(a, b)
+    }
+    #[inline(always)]
+    fn is_sign_negative(self) -> Self {
+        f64x2::is_sign_negative(self)
+    }
+    #[inline(always)]
+    fn all(mask: Self) -> bool {
+        mask.all()
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        // f64::max semantics are not needed: inputs here are never NaN.
+        Self::select(self.lt(other), other, self)
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        Self::select(self.lt(other), self, other)
+    }
+}
+
+/// Two lanes from two numbers.
+#[inline(always)]
+pub(crate) fn pair(a: f64, b: f64) -> f64x2 {
+    f64x2::new([a, b])
+}
+
+/// The two lanes back.
+#[inline(always)]
+pub(crate) fn lanes(v: f64x2) -> [f64; 2] {
+    v.to_array()
+}
+
+/// A quaternion of lanes, Hamilton product.
+#[derive(Clone, Copy)]
+pub(crate) struct Quat<R> {
+    pub w: R,
+    pub x: R,
+    pub y: R,
+    pub z: R,
+}
+
+impl<R: Real> Quat<R> {
+    /// `self · other` (Hamilton).
+    #[inline(always)]
+    pub(crate) fn mul(self, o: Quat<R>) -> Quat<R> {
+        Quat {
+            w: self.w * o.w - self.x * o.x - self.y * o.y - self.z * o.z,
+            x: self.w * o.x + self.x * o.w + self.y * o.z - self.z * o.y,
+            y: self.w * o.y - self.x * o.z + self.y * o.w + self.z * o.x,
+            z: self.w * o.z + self.x * o.y - self.y * o.x + self.z * o.w,
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn norm_squared(self) -> R {
+        self.x * self.x + self.y * self.y + self.z * self.z + self.w * self.w
+    }
+
+    #[inline(always)]
+    pub(crate) fn scale(self, s: R) -> Quat<R> {
+        Quat { w: self.w * s, x: self.x * s, y: self.y * s, z: self.z * s }
+    }
+}
