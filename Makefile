@@ -4,10 +4,10 @@
 SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: test test-native test-wasm test-package pkg setup playground www-pkg test-browser bench
+.PHONY: test test-native test-wasm test-package pkg setup playground www-pkg test-browser bench test-fuzz test-js-fuzz test-soak
 
 ## make test: every test layer: native Rust, wasm-bindgen tests in Node, the packed npm package, the playground in Chromium
-test: test-native test-wasm test-package test-browser
+test: test-native test-wasm test-package test-browser test-fuzz test-js-fuzz test-soak
 
 setup:
 	scripts/setup.sh all
@@ -51,3 +51,18 @@ test-browser: www-pkg
 ## gl-matrix, glam and nalgebra in one run; writes BENCHMARKS.md and README's Benchmarks section.
 bench: pkg
 	bench/run.sh
+
+## cargo-fuzz (libFuzzer) smoke run of every fuzz/ target from its committed corpus, FUZZ_SECONDS
+## (12) each; prints executions and coverage. Stable Rust with RUSTC_BOOTSTRAP=1 (scripts/fuzz.sh).
+test-fuzz:
+	scripts/fuzz.sh
+
+## The JS fuzzer: every export of pkg/node (discovered, not listed) called with seeded random
+## values of every JS type, 300,000 calls (ROTATIONS_FUZZ_CALLS, ROTATIONS_FUZZ_SEED).
+test-js-fuzz: pkg
+	node --test tests/node/fuzz.test.mjs
+
+## Memory soak: 1,000,000 Rotations freed, 1,000,000 left to the FinalizationRegistry, 1,000,000
+## batch calls; the wasm memory after the second half of each must equal that after the first.
+test-soak: pkg
+	node --expose-gc --test tests/node/soak.test.mjs

@@ -40,8 +40,8 @@ for target in "${targets[@]}"; do
       -max_total_time="$seconds" -max_len=2048 -timeout=10 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="artifacts/$target/") >"$logs/$target.log" 2>&1 || status=$?
   if [ "$status" -ne 0 ]; then
-    echo "fuzz: $target FAILED (exit $status); the end of its log:"
-    grep -v '^#[0-9]' "$logs/$target.log" | tail -n 40
+    echo "fuzz: $target FAILED (exit $status):"
+    grep -E -A4 "panicked at|ERROR: (libFuzzer|AddressSanitizer)|SUMMARY:" "$logs/$target.log" | grep -v '^ *[0-9]*: ' | head -n 30
     artifact=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$logs/$target.log" | tail -n 1)
     if [ -n "$artifact" ]; then
       echo "fuzz: the input (fuzz/${artifact}), as hex:"

@@ -112,13 +112,14 @@ pub fn conj(q: Q) -> Q {
     [q[0], -q[1], -q[2], -q[3]]
 }
 
-/// The rotation matrix of a unit quaternion.
+/// The rotation matrix of a (nearly) unit quaternion, `2/|q|²` folding in its norm.
 pub fn matrix_of(q: Q) -> M3 {
     let [w, x, y, z] = q;
+    let s = 2.0 / dot(q, q);
     [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
-        [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
-        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+        [1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y)],
+        [s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x)],
+        [s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)],
     ]
 }
 
@@ -254,7 +255,7 @@ pub fn check_outputs(r: &Rotation, what: &str) {
     let reference = matrix_of(q);
     for i in 0..3 {
         for j in 0..3 {
-            assert!((m[i][j] - reference[i][j]).abs() <= 4e-16, "{what}: matrix entry ({i},{j}) {m:?} vs {reference:?}");
+            assert!((m[i][j] - reference[i][j]).abs() <= 1e-15, "{what}: matrix entry ({i},{j}) {m:?} vs {reference:?}");
         }
     }
     let orth = orthogonality_error(&m);

@@ -108,3 +108,23 @@ fn rotate_vectors_f32_never_returns_infinity() {
         assert!(v.iter().all(|x| x.is_finite()), "got {v:?}");
     }
 }
+
+/// The batch rotation equals the scalar one for a non-unit quaternion of large norm.
+#[test]
+fn rotate_vectors_with_a_large_quaternion() {
+    let v = rotate_vectors(&[0.0, 0.0, -1e100, -1e100], &[-1e115, 0.0, 0.0]).unwrap();
+    let r = Rotation::from_quaternion_array([0.0, 0.0, -1e100, -1e100], rotations::QuaternionOrder::Xyzw).unwrap();
+    assert_eq!(r.apply([-1e115, 0.0, 0.0]).unwrap(), [0.0, -1e115, 0.0]);
+    assert!(v.iter().all(|x| x.is_finite()), "batch gave {v:?}");
+}
+
+/// The batch rotation equals the scalar one for a non-unit quaternion of tiny norm.
+#[test]
+fn rotate_vectors_with_a_tiny_quaternion() {
+    let q = [0.0, -1e-142, -1e-142, -1e-142];
+    let batch = rotate_vectors(&q, &[0.0, 1e-38, 0.0]).unwrap();
+    let scalar = Rotation::from_quaternion_array(q, rotations::QuaternionOrder::Xyzw).unwrap().apply([0.0, 1e-38, 0.0]).unwrap();
+    for i in 0..3 {
+        assert!((batch[i] - scalar[i]).abs() <= 1e-15 * 1e-38, "batch {batch:?} vs scalar {scalar:?}");
+    }
+}
