@@ -112,7 +112,7 @@ fn rotate_vectors_f32_never_returns_infinity() {
 /// The batch rotation equals the scalar one for a non-unit quaternion of large norm.
 #[test]
 fn rotate_vectors_with_a_large_quaternion() {
-    let v = rotate_vectors(&[0.0, 0.0, -1e100, -1e100], &[-1e115, 0.0, 0.0]).unwrap();
+    let v = rotate_vectors(&[0.0f64, 0.0, -1e100, -1e100], &[-1e115, 0.0, 0.0]).unwrap();
     let r = Rotation::from_quaternion_array([0.0, 0.0, -1e100, -1e100], rotations::QuaternionOrder::Xyzw).unwrap();
     assert_eq!(r.apply([-1e115, 0.0, 0.0]).unwrap(), [0.0, -1e115, 0.0]);
     assert!(v.iter().all(|x| x.is_finite()), "batch gave {v:?}");

@@ -23,7 +23,7 @@ const HALF = COUNT / 2;
 let mod, memory;
 
 const bytes = () => memory.buffer.byteLength;
-const mib = (n) => `${(n / 1048576).toFixed(2)} MiB`;
+const mib = (n) => `${n} B (${(n / 1048576).toFixed(2)} MiB)`;
 const ticks = async (n = 3) => { for (let i = 0; i < n; i++) await new Promise((r) => setTimeout(r, 0)); };
 /** Full GCs with turns of the event loop in between, so FinalizationRegistry callbacks run. */
 async function collect(rounds = 4) {
