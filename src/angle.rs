@@ -1,7 +1,5 @@
 //! Angle units and wrapping.
 
-use std::f64::consts::{PI, TAU};
-
 /// The unit of angles on input and output. Radians unless asked otherwise.
 ///
 /// ```
@@ -53,17 +51,6 @@ impl AngleUnit {
             AngleUnit::Radians => angle,
             AngleUnit::Degrees => angle.to_degrees(),
         }
-    }
-}
-
-/// Wraps an angle in (−3π, 3π) into [−π, π] with one step of 2π.
-pub(crate) fn wrap_to_pi(angle: f64) -> f64 {
-    if angle > PI {
-        angle - TAU
-    } else if angle < -PI {
-        angle + TAU
-    } else {
-        angle
     }
 }
 

@@ -11,9 +11,10 @@ use std::str::FromStr;
 
 use glam::DQuat;
 
-use crate::angle::{positive_zero, wrap_to_pi};
 use crate::error::{finite, Error};
 use crate::fastmath;
+use crate::lanes::{Quat, Real};
+use crate::rotation::normalize_lanes;
 use crate::rotation::Rotation;
 
 /// A coordinate axis.
@@ -208,13 +209,31 @@ pub struct EulerAngles {
     pub lock_distance: f64,
 }
 
-/// Half-angle quaternion of a rotation by `angle` about a coordinate axis.
+/// The quaternion of Euler angles given by the sines and cosines of their
+/// halves: the product of the three elementary quaternions, normalised.
 #[inline(always)]
-fn elementary(axis: Axis, angle: f64) -> DQuat {
-    let (s, c) = fastmath::sin_cos(0.5 * angle);
-    let mut v = [0.0; 3];
-    v[axis.index()] = s;
-    DQuat::from_xyzw(v[0], v[1], v[2], c)
+pub(crate) fn euler_quaternion_lanes<R: Real>(
+    sequence: EulerSequence,
+    half_sin_cos: [(R, R); 3],
+) -> Quat<R> {
+    let zero = R::splat(0.0);
+    let elementary = |axis: Axis, (s, c): (R, R)| Quat {
+        w: c,
+        x: if axis == Axis::X { s } else { zero },
+        y: if axis == Axis::Y { s } else { zero },
+        z: if axis == Axis::Z { s } else { zero },
+    };
+    let [a, b, c] = sequence.axes;
+    let (qa, qb, qc) = (
+        elementary(a, half_sin_cos[0]),
+        elementary(b, half_sin_cos[1]),
+        elementary(c, half_sin_cos[2]),
+    );
+    let q = match sequence.kind {
+        EulerKind::Intrinsic => qa.mul(qb).mul(qc),
+        EulerKind::Extrinsic => qc.mul(qb).mul(qa),
+    };
+    normalize_lanes(q).0
 }
 
 /// Which of the outer angles is set to zero at gimbal lock, in the order of
@@ -225,15 +244,30 @@ enum ZeroAtLock {
     Third,
 }
 
-/// Angles `(α, β, γ)` with `q = q_i(α) q_j(β) q_k(γ)` (intrinsic order),
-/// by Bernardes & Viollet (2022): permute the quaternion so that the
-/// sequence reads as a proper one, then atan2 only.
-fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], f64) {
+#[inline(always)]
+fn wrap_lanes<R: Real>(angle: R) -> R {
+    let (pi, tau) = (
+        R::splat(std::f64::consts::PI),
+        R::splat(std::f64::consts::TAU),
+    );
+    R::select(
+        angle.gt(pi),
+        angle - tau,
+        R::select(angle.lt(-pi), angle + tau, angle),
+    )
+}
+
+/// Angles `(α, β, γ)` with `q = q_i(α) q_j(β) q_k(γ)` (intrinsic order) and
+/// the distance of β from lock, per lane, by Bernardes & Viollet (2022):
+/// permute the quaternion so that the sequence reads as a proper one, then
+/// atan2 only. Branch-free in the data (the lock case is a select).
+#[inline(always)]
+fn intrinsic_angles<R: Real>(q: Quat<R>, axes: [Axis; 3], zero: ZeroAtLock) -> ([R; 3], R) {
     let (i, j, k) = (axes[0].index(), axes[1].index(), axes[2].index());
     let proper = i == k;
     let other = 3 - i - j; // the axis not in {i, j}
                            // e_i × e_j = sign · e_other
-    let sign = if j == (i + 1) % 3 { 1.0 } else { -1.0 };
+    let sign = R::splat(if j == (i + 1) % 3 { 1.0 } else { -1.0 });
     let v = [q.x, q.y, q.z];
     // For a proper sequence (a, b) = cos(β/2)(cos σ, sin σ) and
     // (c, d) = sin(β/2)(cos δ, sin δ) with σ = (α+γ)/2, δ = (α−γ)/2.
@@ -253,31 +287,66 @@ fn intrinsic_angles(q: DQuat, axes: [Axis; 3], zero: ZeroAtLock) -> ([f64; 3], f
     // lose angles below 1e-154.
     let outer = (a * a + b * b).sqrt();
     let inner = (c * c + d * d).sqrt();
-    let middle = 2.0 * fastmath::atan2(inner, outer); // in [0, π]
-    let p = fastmath::atan2(b, a);
-    let m = fastmath::atan2(d, c);
-    let near_zero_middle = inner <= outer; // β near 0 (proper) or −π/2 (Tait-Bryan)
-    let distance = 2.0 * fastmath::atan2(outer.min(inner), outer.max(inner));
-    let lock = distance <= GIMBAL_LOCK_TOLERANCE;
+    let two = R::splat(2.0);
+    let middle = two * fastmath::atan2_lanes(inner, outer); // in [0, π]
+    let p = fastmath::atan2_lanes(b, a);
+    let m = fastmath::atan2_lanes(d, c);
+    let near_zero_middle = inner.le(outer); // β near 0 (proper) or −π/2 (Tait-Bryan)
+    let distance = two
+        * fastmath::atan2_lanes(
+            R::select(near_zero_middle, inner, outer),
+            R::select(near_zero_middle, outer, inner),
+        );
+    let lock = distance.le(R::splat(GIMBAL_LOCK_TOLERANCE));
     // In σ/δ terms: first + third = 2σ, first − third = 2δ (proper);
     // first − g = 2p, first + g = 2m (Tait-Bryan).
-    let (first, third) = if !lock {
-        if proper {
-            (p + m, p - m)
-        } else {
-            (p + m, sign * (m - p))
-        }
+    let (first, third) = if proper {
+        (p + m, p - m)
     } else {
-        match (zero, near_zero_middle) {
-            (ZeroAtLock::Third, true) => (2.0 * p, 0.0),
-            (ZeroAtLock::Third, false) => (2.0 * m, 0.0),
-            (ZeroAtLock::First, true) => (0.0, if proper { 2.0 * p } else { -2.0 * sign * p }),
-            (ZeroAtLock::First, false) => (0.0, if proper { -2.0 * m } else { 2.0 * sign * m }),
+        (p + m, sign * (m - p))
+    };
+    // At lock the known half sum (or difference) goes to one outer angle.
+    let zero_lane = R::splat(0.0);
+    let (lock_first, lock_third) = match zero {
+        ZeroAtLock::Third => (R::select(near_zero_middle, two * p, two * m), zero_lane),
+        ZeroAtLock::First => {
+            let third = if proper {
+                R::select(near_zero_middle, two * p, -two * m)
+            } else {
+                R::select(near_zero_middle, -two * sign * p, two * sign * m)
+            };
+            (zero_lane, third)
         }
     };
-    let middle = if proper { middle } else { middle - FRAC_PI_2 };
-    let angles = [wrap_to_pi(first), middle, wrap_to_pi(third)].map(positive_zero);
-    (angles, distance)
+    let first = R::select(lock, lock_first, first);
+    let third = R::select(lock, lock_third, third);
+    let middle = if proper {
+        middle
+    } else {
+        middle - R::splat(FRAC_PI_2)
+    };
+    (
+        [
+            wrap_lanes(first).positive_zero(),
+            middle.positive_zero(),
+            wrap_lanes(third).positive_zero(),
+        ],
+        distance,
+    )
+}
+
+/// Euler angles and lock distance of a unit quaternion, per lane.
+#[inline(always)]
+pub(crate) fn euler_angles_lanes<R: Real>(q: Quat<R>, sequence: EulerSequence) -> ([R; 3], R) {
+    let [a, b, c] = sequence.axes;
+    match sequence.kind {
+        EulerKind::Intrinsic => intrinsic_angles(q, [a, b, c], ZeroAtLock::Third),
+        EulerKind::Extrinsic => {
+            // Extrinsic "abc" with angles (α, β, γ) is intrinsic "CBA" with (γ, β, α).
+            let ([g, m, f], distance) = intrinsic_angles(q, [c, b, a], ZeroAtLock::First);
+            ([f, m, g], distance)
+        }
+    }
 }
 
 impl Rotation {
@@ -299,15 +368,8 @@ impl Rotation {
                 finite(|| format!("angles[{i}]"), *value)?;
             }
         }
-        let [a, b, c] = sequence.axes;
-        let qa = elementary(a, angles[0]);
-        let qb = elementary(b, angles[1]);
-        let qc = elementary(c, angles[2]);
-        let q = match sequence.kind {
-            EulerKind::Intrinsic => qa * qb * qc,
-            EulerKind::Extrinsic => qc * qb * qa,
-        };
-        Ok(Rotation::from_unit(crate::rotation::renormalize(q)))
+        let q = euler_quaternion_lanes(sequence, angles.map(|a| fastmath::sin_cos(0.5 * a)));
+        Ok(Rotation::from_unit(DQuat::from_xyzw(q.x, q.y, q.z, q.w)))
     }
 
     /// Euler angles in a sequence: first and third in [−π, π], the middle in
@@ -323,15 +385,15 @@ impl Rotation {
     /// ```
     pub fn to_euler(&self, sequence: EulerSequence) -> EulerAngles {
         let q = self.unit();
-        let [a, b, c] = sequence.axes;
-        let (angles, lock_distance) = match sequence.kind {
-            EulerKind::Intrinsic => intrinsic_angles(q, [a, b, c], ZeroAtLock::Third),
-            EulerKind::Extrinsic => {
-                // Extrinsic "abc" with angles (α, β, γ) is intrinsic "CBA" with (γ, β, α).
-                let ([g, m, f], distance) = intrinsic_angles(q, [c, b, a], ZeroAtLock::First);
-                ([f, m, g], distance)
-            }
-        };
+        let (angles, lock_distance) = euler_angles_lanes(
+            Quat {
+                w: q.w,
+                x: q.x,
+                y: q.y,
+                z: q.z,
+            },
+            sequence,
+        );
         EulerAngles {
             sequence,
             angles,

@@ -11,6 +11,8 @@
 //! `sin`/`cos`. `atan2` reduces to `atan` on [−tan(π/24), tan(π/24)] with
 //! `atan(z) = atan(c) + atan((z − c)/(1 + z c))` for four breakpoints `c`.
 
+use crate::lanes::Real;
+
 /// Cody-Waite split of π/2 (33, 33 and 53 significant bits).
 const P1: f64 = 1.5707963267341256;
 const P2: f64 = 6.077100506303966e-11;
@@ -23,33 +25,36 @@ const REDUCTION_LIMIT: f64 = 823_549.6;
 
 /// sin(r) for |r| ≤ π/4: r + r³·S(r²), Taylor to r¹⁷.
 #[inline(always)]
-fn sin_kernel(r: f64) -> f64 {
+fn sin_kernel<R: Real>(r: R) -> R {
+    let k = R::splat;
     let z = r * r;
-    let s = -1.0 / 6.0
-        + z * (1.0 / 120.0
-            + z * (-1.0 / 5040.0
-                + z * (1.0 / 362880.0
-                    + z * (-1.0 / 39916800.0
-                        + z * (1.0 / 6227020800.0
-                            + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0)))))));
+    let s = k(-1.0 / 6.0)
+        + z * (k(1.0 / 120.0)
+            + z * (k(-1.0 / 5040.0)
+                + z * (k(1.0 / 362880.0)
+                    + z * (k(-1.0 / 39916800.0)
+                        + z * (k(1.0 / 6227020800.0)
+                            + z * (k(-1.0 / 1307674368000.0) + z * k(1.0 / 355687428096000.0)))))));
     r + r * z * s
 }
 
 /// cos(r) for |r| ≤ π/4: 1 − r²/2 + r⁴·C(r²), Taylor to r¹⁸, with the
 /// rounding error of 1 − r²/2 carried separately.
 #[inline(always)]
-fn cos_kernel(r: f64) -> f64 {
+fn cos_kernel<R: Real>(r: R) -> R {
+    let k = R::splat;
     let z = r * r;
-    let c = 1.0 / 24.0
-        + z * (-1.0 / 720.0
-            + z * (1.0 / 40320.0
-                + z * (-1.0 / 3628800.0
-                    + z * (1.0 / 479001600.0
-                        + z * (-1.0 / 87178291200.0
-                            + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0)))))));
-    let half = 0.5 * z;
-    let w = 1.0 - half;
-    w + (((1.0 - w) - half) + z * z * c)
+    let c = k(1.0 / 24.0)
+        + z * (k(-1.0 / 720.0)
+            + z * (k(1.0 / 40320.0)
+                + z * (k(-1.0 / 3628800.0)
+                    + z * (k(1.0 / 479001600.0)
+                        + z * (k(-1.0 / 87178291200.0)
+                            + z * (k(1.0 / 20922789888000.0)
+                                + z * k(-1.0 / 6402373705728000.0)))))));
+    let half = k(0.5) * z;
+    let w = k(1.0) - half;
+    w + (((k(1.0) - w) - half) + z * z * c)
 }
 
 /// `(sin x, cos x)`.
@@ -58,20 +63,40 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() < REDUCTION_LIMIT) {
         return slow_sin_cos(x);
     }
-    // Round to the nearest integer, ties to even, by adding and removing
-    // 1.5·2⁵² (exact for |x·2/π| < 2⁵¹; no call to rint on targets without
-    // a rounding instruction).
-    let k = (x * FRAC_2_PI + ROUNDING_MAGIC) - ROUNDING_MAGIC;
-    let r = ((x - k * P1) - k * P2) - k * P3;
+    sin_cos_lanes(x)
+}
+
+/// True per lane when [`sin_cos_lanes`] applies (|x| below the reduction limit).
+#[inline(always)]
+pub(crate) fn sin_cos_applies<R: Real>(x: R) -> R::Mask {
+    x.abs().lt(R::splat(REDUCTION_LIMIT))
+}
+
+/// Rounds to the nearest integer, ties to even, by adding and removing
+/// 1.5·2⁵² (exact for |y| < 2⁵¹; no call to rint on targets without a
+/// rounding instruction).
+#[inline(always)]
+fn round_to_integer<R: Real>(y: R) -> R {
+    (y + R::splat(ROUNDING_MAGIC)) - R::splat(ROUNDING_MAGIC)
+}
+
+/// `(sin x, cos x)` per lane, for |x| below the reduction limit. Branch-free:
+/// the quadrant's swaps and signs are selects.
+#[inline(always)]
+pub(crate) fn sin_cos_lanes<R: Real>(x: R) -> (R, R) {
+    let k = round_to_integer(x * R::splat(FRAC_2_PI));
+    let r = ((x - k * R::splat(P1)) - k * R::splat(P2)) - k * R::splat(P3);
     let (s, c) = (sin_kernel(r), cos_kernel(r));
-    // Quadrant k mod 4: (s, c), (c, −s), (−s, −c), (−c, s).
-    let quadrant = (k as i64) & 3;
-    let (s, c) = if quadrant & 1 == 1 { (c, -s) } else { (s, c) };
-    if quadrant & 2 == 2 {
-        (-s, -c)
-    } else {
-        (s, c)
-    }
+    // Quadrant k mod 4 from exact float arithmetic on the integer k: odd when
+    // k/2 is not an integer; ≥ 2 when k/4 − floor(k/4) ≥ 1/2, with
+    // floor(k/4) = round(k/4 − 3/8) (k/4 is a multiple of 1/4, so no ties).
+    let half = k * R::splat(0.5);
+    let odd = !round_to_integer(half).eq(half);
+    let quarter = k * R::splat(0.25);
+    let high = (quarter - round_to_integer(quarter - R::splat(0.375))).gt(R::splat(0.375));
+    // (s, c), (c, −s), (−s, −c), (−c, s)
+    let (s, c) = (R::select(odd, c, s), R::select(odd, -s, c));
+    (R::select(high, -s, s), R::select(high, -c, c))
 }
 
 #[cold]
@@ -113,51 +138,61 @@ const FRAC_PI_2_LO: f64 = 6.123233995736766e-17;
 const PI_HI: f64 = 3.141592653589793;
 const PI_LO: f64 = 1.2246467991473532e-16;
 
-/// atan(z) for z in [0, 1].
+/// atan(z) for z in [0, 1], per lane.
 #[inline(always)]
-fn atan_unit(z: f64) -> f64 {
-    let j = usize::from(z > ATAN_SWITCH[0])
-        + usize::from(z > ATAN_SWITCH[1])
-        + usize::from(z > ATAN_SWITCH[2]);
-    let c = ATAN_C[j];
-    let t = (z - c) / (1.0 + z * c);
+fn atan_unit<R: Real>(z: R) -> R {
+    let k = R::splat;
+    // The breakpoint nearest z, chosen by selects (the table, branch-free).
+    let pick = |table: [f64; 4]| {
+        R::select(
+            z.gt(k(ATAN_SWITCH[2])),
+            k(table[3]),
+            R::select(
+                z.gt(k(ATAN_SWITCH[1])),
+                k(table[2]),
+                R::select(z.gt(k(ATAN_SWITCH[0])), k(table[1]), k(table[0])),
+            ),
+        )
+    };
+    let c = pick(ATAN_C);
+    let t = (z - c) / (k(1.0) + z * c);
     let u = t * t;
-    let series = -1.0 / 3.0
-        + u * (1.0 / 5.0
-            + u * (-1.0 / 7.0
-                + u * (1.0 / 9.0
-                    + u * (-1.0 / 11.0
-                        + u * (1.0 / 13.0
-                            + u * (-1.0 / 15.0 + u * (1.0 / 17.0 + u * (-1.0 / 19.0))))))));
-    ATAN_HI[j] + (ATAN_LO[j] + (t + t * u * series))
+    let series = k(-1.0 / 3.0)
+        + u * (k(1.0 / 5.0)
+            + u * (k(-1.0 / 7.0)
+                + u * (k(1.0 / 9.0)
+                    + u * (k(-1.0 / 11.0)
+                        + u * (k(1.0 / 13.0)
+                            + u * (k(-1.0 / 15.0) + u * (k(1.0 / 17.0) + u * k(-1.0 / 19.0))))))));
+    pick(ATAN_HI) + (pick(ATAN_LO) + (t + t * u * series))
 }
 
 /// `atan2(y, x)` in (−π, π], the angle of the point (x, y).
 #[inline(always)]
 pub(crate) fn atan2(y: f64, x: f64) -> f64 {
-    let (ax, ay) = (x.abs(), y.abs());
-    // Zeros (signed), infinities and NaN go to the platform's atan2.
-    if !(ax < f64::INFINITY && ay < f64::INFINITY) || (ax == 0.0 && ay == 0.0) {
+    if !(x.abs() < f64::INFINITY && y.abs() < f64::INFINITY) {
         return slow_atan2(y, x);
     }
-    let swap = ay > ax;
-    let z = if swap { ax / ay } else { ay / ax };
+    atan2_lanes(y, x)
+}
+
+/// `atan2(y, x)` per lane for finite x and y (signed zeros included, with
+/// IEEE's results: atan2(±0, +0) = ±0, atan2(±0, −0) = ±π).
+#[inline(always)]
+pub(crate) fn atan2_lanes<R: Real>(y: R, x: R) -> R {
+    let k = R::splat;
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay.gt(ax);
+    let zeros = ax.eq(k(0.0)) & ay.eq(k(0.0));
+    let z = R::select(
+        zeros,
+        k(0.0),
+        R::select(swap, ax, ay) / R::select(zeros, k(1.0), R::select(swap, ay, ax)),
+    );
     let a = atan_unit(z);
-    let a = if swap {
-        (FRAC_PI_2_HI - a) + FRAC_PI_2_LO
-    } else {
-        a
-    };
-    let a = if x.is_sign_negative() {
-        (PI_HI - a) + PI_LO
-    } else {
-        a
-    };
-    if y.is_sign_negative() {
-        -a
-    } else {
-        a
-    }
+    let a = R::select(swap, (k(FRAC_PI_2_HI) - a) + k(FRAC_PI_2_LO), a);
+    let a = R::select(x.is_sign_negative(), (k(PI_HI) - a) + k(PI_LO), a);
+    R::select(y.is_sign_negative(), -a, a)
 }
 
 #[cold]

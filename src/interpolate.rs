@@ -4,6 +4,7 @@ use glam::DQuat;
 
 use crate::error::{finite, Error};
 use crate::fastmath;
+use crate::lanes::{Quat, Real};
 use crate::norm;
 use crate::rotation::Rotation;
 
@@ -34,6 +35,18 @@ fn arc_angle(a: DQuat, b: DQuat) -> f64 {
 /// the point is `a cos(tΩ) + u sin(tΩ)`, with `u` the unit direction from `a`
 /// towards `b` in their plane, which stays accurate for large |t|.
 pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<DQuat, Error> {
+    if path == SlerpPath::Shortest && (0.0..=1.0).contains(&t) {
+        let lift = |q: DQuat| Quat {
+            w: q.w,
+            x: q.x,
+            y: q.y,
+            z: q.z,
+        };
+        let (q, plain) = shortest_slerp_lanes(lift(a), lift(b), t);
+        if plain {
+            return Ok(DQuat::from_xyzw(q.x, q.y, q.z, q.w));
+        }
+    }
     let flip = match path {
         SlerpPath::Shortest => a.dot(b) < 0.0,
         SlerpPath::Longest => a.dot(b) >= 0.0,
@@ -61,6 +74,37 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
     };
     let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).unwrap_or([a.w, a.x, a.y, a.z]);
     Ok(DQuat::from_xyzw(x, y, z, w))
+}
+
+/// The common case of shortest-path slerp per lane, for `t` in [0, 1]: the
+/// weights `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω`, then normalised. The mask is
+/// false for lanes that need the general code (the quaternions equal or
+/// nearly so, where |a − b|² needs rescaling).
+#[inline(always)]
+pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (Quat<R>, R::Mask) {
+    let dot = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+    let b = b.scale(R::select(
+        dot.lt(R::splat(0.0)),
+        R::splat(-1.0),
+        R::splat(1.0),
+    ));
+    let squares = |p: [R; 4]| p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3];
+    let difference = squares([a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w]);
+    let sum = squares([a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w]);
+    let in_range = |s: R| s.gt(R::splat(1e-290)) & s.lt(R::splat(1e290));
+    let omega = R::splat(2.0) * fastmath::atan2_lanes(difference.sqrt(), sum.sqrt());
+    let s = fastmath::sin_cos_lanes(omega).0;
+    let t = R::splat(t);
+    let wa = fastmath::sin_cos_lanes((R::splat(1.0) - t) * omega).0 / s;
+    let wb = fastmath::sin_cos_lanes(t * omega).0 / s;
+    let q = Quat {
+        w: a.w * wa + b.w * wb,
+        x: a.x * wa + b.x * wb,
+        y: a.y * wa + b.y * wb,
+        z: a.z * wa + b.z * wb,
+    };
+    let (q, plain) = crate::rotation::normalize_lanes(q);
+    (q, in_range(difference) & in_range(sum) & plain)
 }
 
 impl Rotation {

@@ -10,13 +10,16 @@ use glam::{DQuat, DVec3};
 use wide::f64x2;
 
 use crate::batch::{ConvertOptions, Element, Format};
-use crate::lanes::{lanes, pair, Quat, Real};
-use crate::rotation::Quaternion;
 use crate::error::Error;
-use crate::euler::EulerSequence;
-use crate::interpolate::{slerp_unit, SlerpPath};
-use crate::matrix::{matrix_lanes, matrix_of_quaternion};
+use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
+use crate::fastmath::{sin_cos_applies, sin_cos_lanes};
+use crate::interpolate::{shortest_slerp_lanes, slerp_unit, SlerpPath};
+use crate::lanes::{lanes, pair, Quat, Real};
 use crate::matrix::MatrixLayout;
+use crate::matrix::{
+    matrix_lanes, matrix_of_quaternion, plain_matrix_lanes, shepperd_column_lanes,
+};
+use crate::rotation::Quaternion;
 use crate::rotation::{canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_lanes};
 use crate::rotation::{QuaternionOrder, Rotation};
 
@@ -61,7 +64,12 @@ fn paired<I, O>(
 /// Two quaternions as lanes.
 #[inline(always)]
 fn quaternion_pair(a: Quaternion, b: Quaternion) -> Quat<f64x2> {
-    Quat { w: pair(a.w, b.w), x: pair(a.x, b.x), y: pair(a.y, b.y), z: pair(a.z, b.z) }
+    Quat {
+        w: pair(a.w, b.w),
+        x: pair(a.x, b.x),
+        y: pair(a.y, b.y),
+        z: pair(a.z, b.z),
+    }
 }
 
 /// The plain-norm mask of two quaternions.
@@ -103,7 +111,11 @@ fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: boo
     input: &[[T; 4]],
     output: &mut [[T; 9]],
 ) -> Result<(), Error> {
-    let order = if WXYZ { QuaternionOrder::Wxyz } else { QuaternionOrder::Xyzw };
+    let order = if WXYZ {
+        QuaternionOrder::Wxyz
+    } else {
+        QuaternionOrder::Xyzw
+    };
     paired(
         input,
         output,
@@ -124,7 +136,9 @@ fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: boo
             let m = if plain_norm(raw) {
                 matrix_of_quaternion(raw)
             } else {
-                Rotation::from_quaternion(q).map_err(|e| e.at_index(i))?.to_matrix()
+                Rotation::from_quaternion(q)
+                    .map_err(|e| e.at_index(i))?
+                    .to_matrix()
             };
             store(target, matrix_out(m, COLUMN_MAJOR));
             Ok(())
@@ -142,13 +156,49 @@ fn matrices_to_quaternions<T: Element, const COLUMN_MAJOR: bool, const WXYZ: boo
     } else {
         QuaternionOrder::Xyzw
     };
-    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
-        let m = matrix_in(load(source), COLUMN_MAJOR);
-        let r = Rotation::from_matrix_rounded(&m, options.matrix, T::MATRIX_ROUNDING)
-            .map_err(|e| e.at_index(i))?;
-        store(target, r.to_quaternion_array(order));
-    }
-    Ok(())
+    let tolerance = options.matrix.tolerance;
+    paired(
+        input,
+        output,
+        |source, target| {
+            let (ma, mb) = (
+                matrix_in(load(&source[0]), COLUMN_MAJOR),
+                matrix_in(load(&source[1]), COLUMN_MAJOR),
+            );
+            let m: [[f64x2; 3]; 3] =
+                std::array::from_fn(|r| std::array::from_fn(|c| pair(ma[r][c], mb[r][c])));
+            if !(tolerance.is_finite()
+                && f64x2::all(plain_matrix_lanes(m, tolerance, T::MATRIX_ROUNDING)))
+            {
+                return false;
+            }
+            let (q, plain) = normalize_lanes(shepperd_column_lanes(m));
+            if !f64x2::all(plain & !q.w.eq(f64x2::splat(0.0))) {
+                return false;
+            }
+            let c = canonical_lanes(q);
+            let [w, x, y, z] = [c.w, c.x, c.y, c.z].map(lanes);
+            for l in 0..2 {
+                store(
+                    &mut target[l],
+                    order.write(Quaternion {
+                        w: w[l],
+                        x: x[l],
+                        y: y[l],
+                        z: z[l],
+                    }),
+                );
+            }
+            true
+        },
+        |i, source, target| {
+            let m = matrix_in(load(source), COLUMN_MAJOR);
+            let r = Rotation::from_matrix_rounded(&m, options.matrix, T::MATRIX_ROUNDING)
+                .map_err(|e| e.at_index(i))?;
+            store(target, r.to_quaternion_array(order));
+            Ok(())
+        },
+    )
 }
 
 fn eulers_to_quaternions<T: Element, const WXYZ: bool>(
@@ -163,12 +213,45 @@ fn eulers_to_quaternions<T: Element, const WXYZ: bool>(
         QuaternionOrder::Xyzw
     };
     let unit = options.unit;
-    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
-        let angles = load(source).map(|a| unit.to_radians(a));
-        let r = Rotation::from_euler(sequence, angles).map_err(|e| e.at_index(i))?;
-        store(target, r.to_quaternion_array(order));
-    }
-    Ok(())
+    paired(
+        input,
+        output,
+        |source, target| {
+            let (a, b) = (
+                load(&source[0]).map(|x| unit.to_radians(x)),
+                load(&source[1]).map(|x| unit.to_radians(x)),
+            );
+            let angles = [0, 1, 2].map(|k| pair(a[k], b[k]));
+            let halves = angles.map(|x| x * f64x2::splat(0.5));
+            if !halves.iter().all(|h| f64x2::all(sin_cos_applies(*h))) {
+                return false; // non-finite or huge: the scalar path names or reduces them
+            }
+            let q = euler_quaternion_lanes(sequence, halves.map(sin_cos_lanes));
+            if !f64x2::all(!q.w.eq(f64x2::splat(0.0))) {
+                return false;
+            }
+            let c = canonical_lanes(q);
+            let [w, x, y, z] = [c.w, c.x, c.y, c.z].map(lanes);
+            for l in 0..2 {
+                store(
+                    &mut target[l],
+                    order.write(Quaternion {
+                        w: w[l],
+                        x: x[l],
+                        y: y[l],
+                        z: z[l],
+                    }),
+                );
+            }
+            true
+        },
+        |i, source, target| {
+            let angles = load(source).map(|a| unit.to_radians(a));
+            let r = Rotation::from_euler(sequence, angles).map_err(|e| e.at_index(i))?;
+            store(target, r.to_quaternion_array(order));
+            Ok(())
+        },
+    )
 }
 
 fn quaternions_to_eulers<T: Element, const WXYZ: bool>(
@@ -183,14 +266,35 @@ fn quaternions_to_eulers<T: Element, const WXYZ: bool>(
         QuaternionOrder::Xyzw
     };
     let unit = options.unit;
-    for (i, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
-        let r = Rotation::from_quaternion(order.read(load(source))).map_err(|e| e.at_index(i))?;
-        store(
-            target,
-            r.to_euler(sequence).angles.map(|a| unit.from_radians(a)),
-        );
-    }
-    Ok(())
+    paired(
+        input,
+        output,
+        |source, target| {
+            let q = quaternion_pair(order.read(load(&source[0])), order.read(load(&source[1])));
+            let (q, plain) = normalize_lanes(q);
+            if !f64x2::all(plain) {
+                return false;
+            }
+            let (angles, _) = euler_angles_lanes(q, sequence);
+            let angles = angles.map(lanes);
+            for l in 0..2 {
+                store(
+                    &mut target[l],
+                    [0, 1, 2].map(|k| unit.from_radians(angles[k][l])),
+                );
+            }
+            true
+        },
+        |i, source, target| {
+            let r =
+                Rotation::from_quaternion(order.read(load(source))).map_err(|e| e.at_index(i))?;
+            store(
+                target,
+                r.to_euler(sequence).angles.map(|a| unit.from_radians(a)),
+            );
+            Ok(())
+        },
+    )
 }
 
 /// The rotation of x,y,z,w quaternion `i` (errors name the element).
@@ -222,8 +326,15 @@ pub(crate) fn compose_loop<T: Element>(
     output: &mut [[T; 4]],
 ) -> Result<(), Error> {
     let single = |i: usize, target: &mut [T; 4]| -> Result<(), Error> {
-        let (qa, qb) = (raw_quaternion(&a[if na == 1 { 0 } else { i }]), raw_quaternion(&b[if nb == 1 { 0 } else { i }]));
-        let product = if plain_norm(qa) && plain_norm(qb) { Rotation::from_dquat(qa * qb).ok() } else { None };
+        let (qa, qb) = (
+            raw_quaternion(&a[if na == 1 { 0 } else { i }]),
+            raw_quaternion(&b[if nb == 1 { 0 } else { i }]),
+        );
+        let product = if plain_norm(qa) && plain_norm(qb) {
+            Rotation::from_dquat(qa * qb).ok()
+        } else {
+            None
+        };
         let r = match product {
             Some(r) => r,
             None => {
@@ -245,7 +356,10 @@ pub(crate) fn compose_loop<T: Element>(
             let qa = quaternion_pair(read(&a[i]), read(&a[j]));
             let qb = quaternion_pair(read(&b[i]), read(&b[j]));
             let (unit, plain) = normalize_lanes(qa.mul(qb));
-            let ok = plain_pair(qa) && plain_pair(qb) && f64x2::all(plain) && f64x2::all(!unit.w.eq(f64x2::splat(0.0)));
+            let ok = plain_pair(qa)
+                && plain_pair(qb)
+                && f64x2::all(plain)
+                && f64x2::all(!unit.w.eq(f64x2::splat(0.0)));
             if ok {
                 let c = canonical_lanes(unit);
                 let [x, y, z, w] = [c.x, c.y, c.z, c.w].map(lanes);
@@ -283,7 +397,9 @@ pub(crate) fn rotate_loop<T: Element>(
             && (largest > 1e-150 || largest == 0.0)
             && vector.iter().all(|x| x.is_finite())
         {
-            rotate_by_quaternion(raw, DVec3::from_array(vector)).to_array().map(|x| x + 0.0)
+            rotate_by_quaternion(raw, DVec3::from_array(vector))
+                .to_array()
+                .map(|x| x + 0.0)
         } else {
             let r = Rotation::from_dquat(raw).map_err(|e| e.at_index(i))?;
             r.apply(vector).map_err(|e| e.at_index(i))?
@@ -303,12 +419,21 @@ pub(crate) fn rotate_loop<T: Element>(
             // Plain: finite (x − x = 0), far from overflow and underflow.
             let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
             let zero = f64x2::splat(0.0);
-            let finite = (vector[0] - vector[0]).eq(zero) & (vector[1] - vector[1]).eq(zero) & (vector[2] - vector[2]).eq(zero);
-            let in_range = largest.lt(f64x2::splat(1e150)) & (largest.gt(f64x2::splat(1e-150)) | largest.eq(zero));
+            let finite = (vector[0] - vector[0]).eq(zero)
+                & (vector[1] - vector[1]).eq(zero)
+                & (vector[2] - vector[2]).eq(zero);
+            let in_range = largest.lt(f64x2::splat(1e150))
+                & (largest.gt(f64x2::splat(1e-150)) | largest.eq(zero));
             if plain_pair(quaternion) && f64x2::all(finite & in_range) {
                 let rotated = rotate_lanes(quaternion, vector).map(|x| lanes(x.positive_zero()));
-                store(&mut target[0], [rotated[0][0], rotated[1][0], rotated[2][0]]);
-                store(&mut target[1], [rotated[0][1], rotated[1][1], rotated[2][1]]);
+                store(
+                    &mut target[0],
+                    [rotated[0][0], rotated[1][0], rotated[2][0]],
+                );
+                store(
+                    &mut target[1],
+                    [rotated[0][1], rotated[1][1], rotated[2][1]],
+                );
             } else {
                 let [t0, t1] = target;
                 single(i, t0)?;
@@ -332,7 +457,7 @@ pub(crate) fn slerp_loop<T: Element>(
     t: f64,
     output: &mut [[T; 4]],
 ) -> Result<(), Error> {
-    for (i, target) in output.iter_mut().enumerate() {
+    let single = |i: usize, target: &mut [T; 4]| -> Result<(), Error> {
         let ra = quaternion_element(&a[if na == 1 { 0 } else { i }], i)?;
         let rb = quaternion_element(&b[if nb == 1 { 0 } else { i }], i)?;
         let q =
@@ -341,6 +466,32 @@ pub(crate) fn slerp_loop<T: Element>(
             target,
             Rotation::from_unit(q).to_quaternion_array(QuaternionOrder::Xyzw),
         );
+        Ok(())
+    };
+    let mut done = 0;
+    if na == nb && (0.0..=1.0).contains(&t) {
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        for (k, target) in pairs.iter_mut().enumerate() {
+            let (i, j) = (2 * k, 2 * k + 1);
+            let read = |v: &[T; 4]| QuaternionOrder::Xyzw.read(load(v));
+            let (qa, plain_a) = normalize_lanes(quaternion_pair(read(&a[i]), read(&a[j])));
+            let (qb, plain_b) = normalize_lanes(quaternion_pair(read(&b[i]), read(&b[j])));
+            let (q, plain) = shortest_slerp_lanes(qa, qb, t);
+            if f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0))) {
+                let c = canonical_lanes(q);
+                let [x, y, z, w] = [c.x, c.y, c.z, c.w].map(lanes);
+                store(&mut target[0], [x[0], y[0], z[0], w[0]]);
+                store(&mut target[1], [x[1], y[1], z[1], w[1]]);
+            } else {
+                let [t0, t1] = target;
+                single(i, t0)?;
+                single(j, t1)?;
+            }
+        }
+        done = 2 * pairs.len();
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
     }
     Ok(())
 }

@@ -11,10 +11,18 @@ use wide::f64x2;
 
 /// A number type of one or more lanes with the operations the formulas need.
 pub(crate) trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     /// A per-lane condition.
-    type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
+    type Mask: Copy
+        + BitAnd<Output = Self::Mask>
+        + BitOr<Output = Self::Mask>
+        + Not<Output = Self::Mask>;
     fn splat(value: f64) -> Self;
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
@@ -26,9 +34,7 @@ pub(crate) trait Real:
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
     /// Per lane: the sign bit is set (−0.0 and NaN with the sign bit included).
     fn is_sign_negative(self) -> Self::Mask;
-    fn all(mask: Self::Mask) -> bool;
     fn max(self, other: Self) -> Self;
-    fn min(self, other: Self) -> Self;
     /// `+1` or `−1` by the sign bit.
     #[inline(always)]
     fn sign(self) -> Self {
@@ -84,16 +90,8 @@ impl Real for f64 {
         f64::is_sign_negative(self)
     }
     #[inline(always)]
-    fn all(mask: bool) -> bool {
-        mask
-    }
-    #[inline(always)]
     fn max(self, other: Self) -> Self {
         f64::max(self, other)
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        f64::min(self, other)
     }
 }
 
@@ -136,17 +134,9 @@ impl Real for f64x2 {
         f64x2::is_sign_negative(self)
     }
     #[inline(always)]
-    fn all(mask: Self) -> bool {
-        mask.all()
-    }
-    #[inline(always)]
     fn max(self, other: Self) -> Self {
         // f64::max semantics are not needed: inputs here are never NaN.
         Self::select(self.lt(other), other, self)
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        Self::select(self.lt(other), self, other)
     }
 }
 
@@ -190,6 +180,11 @@ impl<R: Real> Quat<R> {
 
     #[inline(always)]
     pub(crate) fn scale(self, s: R) -> Quat<R> {
-        Quat { w: self.w * s, x: self.x * s, y: self.y * s, z: self.z * s }
+        Quat {
+            w: self.w * s,
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
     }
 }

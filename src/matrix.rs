@@ -6,9 +6,10 @@
 use glam::DQuat;
 
 use crate::eigen::dominant_eigenvector;
-use crate::lanes::{Quat, Real};
 use crate::error::{check_tolerance, finite, Error};
+use crate::lanes::{Quat, Real};
 use crate::norm;
+use crate::rotation::normalize_lanes;
 use crate::rotation::Rotation;
 
 /// A 3×3 matrix as three rows.
@@ -130,6 +131,11 @@ pub struct MatrixCheck {
 }
 
 fn determinant(m: &Matrix3) -> f64 {
+    determinant_lanes(*m)
+}
+
+#[inline(always)]
+fn determinant_lanes<R: Real>(m: [[R; 3]; 3]) -> R {
     m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
@@ -171,38 +177,90 @@ fn max_abs(m: &Matrix3) -> f64 {
 /// trace or a diagonal entry, take that column of `4 q qᵀ`, normalise.
 /// Exact at θ = π; no small divisors. `m` must be (close to) a rotation.
 pub(crate) fn quaternion_from_rotation_matrix(m: &Matrix3) -> DQuat {
-    let trace = m[0][0] + m[1][1] + m[2][2];
-    let (w, x, y, z) = if trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2] {
-        (
-            1.0 + trace,
-            m[2][1] - m[1][2],
-            m[0][2] - m[2][0],
-            m[1][0] - m[0][1],
-        )
-    } else if m[0][0] >= m[1][1] && m[0][0] >= m[2][2] {
-        (
-            m[2][1] - m[1][2],
-            1.0 + m[0][0] - m[1][1] - m[2][2],
-            m[0][1] + m[1][0],
-            m[0][2] + m[2][0],
-        )
-    } else if m[1][1] >= m[2][2] {
-        (
-            m[0][2] - m[2][0],
-            m[0][1] + m[1][0],
-            1.0 - m[0][0] + m[1][1] - m[2][2],
-            m[1][2] + m[2][1],
-        )
+    let column = shepperd_column_lanes(*m);
+    let (q, plain) = normalize_lanes(column);
+    let [w, x, y, z] = if plain {
+        [q.w, q.x, q.y, q.z]
     } else {
-        (
-            m[1][0] - m[0][1],
-            m[0][2] + m[2][0],
-            m[1][2] + m[2][1],
-            1.0 - m[0][0] - m[1][1] + m[2][2],
+        norm::normalize([column.w, column.x, column.y, column.z]).unwrap_or([1.0, 0.0, 0.0, 0.0])
+    };
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+/// The chosen column of `4 q qᵀ` (Shepperd) per lane, not yet normalised:
+/// all four candidates are formed and the one with the largest diagonal
+/// term selected, branch-free.
+#[inline(always)]
+pub(crate) fn shepperd_column_lanes<R: Real>(m: [[R; 3]; 3]) -> Quat<R> {
+    let one = R::splat(1.0);
+    let trace = m[0][0] + m[1][1] + m[2][2];
+    let by_trace = [
+        one + trace,
+        m[2][1] - m[1][2],
+        m[0][2] - m[2][0],
+        m[1][0] - m[0][1],
+    ];
+    let by_x = [
+        m[2][1] - m[1][2],
+        one + m[0][0] - m[1][1] - m[2][2],
+        m[0][1] + m[1][0],
+        m[0][2] + m[2][0],
+    ];
+    let by_y = [
+        m[0][2] - m[2][0],
+        m[0][1] + m[1][0],
+        one - m[0][0] + m[1][1] - m[2][2],
+        m[1][2] + m[2][1],
+    ];
+    let by_z = [
+        m[1][0] - m[0][1],
+        m[0][2] + m[2][0],
+        m[1][2] + m[2][1],
+        one - m[0][0] - m[1][1] + m[2][2],
+    ];
+    let use_trace = m[0][0].le(trace) & m[1][1].le(trace) & m[2][2].le(trace);
+    let use_x = m[1][1].le(m[0][0]) & m[2][2].le(m[0][0]);
+    let use_y = m[2][2].le(m[1][1]);
+    let pick = |k: usize| {
+        R::select(
+            use_trace,
+            by_trace[k],
+            R::select(use_x, by_x[k], R::select(use_y, by_y[k], by_z[k])),
         )
     };
-    let [w, x, y, z] = norm::normalize([w, x, y, z]).unwrap_or([1.0, 0.0, 0.0, 0.0]);
-    DQuat::from_xyzw(x, y, z, w)
+    Quat {
+        w: pick(0),
+        x: pick(1),
+        y: pick(2),
+        z: pick(3),
+    }
+}
+
+/// Per lane: the matrix is a rotation to rounding (finite, orthogonality
+/// error ≤ `rounding` and ≤ `tolerance`, `det > 0`): the plain case.
+#[inline(always)]
+pub(crate) fn plain_matrix_lanes<R: Real>(
+    m: [[R; 3]; 3],
+    tolerance: f64,
+    rounding: f64,
+) -> R::Mask {
+    let dot = |a: [R; 3], b: [R; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let one = R::splat(1.0);
+    let (r0, r1, r2) = (m[0], m[1], m[2]);
+    let error = (dot(r0, r0) - one)
+        .abs()
+        .max((dot(r1, r1) - one).abs())
+        .max((dot(r2, r2) - one).abs())
+        .max(dot(r0, r1).abs())
+        .max(dot(r0, r2).abs())
+        .max(dot(r1, r2).abs());
+    // max ignores NaN: test every entry's finiteness through the sum.
+    let sum = r0[0] + r0[1] + r0[2] + r1[0] + r1[1] + r1[2] + r2[0] + r2[1] + r2[2];
+    let finite = (sum - sum).eq(R::splat(0.0));
+    finite
+        & error.le(R::splat(rounding))
+        & error.le(R::splat(tolerance))
+        & determinant_lanes(m).gt(R::splat(0.0))
 }
 
 /// The rotation nearest to `m` in the Frobenius norm (the solution of
@@ -295,7 +353,12 @@ fn quaternion_of_nearest_rotation(m: &Matrix3, orthogonality_error: f64) -> DQua
 /// rows (`v' = R v`): `I + s·(…)` with `s = 2/|q|²`; no −0.0 entries.
 #[inline]
 pub(crate) fn matrix_of_quaternion(q: DQuat) -> Matrix3 {
-    matrix_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z })
+    matrix_lanes(Quat {
+        w: q.w,
+        x: q.x,
+        y: q.y,
+        z: q.z,
+    })
 }
 
 /// [`matrix_of_quaternion`] per lane.
@@ -326,25 +389,7 @@ pub(crate) fn plain_rotation_of_matrix(
     tolerance: f64,
     rounding: f64,
 ) -> Option<Rotation> {
-    let row = |i: usize| m[i];
-    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let (r0, r1, r2) = (row(0), row(1), row(2));
-    let error = (dot(r0, r0) - 1.0)
-        .abs()
-        .max((dot(r1, r1) - 1.0).abs())
-        .max((dot(r2, r2) - 1.0).abs())
-        .max(dot(r0, r1).abs())
-        .max(dot(r0, r2).abs())
-        .max(dot(r1, r2).abs());
-    // `f64::max` ignores NaN, so test every entry's finiteness through the sum.
-    let finite =
-        (r0[0] + r0[1] + r0[2] + r1[0] + r1[1] + r1[2] + r2[0] + r2[1] + r2[2]).is_finite();
-    if finite
-        && error <= rounding
-        && error <= tolerance
-        && tolerance.is_finite()
-        && determinant(m) > 0.0
-    {
+    if tolerance.is_finite() && plain_matrix_lanes(*m, tolerance, rounding) {
         Some(Rotation::from_unit(quaternion_from_rotation_matrix(m)))
     } else {
         None

@@ -129,7 +129,12 @@ impl Default for Rotation {
 #[inline]
 pub(crate) fn canonical(q: DQuat) -> DQuat {
     if q.w != 0.0 {
-        let c = canonical_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z });
+        let c = canonical_lanes(Quat {
+            w: q.w,
+            x: q.x,
+            y: q.y,
+            z: q.z,
+        });
         DQuat::from_xyzw(c.x, c.y, c.z, c.w)
     } else {
         canonical_half_turn(q)
@@ -216,9 +221,16 @@ impl Rotation {
     /// ```
     #[inline]
     pub fn from_quaternion(q: Quaternion) -> Result<Rotation, Error> {
-        let (unit, plain) = normalize_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z });
+        let (unit, plain) = normalize_lanes(Quat {
+            w: q.w,
+            x: q.x,
+            y: q.y,
+            z: q.z,
+        });
         if plain {
-            Ok(Rotation { quaternion: DQuat::from_xyzw(unit.x, unit.y, unit.z, unit.w) })
+            Ok(Rotation {
+                quaternion: DQuat::from_xyzw(unit.x, unit.y, unit.z, unit.w),
+            })
         } else {
             Rotation::from_unusual_quaternion(q)
         }
@@ -456,14 +468,28 @@ pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
 /// unit): `v + s·(w (u × v) + u × (u × v))` with `s = 2/|q|²`.
 #[inline]
 pub(crate) fn rotate_by_quaternion(q: DQuat, v: DVec3) -> DVec3 {
-    let [x, y, z] = rotate_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z }, [v.x, v.y, v.z]);
+    let [x, y, z] = rotate_lanes(
+        Quat {
+            w: q.w,
+            x: q.x,
+            y: q.y,
+            z: q.z,
+        },
+        [v.x, v.y, v.z],
+    );
     DVec3::new(x, y, z)
 }
 
 /// [`rotate_by_quaternion`] per lane.
 #[inline(always)]
 pub(crate) fn rotate_lanes<R: Real>(q: Quat<R>, v: [R; 3]) -> [R; 3] {
-    let cross = |a: [R; 3], b: [R; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let cross = |a: [R; 3], b: [R; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
     let u = [q.x, q.y, q.z];
     let s = R::splat(2.0) / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
     let uv = cross(u, v);
@@ -473,7 +499,12 @@ pub(crate) fn rotate_lanes<R: Real>(q: Quat<R>, v: [R; 3]) -> [R; 3] {
 
 /// Restores unit norm after a product (rounding drift only, never zero).
 pub(crate) fn renormalize(q: DQuat) -> DQuat {
-    let (unit, plain) = normalize_lanes(Quat { w: q.w, x: q.x, y: q.y, z: q.z });
+    let (unit, plain) = normalize_lanes(Quat {
+        w: q.w,
+        x: q.x,
+        y: q.y,
+        z: q.z,
+    });
     if plain {
         DQuat::from_xyzw(unit.x, unit.y, unit.z, unit.w)
     } else {

@@ -226,7 +226,11 @@ fn two_at_a_time_gives_the_same_bits_as_one_at_a_time() {
         let out = t.stride();
         for i in 0..data.len() / stride {
             let one = convert(&data[stride * i..stride * (i + 1)], f, t, &options).unwrap();
-            assert_eq!(&all[out * i..out * (i + 1)], &one[..], "{from} -> {to}, element {i}");
+            assert_eq!(
+                &all[out * i..out * (i + 1)],
+                &one[..],
+                "{from} -> {to}, element {i}"
+            );
         }
     };
     pairs("quaternion", "matrix", &q, 4);
@@ -236,7 +240,13 @@ fn two_at_a_time_gives_the_same_bits_as_one_at_a_time() {
     pairs("quaternion", "euler-xzx", &q, 4);
     pairs("euler-ZYX", "quaternion", &v, 3);
     pairs("euler-yxy", "quaternion-wxyz", &v, 3);
-    let m = convert(&q, Format::parse("quaternion").unwrap(), Format::parse("matrix").unwrap(), &options).unwrap();
+    let m = convert(
+        &q,
+        Format::parse("quaternion").unwrap(),
+        Format::parse("matrix").unwrap(),
+        &options,
+    )
+    .unwrap();
     pairs("matrix", "quaternion", &m, 9);
     let q2: Vec<f64> = q.iter().rev().copied().collect();
     let composed = compose_quaternions(&q, &q2).unwrap();
@@ -244,8 +254,20 @@ fn two_at_a_time_gives_the_same_bits_as_one_at_a_time() {
     let slerped = slerp_quaternions(&q, &q2, 0.3).unwrap();
     for i in 0..11 {
         let (a, b) = (&q[4 * i..4 * i + 4], &q2[4 * i..4 * i + 4]);
-        assert_eq!(&composed[4 * i..4 * i + 4], &compose_quaternions(a, b).unwrap()[..], "compose {i}");
-        assert_eq!(&rotated[3 * i..3 * i + 3], &rotate_vectors(a, &v[3 * i..3 * i + 3]).unwrap()[..], "rotate {i}");
-        assert_eq!(&slerped[4 * i..4 * i + 4], &slerp_quaternions(a, b, 0.3).unwrap()[..], "slerp {i}");
+        assert_eq!(
+            &composed[4 * i..4 * i + 4],
+            &compose_quaternions(a, b).unwrap()[..],
+            "compose {i}"
+        );
+        assert_eq!(
+            &rotated[3 * i..3 * i + 3],
+            &rotate_vectors(a, &v[3 * i..3 * i + 3]).unwrap()[..],
+            "rotate {i}"
+        );
+        assert_eq!(
+            &slerped[4 * i..4 * i + 4],
+            &slerp_quaternions(a, b, 0.3).unwrap()[..],
+            "slerp {i}"
+        );
     }
 }

@@ -29,7 +29,9 @@
 use std::collections::BTreeMap;
 
 use rotations::batch::{compose_quaternions, convert, ConvertOptions, Format};
-use rotations::{AngleUnit, Error, EulerSequence, MatrixOptions, Quaternion, QuaternionOrder, Rotation};
+use rotations::{
+    AngleUnit, Error, EulerSequence, MatrixOptions, Quaternion, QuaternionOrder, Rotation,
+};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -50,11 +52,18 @@ struct Case {
 
 fn load() -> Fixture {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/edges.json");
-    serde_json::from_str(&std::fs::read_to_string(path).expect("the fixture is committed")).expect("valid JSON")
+    serde_json::from_str(&std::fs::read_to_string(path).expect("the fixture is committed"))
+        .expect("valid JSON")
 }
 
 fn wxyz(w: &[f64]) -> Rotation {
-    Rotation::from_quaternion(Quaternion { w: w[0], x: w[1], y: w[2], z: w[3] }).unwrap()
+    Rotation::from_quaternion(Quaternion {
+        w: w[0],
+        x: w[1],
+        y: w[2],
+        z: w[3],
+    })
+    .unwrap()
 }
 
 fn matrix(m: &[f64]) -> [[f64; 3]; 3] {
@@ -63,7 +72,14 @@ fn matrix(m: &[f64]) -> [[f64; 3]; 3] {
 
 /// The rotation a matrix output stands for: the nearest rotation to it.
 fn of_matrix(m: &[f64]) -> Rotation {
-    Rotation::from_matrix_with(&matrix(m), MatrixOptions { orthonormalize: true, tolerance: 0.0 }).unwrap()
+    Rotation::from_matrix_with(
+        &matrix(m),
+        MatrixOptions {
+            orthonormalize: true,
+            tolerance: 0.0,
+        },
+    )
+    .unwrap()
 }
 
 fn of_euler(sequence: EulerSequence, angles: [f64; 3]) -> Rotation {
@@ -77,18 +93,33 @@ fn geodesic_error(r: &Rotation, hi: &[f64; 4], lo: &[f64; 4]) -> f64 {
     if (0..4).map(|i| o[i] * hi[i]).sum::<f64>() < 0.0 {
         o = o.map(|v| -v);
     }
-    let d = (0..4).map(|i| ((o[i] - hi[i]) - lo[i]).powi(2)).sum::<f64>().sqrt();
-    let s = (0..4).map(|i| ((o[i] + hi[i]) + lo[i]).powi(2)).sum::<f64>().sqrt();
+    let d = (0..4)
+        .map(|i| ((o[i] - hi[i]) - lo[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let s = (0..4)
+        .map(|i| ((o[i] + hi[i]) + lo[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
     4.0 * d.atan2(s)
 }
 
 fn batch(case: &Case, from: &str, to: &str) -> Vec<f64> {
     let options = ConvertOptions {
-        unit: if case.degrees == Some(true) { AngleUnit::Degrees } else { AngleUnit::Radians },
+        unit: if case.degrees == Some(true) {
+            AngleUnit::Degrees
+        } else {
+            AngleUnit::Radians
+        },
         ..ConvertOptions::default()
     };
-    convert(&case.input, Format::parse(from).unwrap(), Format::parse(to).unwrap(), &options)
-        .unwrap_or_else(|e| panic!("{} {:?}: {e}", case.operation, case.input))
+    convert(
+        &case.input,
+        Format::parse(from).unwrap(),
+        Format::parse(to).unwrap(),
+        &options,
+    )
+    .unwrap_or_else(|e| panic!("{} {:?}: {e}", case.operation, case.input))
 }
 
 /// Runs one case: the rotation its output represents.
@@ -102,18 +133,26 @@ fn run(case: &Case) -> Rotation {
             let a = wxyz(x).to_axis_angle();
             Rotation::from_axis_angle(a.axis, a.angle).unwrap()
         }
-        "quaternion_to_rotation_vector" => Rotation::from_rotation_vector(wxyz(x).to_rotation_vector()).unwrap(),
+        "quaternion_to_rotation_vector" => {
+            Rotation::from_rotation_vector(wxyz(x).to_rotation_vector()).unwrap()
+        }
         "quaternion_to_euler" => {
             let e = wxyz(x).to_euler(sequence());
             of_euler(e.sequence, e.angles)
         }
-        "matrix_to_quaternion" => Rotation::from_matrix(&matrix(x)).unwrap_or_else(|e| panic!("{x:?}: {e}")),
+        "matrix_to_quaternion" => {
+            Rotation::from_matrix(&matrix(x)).unwrap_or_else(|e| panic!("{x:?}: {e}"))
+        }
         "matrix_to_euler" => {
-            let e = Rotation::from_matrix(&matrix(x)).unwrap().to_euler(sequence());
+            let e = Rotation::from_matrix(&matrix(x))
+                .unwrap()
+                .to_euler(sequence());
             of_euler(e.sequence, e.angles)
         }
         "axis_angle_to_quaternion" => Rotation::from_axis_angle([x[0], x[1], x[2]], x[3]).unwrap(),
-        "rotation_vector_to_quaternion" => Rotation::from_rotation_vector([x[0], x[1], x[2]]).unwrap(),
+        "rotation_vector_to_quaternion" => {
+            Rotation::from_rotation_vector([x[0], x[1], x[2]]).unwrap()
+        }
         "euler_to_quaternion" => of_euler(sequence(), [x[0], x[1], x[2]]),
         "batch_quaternion_to_matrix" => of_matrix(&batch(case, "quaternion-wxyz", "matrix")),
         "batch_quaternion_to_euler" => {
@@ -124,7 +163,9 @@ fn run(case: &Case) -> Rotation {
             let q = batch(case, "matrix", "quaternion");
             wxyz(&[q[3], q[0], q[1], q[2]])
         }
-        "batch_axis_angle_to_quaternion" | "batch_rotation_vector_to_quaternion" | "batch_euler_to_quaternion" => {
+        "batch_axis_angle_to_quaternion"
+        | "batch_rotation_vector_to_quaternion"
+        | "batch_euler_to_quaternion" => {
             let from = match case.operation.as_str() {
                 "batch_axis_angle_to_quaternion" => "axis-angle".to_owned(),
                 "batch_rotation_vector_to_quaternion" => "rotation-vector".to_owned(),
@@ -177,7 +218,9 @@ fn every_edge_case_is_within_its_budget() {
         let rotation = run(case);
         let error = geodesic_error(&rotation, &case.truth_hi, &case.truth_lo);
         let allowed = budget(case);
-        let entry = worst.entry((case.category.clone(), case.operation.clone())).or_insert((0.0, 0.0, 0));
+        let entry = worst
+            .entry((case.category.clone(), case.operation.clone()))
+            .or_insert((0.0, 0.0, 0));
         // Worst as a share of the budget, and its error.
         if error / allowed > entry.1 {
             entry.0 = error;
@@ -185,14 +228,28 @@ fn every_edge_case_is_within_its_budget() {
         }
         entry.2 += 1;
         if !(error <= allowed) {
-            failures.push(format!("case {index} ({} {} {:?}): error {error:e} > {allowed:e} rad; input {:?}", case.category, case.operation, case.sequence, case.input));
+            failures.push(format!(
+                "case {index} ({} {} {:?}): error {error:e} > {allowed:e} rad; input {:?}",
+                case.category, case.operation, case.sequence, case.input
+            ));
         }
     }
-    println!("{:<18} {:<38} {:>5} {:>12} {:>10}", "category", "operation", "cases", "worst (rad)", "of budget");
+    println!(
+        "{:<18} {:<38} {:>5} {:>12} {:>10}",
+        "category", "operation", "cases", "worst (rad)", "of budget"
+    );
     for ((category, operation), (error, share, count)) in &worst {
-        println!("{category:<18} {operation:<38} {count:>5} {error:>12.2e} {:>9.1}%", 100.0 * share);
+        println!(
+            "{category:<18} {operation:<38} {count:>5} {error:>12.2e} {:>9.1}%",
+            100.0 * share
+        );
     }
-    assert!(failures.is_empty(), "{} cases over budget:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} cases over budget:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 /// What must be refused at the edges, and how.
@@ -204,35 +261,73 @@ fn edge_inputs_that_are_refused_get_a_clear_error() {
     let e = Rotation::from_matrix(&noisy).unwrap_err();
     assert!(matches!(e, Error::NotOrthogonal { .. }), "{e:?}");
     assert!(e.to_string().contains("orthonormalize: true"), "{e}");
-    let cleaned = Rotation::from_matrix_with(&noisy, MatrixOptions { orthonormalize: true, ..MatrixOptions::default() }).unwrap();
+    let cleaned = Rotation::from_matrix_with(
+        &noisy,
+        MatrixOptions {
+            orthonormalize: true,
+            ..MatrixOptions::default()
+        },
+    )
+    .unwrap();
     assert!(cleaned.to_axis_angle().angle < 3e-4);
     // 1e-12 noise with tolerance 0 is refused too (the tolerance is honoured exactly).
     let slight = [[1.0, 1e-12, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    assert!(matches!(Rotation::from_matrix_with(&slight, MatrixOptions { tolerance: 0.0, ..MatrixOptions::default() }), Err(Error::NotOrthogonal { .. })));
+    assert!(matches!(
+        Rotation::from_matrix_with(
+            &slight,
+            MatrixOptions {
+                tolerance: 0.0,
+                ..MatrixOptions::default()
+            }
+        ),
+        Err(Error::NotOrthogonal { .. })
+    ));
     assert!(Rotation::from_matrix(&slight).is_ok());
 
     // Zero and non-finite inputs.
     for q in [[0.0; 4], [0.0, 0.0, 0.0, -0.0]] {
-        assert!(matches!(Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw), Err(Error::ZeroLength { .. })));
+        assert!(matches!(
+            Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw),
+            Err(Error::ZeroLength { .. })
+        ));
     }
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let e = Rotation::from_axis_angle([0.0, 0.0, 1.0], bad).unwrap_err();
         assert!(matches!(e, Error::NonFinite { .. }), "{e:?}");
-        assert!(Rotation::from_quaternion_array([1.0, 0.0, 0.0, bad], QuaternionOrder::Wxyz).is_err());
-        assert!(Rotation::from_euler(EulerSequence::parse("ZYX").unwrap(), [0.0, bad, 0.0]).is_err());
+        assert!(
+            Rotation::from_quaternion_array([1.0, 0.0, 0.0, bad], QuaternionOrder::Wxyz).is_err()
+        );
+        assert!(
+            Rotation::from_euler(EulerSequence::parse("ZYX").unwrap(), [0.0, bad, 0.0]).is_err()
+        );
     }
     // A rotation vector whose length overflows f64 is an Overflow error, not a NaN rotation.
     let e = Rotation::from_rotation_vector([1.7e308, 1.7e308, 0.0]).unwrap_err();
     assert!(matches!(e, Error::Overflow { .. }), "{e:?}");
     // Largest components that still work: f64::MAX everywhere normalises exactly.
     let big = Rotation::from_quaternion_array([f64::MAX; 4], QuaternionOrder::Xyzw).unwrap();
-    assert_eq!(big.to_quaternion(), Quaternion { w: 0.5, x: 0.5, y: 0.5, z: 0.5 });
-    let tiny = Rotation::from_quaternion_array([5e-324, 0.0, 0.0, 5e-324], QuaternionOrder::Xyzw).unwrap();
+    assert_eq!(
+        big.to_quaternion(),
+        Quaternion {
+            w: 0.5,
+            x: 0.5,
+            y: 0.5,
+            z: 0.5
+        }
+    );
+    let tiny =
+        Rotation::from_quaternion_array([5e-324, 0.0, 0.0, 5e-324], QuaternionOrder::Xyzw).unwrap();
     let q = tiny.to_quaternion();
-    assert!((q.w - std::f64::consts::FRAC_1_SQRT_2).abs() <= 2.3e-16 && (q.x - q.w).abs() <= 2.3e-16, "{q:?}");
+    assert!(
+        (q.w - std::f64::consts::FRAC_1_SQRT_2).abs() <= 2.3e-16 && (q.x - q.w).abs() <= 2.3e-16,
+        "{q:?}"
+    );
     // Rotating a vector near f64::MAX: exact, or Overflow when the result cannot be represented.
     let turn = Rotation::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_4).unwrap();
-    assert!(matches!(turn.apply([f64::MAX, f64::MAX, 0.0]), Err(Error::Overflow { .. })));
+    assert!(matches!(
+        turn.apply([f64::MAX, f64::MAX, 0.0]),
+        Err(Error::Overflow { .. })
+    ));
     let v = turn.apply([1e308, 0.0, 0.0]).unwrap();
     assert!((v[0] - 1e308 * std::f64::consts::FRAC_1_SQRT_2).abs() <= 1e308 * 4e-16);
 }
