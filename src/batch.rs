@@ -89,6 +89,17 @@ impl Format {
 
     /// Reads one rotation from exactly `stride()` numbers.
     pub fn read(&self, values: &[f64], options: &ConvertOptions) -> Result<Rotation, Error> {
+        self.read_rounded(values, options, 32.0 * f64::EPSILON)
+    }
+
+    /// `read` for numbers whose rounding leaves a matrix up to `rounding`
+    /// from orthogonal (32ε of `f32` for data that was `f32`).
+    pub(crate) fn read_rounded(
+        &self,
+        values: &[f64],
+        options: &ConvertOptions,
+        rounding: f64,
+    ) -> Result<Rotation, Error> {
         if values.len() != self.stride() {
             return Err(Error::WrongLength {
                 argument: "rotation",
@@ -103,7 +114,7 @@ impl Format {
             }
             Format::Matrix(layout) => {
                 let flat: [f64; 9] = std::array::from_fn(|k| values[k]);
-                Rotation::from_matrix_array(&flat, layout, options.matrix)
+                Rotation::from_matrix_rounded(&layout.read(&flat), options.matrix, rounding)
             }
             Format::RotationVector => Rotation::from_rotation_vector(
                 [values[0], values[1], values[2]].map(|v| unit.to_radians_unreduced(v)),
@@ -175,6 +186,10 @@ pub trait Element: Copy + Default + sealed::Sealed {
     fn to_f64(self) -> f64;
     /// Rounds from `f64`.
     fn from_f64(value: f64) -> Self;
+    /// The numbers as `f64`, when they are (no copy needed).
+    fn as_f64(values: &[Self]) -> Option<&[f64]>;
+    /// The numbers as mutable `f64`, when they are.
+    fn as_f64_mut(values: &mut [Self]) -> Option<&mut [f64]>;
 }
 
 mod sealed {
@@ -185,6 +200,14 @@ mod sealed {
 
 impl Element for f64 {
     const MATRIX_ROUNDING: f64 = 32.0 * f64::EPSILON;
+    #[inline]
+    fn as_f64(values: &[Self]) -> Option<&[f64]> {
+        Some(values)
+    }
+    #[inline]
+    fn as_f64_mut(values: &mut [Self]) -> Option<&mut [f64]> {
+        Some(values)
+    }
     #[inline]
     fn to_f64(self) -> f64 {
         self
@@ -197,6 +220,14 @@ impl Element for f64 {
 
 impl Element for f32 {
     const MATRIX_ROUNDING: f64 = 32.0 * f32::EPSILON as f64;
+    #[inline]
+    fn as_f64(_: &[Self]) -> Option<&[f64]> {
+        None
+    }
+    #[inline]
+    fn as_f64_mut(_: &mut [Self]) -> Option<&mut [f64]> {
+        None
+    }
     #[inline]
     fn to_f64(self) -> f64 {
         f64::from(self)
@@ -278,6 +309,72 @@ fn check_output_length(len: usize, expected: usize) -> Result<(), Error> {
     }
 }
 
+/// Elements per chunk when `f32` data goes through the `f64` kernels: the
+/// kernels exist once, for `f64`, and `f32` is widened and rounded a chunk
+/// at a time.
+const CHUNK: usize = 256;
+
+/// Moves the element index of a batch error by `offset`.
+fn shift(error: Error, offset: usize) -> Error {
+    match error {
+        Error::AtIndex { index, error } => Error::AtIndex {
+            index: index + offset,
+            error,
+        },
+        other => other,
+    }
+}
+
+/// Runs an `f64` kernel over `f32` (or any element type) data a chunk at a
+/// time. `kernel(a, na, b, nb, out)` gets the chunk's elements of each input
+/// (a single broadcast element stays single).
+fn chunked<T: Element>(
+    (a, sa, na): (&[T], usize, usize),
+    (b, sb, nb): (&[T], usize, usize),
+    (output, so, n): (&mut [T], usize, usize),
+    mut kernel: impl FnMut(&[f64], usize, &[f64], usize, &mut [f64]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let chunk = CHUNK.min(n);
+    let (mut wide_a, mut wide_b, mut wide_out) = (
+        vec![0.0f64; chunk * sa],
+        vec![0.0f64; chunk * sb],
+        vec![0.0f64; chunk * so],
+    );
+    let widen = |source: &[T], target: &mut [f64]| {
+        for (t, s) in target.iter_mut().zip(source) {
+            *t = s.to_f64();
+        }
+    };
+    for start in (0..n).step_by(CHUNK) {
+        let count = CHUNK.min(n - start);
+        let (ca, cb) = (
+            if na == 1 { 1 } else { count },
+            if nb == 1 { 1 } else { count },
+        );
+        let (oa, ob) = (
+            if na == 1 { 0 } else { start },
+            if nb == 1 { 0 } else { start },
+        );
+        widen(&a[oa * sa..(oa + ca) * sa], &mut wide_a[..ca * sa]);
+        widen(&b[ob * sb..(ob + cb) * sb], &mut wide_b[..cb * sb]);
+        kernel(
+            &wide_a[..ca * sa],
+            ca,
+            &wide_b[..cb * sb],
+            cb,
+            &mut wide_out[..count * so],
+        )
+        .map_err(|e| shift(e, start))?;
+        for (o, w) in output[start * so..(start + count) * so]
+            .iter_mut()
+            .zip(&wide_out)
+        {
+            *o = T::from_f64(*w);
+        }
+    }
+    Ok(())
+}
+
 /// Converts N rotations from one format to another, into `output` (which
 /// must hold exactly N × `to.stride()` numbers). An invalid element stops the
 /// conversion with an [`Error::AtIndex`] naming it.
@@ -293,41 +390,67 @@ pub fn convert_into<T: Element>(
         format!("format \"{}\"", from.name())
     })?;
     check_output_length(output.len(), n * out_stride)?;
-    if let Some(result) = crate::kernels::convert_fast(input, from, to, options, output) {
+    let rounding = T::MATRIX_ROUNDING;
+    if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
+        return convert_f64(i, from, to, options, rounding, o);
+    }
+    chunked(
+        (input, in_stride, n),
+        (&[], 0, 0),
+        (output, out_stride, n),
+        |i, _, _, _, o| convert_f64(i, from, to, options, rounding, o),
+    )
+}
+
+/// `convert_into` on `f64` numbers: a tight kernel where there is one, the
+/// general loop otherwise.
+fn convert_f64(
+    input: &[f64],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    rounding: f64,
+    output: &mut [f64],
+) -> Result<(), Error> {
+    if let Some(result) = crate::kernels::convert_fast(input, from, to, options, rounding, output) {
         return result;
     }
-    match (in_stride, out_stride) {
-        (3, 3) => convert_loop::<T, 3, 3>(input, from, to, options, output),
-        (3, 4) => convert_loop::<T, 3, 4>(input, from, to, options, output),
-        (3, 9) => convert_loop::<T, 3, 9>(input, from, to, options, output),
-        (4, 3) => convert_loop::<T, 4, 3>(input, from, to, options, output),
-        (4, 4) => convert_loop::<T, 4, 4>(input, from, to, options, output),
-        (4, 9) => convert_loop::<T, 4, 9>(input, from, to, options, output),
-        (9, 3) => convert_loop::<T, 9, 3>(input, from, to, options, output),
-        (9, 4) => convert_loop::<T, 9, 4>(input, from, to, options, output),
-        _ => convert_loop::<T, 9, 9>(input, from, to, options, output),
+    match (from.stride(), to.stride()) {
+        (3, 3) => convert_loop::<3, 3>(input, from, to, options, rounding, output),
+        (3, 4) => convert_loop::<3, 4>(input, from, to, options, rounding, output),
+        (3, 9) => convert_loop::<3, 9>(input, from, to, options, rounding, output),
+        (4, 3) => convert_loop::<4, 3>(input, from, to, options, rounding, output),
+        (4, 4) => convert_loop::<4, 4>(input, from, to, options, rounding, output),
+        (4, 9) => convert_loop::<4, 9>(input, from, to, options, rounding, output),
+        (9, 3) => convert_loop::<9, 3>(input, from, to, options, rounding, output),
+        (9, 4) => convert_loop::<9, 4>(input, from, to, options, rounding, output),
+        _ => convert_loop::<9, 9>(input, from, to, options, rounding, output),
     }
 }
 
 /// The conversion loop for fixed strides `I` in and `O` out (compile-time
 /// sizes, so the per-element copies are plain moves).
-fn convert_loop<T: Element, const I: usize, const O: usize>(
-    input: &[T],
+fn convert_loop<const I: usize, const O: usize>(
+    input: &[f64],
     from: Format,
     to: Format,
     options: &ConvertOptions,
-    output: &mut [T],
+    rounding: f64,
+    output: &mut [f64],
 ) -> Result<(), Error> {
     for (i, (source, target)) in input
-        .chunks_exact(I)
-        .zip(output.chunks_exact_mut(O))
+        .as_chunks::<I>()
+        .0
+        .iter()
+        .zip(output.as_chunks_mut::<O>().0)
         .enumerate()
     {
-        let values: [f64; I] = std::array::from_fn(|k| source[k].to_f64());
-        let rotation = from.read(&values, options).map_err(|e| e.at_index(i))?;
+        let rotation = from
+            .read_rounded(source, options, rounding)
+            .map_err(|e| e.at_index(i))?;
         let written = to.write_padded(&rotation, options);
         for (t, v) in target.iter_mut().zip(written) {
-            *t = T::from_f64(v);
+            *t = v;
         }
     }
     Ok(())
@@ -366,13 +489,19 @@ pub fn compose_quaternions_into<T: Element>(
 ) -> Result<(), Error> {
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
-    crate::kernels::compose_loop(
-        a.as_chunks().0,
-        na,
-        b.as_chunks().0,
-        nb,
-        output.as_chunks_mut().0,
-    )
+    let kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
+        crate::kernels::compose_loop(
+            a.as_chunks().0,
+            na,
+            b.as_chunks().0,
+            nb,
+            o.as_chunks_mut().0,
+        )
+    };
+    if let (Some(a64), Some(b64), Some(o64)) = (T::as_f64(a), T::as_f64(b), T::as_f64_mut(output)) {
+        return kernel(a64, na, b64, nb, o64);
+    }
+    chunked((a, 4, na), (b, 4, nb), (output, 4, n), kernel)
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (canonical output).
@@ -400,12 +529,28 @@ pub fn rotate_vectors_into<T: Element>(
 ) -> Result<(), Error> {
     let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
     check_output_length(output.len(), 3 * n)?;
-    crate::kernels::rotate_loop(
-        quaternions.as_chunks().0,
-        nq,
-        vectors.as_chunks().0,
-        nv,
-        output.as_chunks_mut().0,
+    let kernel = |q: &[f64], nq, v: &[f64], nv, o: &mut [f64]| {
+        crate::kernels::rotate_loop(
+            q.as_chunks().0,
+            nq,
+            v.as_chunks().0,
+            nv,
+            o.as_chunks_mut().0,
+        )
+    };
+    if let (Some(q64), Some(v64), Some(o64)) = (
+        T::as_f64(quaternions),
+        T::as_f64(vectors),
+        T::as_f64_mut(output),
+    ) {
+        return kernel(q64, nq, v64, nv, o64);
+    }
+    // Vectors are 3 per element: give them the larger buffer.
+    chunked(
+        (vectors, 3, nv),
+        (quaternions, 4, nq),
+        (output, 3, n),
+        |v, nv, q, nq, o| kernel(q, nq, v, nv, o),
     )
 }
 
@@ -436,14 +581,20 @@ pub fn slerp_quaternions_into<T: Element>(
     finite(|| "t".to_owned(), t)?;
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
-    crate::kernels::slerp_loop(
-        a.as_chunks().0,
-        na,
-        b.as_chunks().0,
-        nb,
-        t,
-        output.as_chunks_mut().0,
-    )
+    let kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
+        crate::kernels::slerp_loop(
+            a.as_chunks().0,
+            na,
+            b.as_chunks().0,
+            nb,
+            t,
+            o.as_chunks_mut().0,
+        )
+    };
+    if let (Some(a64), Some(b64), Some(o64)) = (T::as_f64(a), T::as_f64(b), T::as_f64_mut(output)) {
+        return kernel(a64, na, b64, nb, o64);
+    }
+    chunked((a, 4, na), (b, 4, nb), (output, 4, n), kernel)
 }
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t`, shortest path.

@@ -107,15 +107,12 @@ fn matrix_in(v: [f64; 9], column_major: bool) -> [[f64; 3]; 3] {
     }
 }
 
-fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: bool>(
+fn quaternions_to_matrices<T: Element>(
     input: &[[T; 4]],
     output: &mut [[T; 9]],
+    order: QuaternionOrder,
+    column_major: bool,
 ) -> Result<(), Error> {
-    let order = if WXYZ {
-        QuaternionOrder::Wxyz
-    } else {
-        QuaternionOrder::Xyzw
-    };
     paired(
         input,
         output,
@@ -125,8 +122,8 @@ fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: boo
                 return false;
             }
             let m = matrix_lanes(q);
-            store(&mut target[0], matrix_out(matrix_lane(m, 0), COLUMN_MAJOR));
-            store(&mut target[1], matrix_out(matrix_lane(m, 1), COLUMN_MAJOR));
+            store(&mut target[0], matrix_out(matrix_lane(m, 0), column_major));
+            store(&mut target[1], matrix_out(matrix_lane(m, 1), column_major));
             true
         },
         |i, source, target| {
@@ -140,36 +137,32 @@ fn quaternions_to_matrices<T: Element, const WXYZ: bool, const COLUMN_MAJOR: boo
                     .map_err(|e| e.at_index(i))?
                     .to_matrix()
             };
-            store(target, matrix_out(m, COLUMN_MAJOR));
+            store(target, matrix_out(m, column_major));
             Ok(())
         },
     )
 }
 
-fn matrices_to_quaternions<T: Element, const COLUMN_MAJOR: bool, const WXYZ: bool>(
+fn matrices_to_quaternions<T: Element>(
     input: &[[T; 9]],
     options: &ConvertOptions,
+    rounding: f64,
     output: &mut [[T; 4]],
+    column_major: bool,
+    order: QuaternionOrder,
 ) -> Result<(), Error> {
-    let order = if WXYZ {
-        QuaternionOrder::Wxyz
-    } else {
-        QuaternionOrder::Xyzw
-    };
     let tolerance = options.matrix.tolerance;
     paired(
         input,
         output,
         |source, target| {
             let (ma, mb) = (
-                matrix_in(load(&source[0]), COLUMN_MAJOR),
-                matrix_in(load(&source[1]), COLUMN_MAJOR),
+                matrix_in(load(&source[0]), column_major),
+                matrix_in(load(&source[1]), column_major),
             );
             let m: [[f64x2; 3]; 3] =
                 std::array::from_fn(|r| std::array::from_fn(|c| pair(ma[r][c], mb[r][c])));
-            if !(tolerance.is_finite()
-                && f64x2::all(plain_matrix_lanes(m, tolerance, T::MATRIX_ROUNDING)))
-            {
+            if !(tolerance.is_finite() && f64x2::all(plain_matrix_lanes(m, tolerance, rounding))) {
                 return false;
             }
             let (q, plain) = normalize_lanes(shepperd_column_lanes(m));
@@ -192,8 +185,8 @@ fn matrices_to_quaternions<T: Element, const COLUMN_MAJOR: bool, const WXYZ: boo
             true
         },
         |i, source, target| {
-            let m = matrix_in(load(source), COLUMN_MAJOR);
-            let r = Rotation::from_matrix_rounded(&m, options.matrix, T::MATRIX_ROUNDING)
+            let m = matrix_in(load(source), column_major);
+            let r = Rotation::from_matrix_rounded(&m, options.matrix, rounding)
                 .map_err(|e| e.at_index(i))?;
             store(target, r.to_quaternion_array(order));
             Ok(())
@@ -201,17 +194,13 @@ fn matrices_to_quaternions<T: Element, const COLUMN_MAJOR: bool, const WXYZ: boo
     )
 }
 
-fn eulers_to_quaternions<T: Element, const WXYZ: bool>(
+fn eulers_to_quaternions<T: Element>(
     input: &[[T; 3]],
     sequence: EulerSequence,
     options: &ConvertOptions,
     output: &mut [[T; 4]],
+    order: QuaternionOrder,
 ) -> Result<(), Error> {
-    let order = if WXYZ {
-        QuaternionOrder::Wxyz
-    } else {
-        QuaternionOrder::Xyzw
-    };
     let unit = options.unit;
     paired(
         input,
@@ -254,17 +243,13 @@ fn eulers_to_quaternions<T: Element, const WXYZ: bool>(
     )
 }
 
-fn quaternions_to_eulers<T: Element, const WXYZ: bool>(
+fn quaternions_to_eulers<T: Element>(
     input: &[[T; 4]],
     sequence: EulerSequence,
     options: &ConvertOptions,
     output: &mut [[T; 3]],
+    order: QuaternionOrder,
 ) -> Result<(), Error> {
-    let order = if WXYZ {
-        QuaternionOrder::Wxyz
-    } else {
-        QuaternionOrder::Xyzw
-    };
     let unit = options.unit;
     paired(
         input,
@@ -503,43 +488,39 @@ pub(crate) fn convert_fast<T: Element>(
     from: Format,
     to: Format,
     options: &ConvertOptions,
+    rounding: f64,
     output: &mut [T],
 ) -> Option<Result<(), Error>> {
-    use MatrixLayout::{ColumnMajor, RowMajor};
-    use QuaternionOrder::{Wxyz, Xyzw};
+    let column_major = |layout| layout == MatrixLayout::ColumnMajor;
     Some(match (from, to) {
-        (Format::Quaternion(order), Format::Matrix(layout)) => {
-            let (i, o) = (input.as_chunks::<4>().0, output.as_chunks_mut::<9>().0);
-            match (order, layout) {
-                (Xyzw, RowMajor) => quaternions_to_matrices::<T, false, false>(i, o),
-                (Xyzw, ColumnMajor) => quaternions_to_matrices::<T, false, true>(i, o),
-                (Wxyz, RowMajor) => quaternions_to_matrices::<T, true, false>(i, o),
-                (Wxyz, ColumnMajor) => quaternions_to_matrices::<T, true, true>(i, o),
-            }
-        }
-        (Format::Matrix(layout), Format::Quaternion(order)) => {
-            let (i, o) = (input.as_chunks::<9>().0, output.as_chunks_mut::<4>().0);
-            match (layout, order) {
-                (RowMajor, Xyzw) => matrices_to_quaternions::<T, false, false>(i, options, o),
-                (RowMajor, Wxyz) => matrices_to_quaternions::<T, false, true>(i, options, o),
-                (ColumnMajor, Xyzw) => matrices_to_quaternions::<T, true, false>(i, options, o),
-                (ColumnMajor, Wxyz) => matrices_to_quaternions::<T, true, true>(i, options, o),
-            }
-        }
-        (Format::Euler(sequence), Format::Quaternion(order)) => {
-            let (i, o) = (input.as_chunks::<3>().0, output.as_chunks_mut::<4>().0);
-            match order {
-                Xyzw => eulers_to_quaternions::<T, false>(i, sequence, options, o),
-                Wxyz => eulers_to_quaternions::<T, true>(i, sequence, options, o),
-            }
-        }
-        (Format::Quaternion(order), Format::Euler(sequence)) => {
-            let (i, o) = (input.as_chunks::<4>().0, output.as_chunks_mut::<3>().0);
-            match order {
-                Xyzw => quaternions_to_eulers::<T, false>(i, sequence, options, o),
-                Wxyz => quaternions_to_eulers::<T, true>(i, sequence, options, o),
-            }
-        }
+        (Format::Quaternion(order), Format::Matrix(layout)) => quaternions_to_matrices(
+            input.as_chunks().0,
+            output.as_chunks_mut().0,
+            order,
+            column_major(layout),
+        ),
+        (Format::Matrix(layout), Format::Quaternion(order)) => matrices_to_quaternions(
+            input.as_chunks().0,
+            options,
+            rounding,
+            output.as_chunks_mut().0,
+            column_major(layout),
+            order,
+        ),
+        (Format::Euler(sequence), Format::Quaternion(order)) => eulers_to_quaternions(
+            input.as_chunks().0,
+            sequence,
+            options,
+            output.as_chunks_mut().0,
+            order,
+        ),
+        (Format::Quaternion(order), Format::Euler(sequence)) => quaternions_to_eulers(
+            input.as_chunks().0,
+            sequence,
+            options,
+            output.as_chunks_mut().0,
+            order,
+        ),
         _ => return None,
     })
 }

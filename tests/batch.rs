@@ -271,3 +271,28 @@ fn two_at_a_time_gives_the_same_bits_as_one_at_a_time() {
         );
     }
 }
+
+#[test]
+fn f32_data_runs_in_chunks_and_errors_keep_their_element_number() {
+    let n = 700;
+    let mut q: Vec<f32> = (0..4 * n).map(|i| ((i as f32) * 0.37).sin()).collect();
+    let wide: Vec<f64> = q.iter().map(|v| f64::from(*v)).collect();
+    let options = ConvertOptions::default();
+    let (quaternion, matrix) = (
+        Format::parse("quaternion").unwrap(),
+        Format::parse("matrix").unwrap(),
+    );
+    let narrow = convert(&q, quaternion, matrix, &options).unwrap();
+    let reference = convert(&wide, quaternion, matrix, &options).unwrap();
+    assert!(narrow.iter().zip(&reference).all(|(a, b)| *a == *b as f32));
+    // f32 rotation matrices are rotations to f32 rounding: accepted as such.
+    let back = convert(&narrow, matrix, quaternion, &options).unwrap();
+    assert_eq!(back.len(), 4 * n);
+    q[4 * 613..4 * 614].copy_from_slice(&[0.0; 4]);
+    let e = convert(&q, quaternion, matrix, &options).unwrap_err();
+    assert_eq!(e.index(), Some(613));
+    let e = compose_quaternions(&q, &q[..4]).unwrap_err();
+    assert_eq!(e.index(), Some(613));
+    let e = rotate_vectors(&q, &[1.0f32, 0.0, 0.0]).unwrap_err();
+    assert_eq!(e.index(), Some(613));
+}

@@ -1,33 +1,33 @@
 //! Batch conversion and operations over typed arrays.
 
+use js_sys::Reflect;
 use js_sys::{Float32Array, Float64Array};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 use super::error::OrThrow;
-use super::values::{describe, number, string, typed_array_numbers, Options};
+use super::values::{describe, number, string, Options};
 use crate::batch::{self, ConvertOptions, Format};
 use crate::{Error, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 
-/// A typed array argument, copied into Rust as `f64` (a Float32Array is
-/// widened by the JS engine, exactly), and whether results go back as `f32`.
-pub(crate) struct Numbers {
-    pub(crate) values: Vec<f64>,
-    pub(crate) single: bool,
+/// A typed array argument, copied into Rust.
+pub(crate) enum Numbers {
+    F64(Vec<f64>),
+    F32(Vec<f32>),
 }
 
 const TYPED_EXPECTED: &str = "a Float64Array or a Float32Array";
 
 pub(crate) fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
-    if value.is_instance_of::<Float64Array>() {
-        Ok(Numbers {
-            values: typed_array_numbers(value),
-            single: false,
-        })
-    } else if value.is_instance_of::<Float32Array>() {
-        Ok(Numbers {
-            values: typed_array_numbers(value),
-            single: true,
-        })
+    let empty = Reflect::get(value, &"length".into())
+        .ok()
+        .and_then(|l| l.as_f64())
+        == Some(0.0);
+    if let Some(a) = value.dyn_ref::<Float64Array>() {
+        // An empty view (a detached buffer included) reads as no numbers.
+        Ok(Numbers::F64(if empty { Vec::new() } else { a.to_vec() }))
+    } else if let Some(a) = value.dyn_ref::<Float32Array>() {
+        Ok(Numbers::F32(if empty { Vec::new() } else { a.to_vec() }))
     } else {
         Err(Error::WrongType {
             argument: argument.to_owned(),
@@ -37,15 +37,38 @@ pub(crate) fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
     }
 }
 
-/// The result as a typed array of the input's element type; `f32` results
-/// are rounded once, by the JS engine.
-pub(crate) fn typed_result(values: &[f64], single: bool) -> JsValue {
-    let wide = Float64Array::from(values);
-    if single {
-        Float32Array::new(&wide).into()
-    } else {
-        wide.into()
-    }
+/// Runs an in-place `f64` kernel on a typed array's numbers (f32 widened and
+/// rounded back) and returns a new typed array of the input's element type.
+pub(crate) fn typed_in_place(
+    function: &str,
+    input: Numbers,
+    kernel: impl FnOnce(&mut [f64]) -> Result<(), Error>,
+) -> Result<JsValue, JsValue> {
+    Ok(match input {
+        Numbers::F64(mut v) => {
+            kernel(&mut v).or_throw(function)?;
+            Float64Array::from(&v[..]).into()
+        }
+        Numbers::F32(v) => {
+            let mut wide: Vec<f64> = v.iter().map(|x| f64::from(*x)).collect();
+            kernel(&mut wide).or_throw(function)?;
+            let narrow: Vec<f32> = wide.iter().map(|x| *x as f32).collect();
+            Float32Array::from(&narrow[..]).into()
+        }
+    })
+}
+
+/// Runs a kernel on either element type and returns a typed array of that type.
+fn typed_kernel(
+    function: &str,
+    input: Numbers,
+    f64_kernel: impl FnOnce(&[f64]) -> Result<Vec<f64>, Error>,
+    f32_kernel: impl FnOnce(&[f32]) -> Result<Vec<f32>, Error>,
+) -> Result<JsValue, JsValue> {
+    Ok(match input {
+        Numbers::F64(v) => Float64Array::from(&f64_kernel(&v).or_throw(function)?[..]).into(),
+        Numbers::F32(v) => Float32Array::from(&f32_kernel(&v).or_throw(function)?[..]).into(),
+    })
 }
 
 /// Runs a two-array kernel on matching element types and returns a typed array of that type.
@@ -53,22 +76,26 @@ fn pairwise(
     function: &str,
     (first, a): (&str, &JsValue),
     (second, b): (&str, &JsValue),
-    kernel: impl FnOnce(&[f64], &[f64]) -> Result<Vec<f64>, Error>,
+    f64_kernel: impl FnOnce(&[f64], &[f64]) -> Result<Vec<f64>, Error>,
+    f32_kernel: impl FnOnce(&[f32], &[f32]) -> Result<Vec<f32>, Error>,
 ) -> Result<JsValue, JsValue> {
-    let (a, b) = (
+    match (
         typed(first, a).or_throw(function)?,
         typed(second, b).or_throw(function)?,
-    );
-    if a.single != b.single {
-        return Err(Error::WrongType {
+    ) {
+        (Numbers::F64(a), Numbers::F64(b)) => {
+            Ok(Float64Array::from(&f64_kernel(&a, &b).or_throw(function)?[..]).into())
+        }
+        (Numbers::F32(a), Numbers::F32(b)) => {
+            Ok(Float32Array::from(&f32_kernel(&a, &b).or_throw(function)?[..]).into())
+        }
+        _ => Err(Error::WrongType {
             argument: second.to_owned(),
             expected: "the same typed array type as the first argument",
             actual: format!("a different type from {first}"),
         })
-        .or_throw(function);
+        .or_throw(function),
     }
-    let out = kernel(&a.values, &b.values).or_throw(function)?;
-    Ok(typed_result(&out, a.single))
 }
 
 /// Converts N rotations between flat formats in one call. Formats:
@@ -94,9 +121,12 @@ pub fn convert(
     let from = Format::parse(&string("from", &from).or_throw(F)?).or_throw(F)?;
     let to = Format::parse(&string("to", &to).or_throw(F)?).or_throw(F)?;
     let options = convert_options(F, options)?;
-    let input = typed("input", &input).or_throw(F)?;
-    let out = batch::convert(&input.values, from, to, &options).or_throw(F)?;
-    Ok(typed_result(&out, input.single))
+    typed_kernel(
+        F,
+        typed("input", &input).or_throw(F)?,
+        |v| batch::convert(v, from, to, &options),
+        |v| batch::convert(v, from, to, &options),
+    )
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (4 numbers each);
@@ -114,6 +144,7 @@ pub fn compose_quaternions(
         "composeQuaternions",
         ("a", &a),
         ("b", &b),
+        batch::compose_quaternions,
         batch::compose_quaternions,
     )
 }
@@ -133,6 +164,7 @@ pub fn rotate_vectors(
         ("quaternions", &quaternions),
         ("vectors", &vectors),
         batch::rotate_vectors,
+        batch::rotate_vectors,
     )
 }
 
@@ -149,9 +181,13 @@ pub fn slerp_quaternions(
 ) -> Result<JsValue, JsValue> {
     const F: &str = "slerpQuaternions";
     let t = number("t", &t).or_throw(F)?;
-    pairwise(F, ("a", &a), ("b", &b), |a, b| {
-        batch::slerp_quaternions(a, b, t)
-    })
+    pairwise(
+        F,
+        ("a", &a),
+        ("b", &b),
+        |a, b| batch::slerp_quaternions(a, b, t),
+        |a, b| batch::slerp_quaternions(a, b, t),
+    )
 }
 
 /// The options of `convert` and `convertInto`.

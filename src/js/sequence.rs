@@ -2,7 +2,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::batch::{typed, typed_result};
+use super::batch::{typed, typed_in_place};
 use super::error::OrThrow;
 use super::values::Options;
 use crate::sequence::{make_quaternions_continuous, unwrap_euler_angles};
@@ -18,9 +18,11 @@ pub fn continuous_quaternions(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] quaternions: JsValue,
 ) -> Result<JsValue, JsValue> {
     const F: &str = "continuousQuaternions";
-    let mut input = typed("quaternions", &quaternions).or_throw(F)?;
-    make_quaternions_continuous(&mut input.values).or_throw(F)?;
-    Ok(typed_result(&input.values, input.single))
+    typed_in_place(
+        F,
+        typed("quaternions", &quaternions).or_throw(F)?,
+        make_quaternions_continuous,
+    )
 }
 
 /// A copy of a sequence of Euler angles (3 per frame) unwrapped like
@@ -40,7 +42,7 @@ pub fn unwrap_euler_angles_js(
     let unit = Options::read(options, &["degrees"], "degrees")
         .and_then(|o| o.unit())
         .or_throw(F)?;
-    let mut input = typed("angles", &angles).or_throw(F)?;
-    unwrap_euler_angles(&mut input.values, unit).or_throw(F)?;
-    Ok(typed_result(&input.values, input.single))
+    typed_in_place(F, typed("angles", &angles).or_throw(F)?, |v| {
+        unwrap_euler_angles(v, unit)
+    })
 }
