@@ -30,6 +30,11 @@ ROOT = Path(__file__).resolve().parents[1]
 COMMAND = "make bench"
 ACCURACY_TARGET = 2e-15  # rad, issue 6
 SPEEDUP_SMALL = 2.0  # batch API vs the fastest JS peer at N = 10,000
+# The batch API the targets are judged on: the zero-copy one (WasmArray and
+# the …Into functions), which is what a per-frame caller uses; the typed-array
+# functions (convert & co., which copy in and out) have their own columns.
+BATCH_COLUMN = "rotations WasmArray f64"
+BATCH_COLUMN_F32 = "rotations WasmArray f32"
 SPEEDUP_LARGE = 1.3  # ... at N = 1,000,000
 FLOOR_FACTOR = 1.2  # ... or within this factor of the memory floor
 NATIVE_FACTOR = 1.5  # wasm vs the native crate
@@ -313,18 +318,23 @@ def node_section(speed_node, speed_native):
         for op in speed_node["ops"]:
             cells = size["ops"][op["key"]]["ns"]
             best = fastest_peer(cells, peers)
-            b64, b32 = number(cells.get("rotations batch f64")), number(cells.get("rotations batch f32"))
+            b64, b32 = number(cells.get(BATCH_COLUMN)), number(cells.get(BATCH_COLUMN_F32))
+            t64 = number(cells.get("rotations batch f64"))
             rows.append([op["label"]] + [ns(cells.get(c)) for c in cols] + [
                 f"{best[0]} {ns(best[1])}" if best else "–",
                 ratio(best[1] / b64) if best and b64 else "–",
                 ratio(best[1] / b32) if best and b32 else "–",
+                ratio(best[1] / t64) if best and t64 else "–",
             ])
-        lines.append(table(["operation"] + cols + ["fastest JS peer", "batch f64 speed-up", "batch f32 speed-up"],
+        lines.append(table(["operation"] + cols + ["fastest JS peer", "WasmArray f64 speed-up",
+                                                   "WasmArray f32 speed-up", "typed-array f64 speed-up"],
                            rows))
     lines.append("")
-    lines.append("Speed-up: the fastest JS peer's time over the batch API's (above 1: the batch API is faster). "
-                 "The batch API's times include what its callers pay: copying the typed array into wasm "
-                 "memory, allocating the result, copying it back. The object API creates a `Rotation` per "
+    lines.append("Speed-up: the fastest JS peer's time over this package's (above 1: this package is faster). "
+                 "`WasmArray`: the zero-copy batch API (inputs and outputs live in wasm memory; `convertInto` "
+                 "& co. run the kernel and nothing else). `batch` (typed arrays): `convert` & co., whose "
+                 "times include what their callers pay: copying the typed array into wasm memory, "
+                 "allocating the result, copying it back. The object API creates a `Rotation` per "
                  "element, calls it and frees it. Plain JS, gl-matrix (float64: `setMatrixArrayType(Array)`) "
                  "and three.js loop over the same Float64Array inputs with scratch objects "
                  "(`fromArray`/`toArray` for three.js) into a preallocated Float64Array.")
@@ -345,8 +355,8 @@ def native_section(speed_native, speed_node):
         for key in speed_native["ops"]:
             entry = size["ops"][key]
             cells = entry["ns"]
-            wasm64 = number(node["ops"][key]["ns"].get("rotations batch f64")) if node else None
-            wasm32 = number(node["ops"][key]["ns"].get("rotations batch f32")) if node else None
+            wasm64 = number(node["ops"][key]["ns"].get(BATCH_COLUMN)) if node else None
+            wasm32 = number(node["ops"][key]["ns"].get(BATCH_COLUMN_F32)) if node else None
             rows.append([entry["label"]] + [ns(cells.get(c)) for c in cols] + [
                 ratio(wasm64 / cells["rotations f64"]) if wasm64 else "–",
                 ratio(wasm32 / cells["rotations f32"]) if wasm32 else "–",
@@ -358,8 +368,8 @@ def native_section(speed_native, speed_node):
                  "preallocated output. glam (`DQuat`/`DMat3`, and `Quat`/`Mat3` for f32) and nalgebra "
                  "(`UnitQuaternion::new_unchecked`, `Rotation3`) loop over the same flat slices. "
                  "memcpy: copying as many bytes as the f64 output has (the memory floor). "
-                 "wasm / native: the Node batch API's time over the native kernel's (below 1.5: within "
-                 "issue 6's target).")
+                 "wasm / native: the Node zero-copy batch API's (WasmArray) time over the native "
+                 "kernel's (below 1.5: within issue 6's target).")
     return "\n".join(lines)
 
 
@@ -375,7 +385,7 @@ def targets(acc, speed_node, speed_native):
         for op in speed_node["ops"]:
             cells = size["ops"][op["key"]]["ns"]
             best = fastest_peer(cells, peers)
-            b64 = number(cells.get("rotations batch f64"))
+            b64 = number(cells.get(BATCH_COLUMN))
             if not best or not b64:
                 continue
             speedup = best[1] / b64
@@ -389,7 +399,8 @@ def targets(acc, speed_node, speed_native):
             parts.append(f"{op['label']} {speedup:.2f}×{floor_note}")
         want = (f"≥ {SPEEDUP_SMALL:g}×" if small else
                 f"≥ {SPEEDUP_LARGE:g}× (or ≤ {FLOOR_FACTOR:g}× the memory floor)")
-        out.append((f"batch API (f64) vs the fastest JS peer, every op, N = {n:,}: {want}", "; ".join(parts), met))
+        out.append((f"zero-copy batch API (WasmArray, f64) vs the fastest JS peer, every op, N = {n:,}: {want}",
+                    "; ".join(parts), met))
     for size in (speed_native or {}).get("sizes", []):
         n = size["n"]
         node = next((s for s in speed_node["sizes"] if s["n"] == n), None) if speed_node else None
@@ -398,13 +409,13 @@ def targets(acc, speed_node, speed_native):
         parts, met = [], True
         for key in speed_native["ops"]:
             native = size["ops"][key]["ns"]["rotations f64"]
-            wasm = number(node["ops"][key]["ns"].get("rotations batch f64"))
+            wasm = number(node["ops"][key]["ns"].get(BATCH_COLUMN))
             if not wasm:
                 continue
             r = wasm / native
             met = met and r <= NATIVE_FACTOR
             parts.append(f"{size['ops'][key]['label']} {r:.2f}×")
-        out.append((f"wasm batch (f64) within {NATIVE_FACTOR:g}× of the native crate, N = {n:,}",
+        out.append((f"wasm batch (WasmArray, f64) within {NATIVE_FACTOR:g}× of the native crate, N = {n:,}",
                     "; ".join(parts), met))
     if acc:
         worst, fails, where = 0.0, 0, ""
@@ -460,7 +471,7 @@ def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date):
         small = min(speed_node["sizes"], key=lambda s: s["n"]) if speed_node["sizes"] else None
         peers = [c["name"] for c in speed_node["columns"] if c["group"] == "peer"]
         lines.append("")
-        lines.append("Node, ns per element (batch API f64 against the fastest JS peer):")
+        lines.append("Node, ns per element (the zero-copy batch API, WasmArray f64, against the fastest JS peer):")
         lines.append("")
         rows = []
         for op in speed_node["ops"]:
@@ -468,7 +479,7 @@ def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date):
             for size in (small, big):
                 cells = size["ops"][op["key"]]["ns"]
                 best = fastest_peer(cells, peers)
-                row += [ns(cells.get("rotations batch f64")), f"{ns(best[1])} ({best[0]})" if best else "–"]
+                row += [ns(cells.get(BATCH_COLUMN)), f"{ns(best[1])} ({best[0]})" if best else "–"]
             rows.append(row)
         lines.append(table(["operation", f"batch, N = {small['n']:,}", "fastest peer",
                             f"batch, N = {big['n']:,}", "fastest peer"], rows))
