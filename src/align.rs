@@ -82,7 +82,10 @@ impl Rotation {
         let c = cross(a, b);
         let d = dot(a, b);
         let lengths = norm::norm(&a) * norm::norm(&b);
-        if c.iter().all(|x| *x == 0.0) {
+        // A cross product whose square underflows (the vectors are parallel or
+        // opposite to within ~1e-154 rad) is too imprecise to give an axis:
+        // treat it as exactly parallel or opposite.
+        if dot(c, c) == 0.0 {
             if d > 0.0 {
                 return Ok(Rotation::IDENTITY);
             }
@@ -173,13 +176,36 @@ impl Rotation {
             }
             Rotation::from_unit(nearest_quaternion(&m))
         };
-        let mut squares = 0.0;
-        for ((va, vb), w) in a.iter().zip(b).zip(&weights) {
+        // The weighted RMS of the residuals, each scaled by the largest one so
+        // that huge vectors cannot overflow the squares.
+        let mut residuals = Vec::with_capacity(a.len());
+        for (va, vb) in a.iter().zip(b) {
             let r = rotation.apply(*va)?;
-            squares +=
-                w * ((vb[0] - r[0]).powi(2) + (vb[1] - r[1]).powi(2) + (vb[2] - r[2]).powi(2));
+            let d = [vb[0] - r[0], vb[1] - r[1], vb[2] - r[2]];
+            let residual = if d.iter().all(|x| x.is_finite()) {
+                norm::norm(&d)
+            } else {
+                // The difference overflowed: take half of each side.
+                2.0 * norm::norm(&[
+                    vb[0] / 2.0 - r[0] / 2.0,
+                    vb[1] / 2.0 - r[1] / 2.0,
+                    vb[2] / 2.0 - r[2] / 2.0,
+                ])
+            };
+            residuals.push(residual);
         }
-        let rms = (squares / weight_sum).sqrt();
+        let largest = residuals.iter().fold(0.0_f64, |m, r| m.max(*r));
+        let rms = if largest == 0.0 {
+            0.0
+        } else {
+            let mean: f64 = residuals
+                .iter()
+                .zip(&weights)
+                .map(|(r, w)| w * (r / largest).powi(2))
+                .sum::<f64>()
+                / weight_sum;
+            largest * mean.sqrt()
+        };
         if !rms.is_finite() {
             return Err(Error::Overflow {
                 argument: "RMS residual",

@@ -35,6 +35,16 @@ fn half_sinc(theta: f64) -> f64 {
     }
 }
 
+/// The axis with its first non-zero component made positive.
+fn canonical_axis(axis: [f64; 3]) -> [f64; 3] {
+    let first = axis.iter().copied().find(|c| *c != 0.0).unwrap_or(1.0);
+    if first < 0.0 {
+        axis.map(|c| -c + 0.0)
+    } else {
+        axis
+    }
+}
+
 impl Rotation {
     /// The rotation by `angle` radians about `axis` (right-hand rule). The axis
     /// need not be unit length but must be non-zero and finite; any finite
@@ -117,10 +127,18 @@ impl Rotation {
                 angle: 0.0,
             };
         }
-        AxisAngle {
-            axis: v.map(|c| c / s),
-            angle: 2.0 * fastmath::atan2(s, q.w),
-        }
+        // Normalise with rescaling, so subnormal vector parts give unit axes.
+        let axis = norm::normalize(v).unwrap_or([1.0, 0.0, 0.0]);
+        let angle = 2.0 * fastmath::atan2(s, q.w);
+        // An angle that rounds to π is reported with the canonical axis of
+        // an exact half turn (first non-zero component positive); the two
+        // differ by less than 2.5e-16 rad.
+        let axis = if angle >= std::f64::consts::PI {
+            canonical_axis(axis)
+        } else {
+            axis
+        };
+        AxisAngle { axis, angle }
     }
 
     /// The rotation vector `θ·axis` (the logarithm map), θ in [0, π].

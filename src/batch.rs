@@ -186,6 +186,8 @@ pub trait Element: Copy + Default + sealed::Sealed {
     fn to_f64(self) -> f64;
     /// Rounds from `f64`.
     fn from_f64(value: f64) -> Self;
+    /// Finite (not NaN or ±infinity).
+    fn is_finite(self) -> bool;
     /// The numbers as `f64`, when they are (no copy needed).
     fn as_f64(values: &[Self]) -> Option<&[f64]>;
     /// The numbers as mutable `f64`, when they are.
@@ -200,6 +202,10 @@ mod sealed {
 
 impl Element for f64 {
     const MATRIX_ROUNDING: f64 = 32.0 * f64::EPSILON;
+    #[inline]
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
     #[inline]
     fn as_f64(values: &[Self]) -> Option<&[f64]> {
         Some(values)
@@ -220,6 +226,10 @@ impl Element for f64 {
 
 impl Element for f32 {
     const MATRIX_ROUNDING: f64 = 32.0 * f32::EPSILON as f64;
+    #[inline]
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
     #[inline]
     fn as_f64(_: &[Self]) -> Option<&[f64]> {
         None
@@ -365,11 +375,19 @@ fn chunked<T: Element>(
             &mut wide_out[..count * so],
         )
         .map_err(|e| shift(e, start))?;
-        for (o, w) in output[start * so..(start + count) * so]
+        for (k, (o, w)) in output[start * so..(start + count) * so]
             .iter_mut()
             .zip(&wide_out)
+            .enumerate()
         {
-            *o = T::from_f64(*w);
+            let v = T::from_f64(*w);
+            if !v.is_finite() {
+                return Err(Error::Overflow {
+                    argument: "result (beyond the range of float32)",
+                }
+                .at_index(start + k / so));
+            }
+            *o = v;
         }
     }
     Ok(())

@@ -175,6 +175,11 @@ impl Rotation {
         let (a, b) = (self.unit(), other.unit());
         let b = if a.dot(b) < 0.0 { -b } else { b };
         let q = a * (1.0 - t) + b * t;
+        if !q.is_finite() {
+            return Err(Error::Overflow {
+                argument: "t × the quaternions (t is too large for nlerp)",
+            });
+        }
         let [w, x, y, z] = norm::normalize([q.w, q.x, q.y, q.z]).ok_or_else(|| Error::Undefined {
             what: "nlerp passes through the zero quaternion at this t; use slerp to extrapolate this far",
         })?;

@@ -364,6 +364,11 @@ pub(crate) fn compose_loop<T: Element>(
     Ok(())
 }
 
+/// The range of |q|² and |v| in which vectors are rotated straight from the
+/// quaternion as given.
+const ROTATE_MIN: f64 = 1e-100;
+const ROTATE_MAX: f64 = 1e100;
+
 /// `q[i] v[i]`, either side broadcast when it holds one element. The plain
 /// case rotates by the quaternion as given (the formula divides by |q|²).
 pub(crate) fn rotate_loop<T: Element>(
@@ -377,9 +382,13 @@ pub(crate) fn rotate_loop<T: Element>(
         let raw = raw_quaternion(&q[if nq == 1 { 0 } else { i }]);
         let vector = load(&v[if nv == 1 { 0 } else { i }]);
         let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
-        let rotated = if plain_norm(raw)
-            && largest < 1e150
-            && (largest > 1e-150 || largest == 0.0)
+        // Plain: |q|² and |v| moderate, so the products |q|²·|v| of the
+        // formula from the quaternion as given neither overflow nor underflow.
+        let n2 = raw.length_squared();
+        let rotated = if n2 > ROTATE_MIN
+            && n2 < ROTATE_MAX
+            && largest < ROTATE_MAX
+            && (largest > ROTATE_MIN || largest == 0.0)
             && vector.iter().all(|x| x.is_finite())
         {
             rotate_by_quaternion(raw, DVec3::from_array(vector))
@@ -407,9 +416,11 @@ pub(crate) fn rotate_loop<T: Element>(
             let finite = (vector[0] - vector[0]).eq(zero)
                 & (vector[1] - vector[1]).eq(zero)
                 & (vector[2] - vector[2]).eq(zero);
-            let in_range = largest.lt(f64x2::splat(1e150))
-                & (largest.gt(f64x2::splat(1e-150)) | largest.eq(zero));
-            if plain_pair(quaternion) && f64x2::all(finite & in_range) {
+            let in_range = largest.lt(f64x2::splat(ROTATE_MAX))
+                & (largest.gt(f64x2::splat(ROTATE_MIN)) | largest.eq(zero));
+            let n2 = quaternion.norm_squared();
+            let moderate = n2.gt(f64x2::splat(ROTATE_MIN)) & n2.lt(f64x2::splat(ROTATE_MAX));
+            if f64x2::all(moderate & finite & in_range) {
                 let rotated = rotate_lanes(quaternion, vector).map(|x| lanes(x.positive_zero()));
                 store(
                     &mut target[0],

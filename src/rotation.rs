@@ -427,7 +427,8 @@ impl Rotation {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn angle_to(&self, other: &Rotation) -> f64 {
-        quaternion_angle(self.quaternion, other.quaternion) * 2.0
+        // Rotations 180° apart can round an ulp above π: the range is [0, π].
+        (quaternion_angle(self.quaternion, other.quaternion) * 2.0).min(std::f64::consts::PI)
     }
 
     /// True when the two rotations are within `tolerance` radians of each

@@ -27,11 +27,11 @@ pub fn make_quaternions_continuous(quaternions: &mut [f64]) -> Result<(), Error>
         let (before, rest) = quaternions.split_at_mut(4 * i);
         let previous = &before[4 * (i - 1)..];
         let current = &mut rest[..4];
-        let dot: f64 = previous
-            .iter()
-            .zip(current.iter())
-            .map(|(a, b)| a * b)
-            .sum();
+        // The sign test on unit copies, so that tiny or huge quaternions do
+        // not underflow or overflow the dot product.
+        let unit = |q: &[f64]| crate::norm::normalize([q[0], q[1], q[2], q[3]]).unwrap_or([0.0; 4]);
+        let (p, c) = (unit(previous), unit(current));
+        let dot: f64 = p.iter().zip(c.iter()).map(|(a, b)| a * b).sum();
         if dot < 0.0 {
             current.iter_mut().for_each(|v| *v = -*v + 0.0);
         }
@@ -71,6 +71,13 @@ pub fn unwrap_euler_angles(angles: &mut [f64], unit: AngleUnit) -> Result<(), Er
             let jump = *value - previous;
             if jump.abs() > 0.5 * turn {
                 *value -= turn * (jump / turn).round();
+            }
+            if !value.is_finite() {
+                // Only for angles near ±1.8e308, where whole turns are meaningless.
+                return Err(Error::Overflow {
+                    argument: "unwrapped angle",
+                }
+                .at_index(i));
             }
         }
     }

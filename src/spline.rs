@@ -442,7 +442,9 @@ impl RateEquations<'_> {
                 break;
             }
             let full: Vec<DVec3> = omega.iter().zip(&step).map(|(w, s)| *w + *s).collect();
-            if largest(&step) <= 8.0 * f64::EPSILON * largest(&full) {
+            // Converged: the step is at rounding level, relative to the rates or,
+            // for rates near zero (keys ~1e-300 apart), absolutely.
+            if largest(&step) <= 8.0 * f64::EPSILON * largest(&full) + 1e-300 {
                 return Ok(full);
             }
             let size = largest(&residual);
