@@ -61,6 +61,7 @@ test-fuzz:
 ## values of every JS type, 300,000 calls (ROTATIONS_FUZZ_CALLS, ROTATIONS_FUZZ_SEED).
 test-js-fuzz: pkg
 	node --test tests/node/fuzz.test.mjs
+	node --expose-gc --test tests/node/hostile-input.test.mjs
 
 ## Memory soak: 1,000,000 Rotations freed, 1,000,000 left to the FinalizationRegistry, 1,000,000
 ## batch calls; the wasm memory after the second half of each must equal that after the first.

@@ -8,7 +8,6 @@
 #   scripts/fuzz.sh                 every target, FUZZ_SECONDS (default 12) each
 #   scripts/fuzz.sh rotation parse  only these
 #   FUZZ_SECONDS=600 scripts/fuzz.sh batch_f64   a longer local run
-#   FUZZ_FEATURES=strict scripts/fuzz.sh         also assert the known bugs (red until fixed)
 #   FUZZ_SEED=0 scripts/fuzz.sh                  a random libFuzzer seed (default: a fixed one,
 #                                                so a crash in CI recurs on the same commit)
 #
@@ -23,12 +22,10 @@ export RUSTC_BOOTSTRAP=1
 
 seconds=${FUZZ_SECONDS:-12}
 seed=${FUZZ_SEED:-20261214}
-features=()
-if [ -n "${FUZZ_FEATURES:-}" ]; then features=(--features "$FUZZ_FEATURES"); fi
 if [ $# -gt 0 ]; then targets=("$@"); else mapfile -t targets < <(cd fuzz && cargo fuzz list); fi
 
 echo "fuzz: building ${targets[*]} (release, debug assertions, address sanitizer)"
-(cd fuzz && cargo fuzz build -O -a "${features[@]}")
+(cd fuzz && cargo fuzz build -O -a)
 
 logs=fuzz/target/smoke-logs
 rm -rf fuzz/target/smoke-corpus "$logs"
@@ -39,7 +36,7 @@ for target in "${targets[@]}"; do
   mkdir -p "$work" "fuzz/artifacts/$target" "fuzz/corpus/$target"
   echo "fuzz: $target for ${seconds}s"
   status=0
-  (cd fuzz && cargo fuzz run -O -a "${features[@]}" "$target" "../$work" "corpus/$target" -- \
+  (cd fuzz && cargo fuzz run -O -a "$target" "../$work" "corpus/$target" -- \
       -max_total_time="$seconds" -seed="$seed" -max_len=2048 -timeout=10 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="artifacts/$target/") >"$logs/$target.log" 2>&1 || status=$?
   if [ "$status" -ne 0 ]; then

@@ -39,12 +39,27 @@ const ASSERT_PATCHED = `function _describe(value) {
     return type === "number" ? \`the number \${value}\` : \`a \${type}\`;
 }
 
+function _typeError(message, code) {
+    const error = new TypeError(message);
+    error.code = code;
+    return error;
+}
+
 function _assertClass(instance, klass, method, argument) {
     if (!(instance instanceof klass)) {
-        throw new TypeError(\`\${method}: \${argument} must be a \${klass.name}, got \${_describe(instance)}\`);
+        throw _typeError(\`\${method}: \${argument} must be a \${klass.name}, got \${_describe(instance)}\`, "wrong-type");
     }
-    if (instance.__wbg_ptr === 0) {
-        throw new TypeError(\`\${method}: \${argument} was freed; use a \${klass.name} only before calling free()\`);
+    if (!instance.__wbg_ptr) {
+        throw _typeError(\`\${method}: \${argument} was freed; use a \${klass.name} only before calling free()\`, "freed");
+    }
+}
+
+function _assertThis(self, klass, method) {
+    if (!(self instanceof klass)) {
+        throw _typeError(\`\${method}: called on \${_describe(self)}, not on a \${klass.name}\`, "wrong-type");
+    }
+    if (!self.__wbg_ptr) {
+        throw _typeError(\`\${method}: this \${klass.name} was freed; use it only before calling free()\`, "freed");
     }
 }`;
 
@@ -55,38 +70,51 @@ if (!source.includes(ASSERT_ORIGINAL)) {
 const lines = source.replace(ASSERT_ORIGINAL, ASSERT_PATCHED).split("\n");
 const out = [];
 let className = null;
+let hasConstructor = false;
 let method = null;
 let patchedAsserts = 0;
 let patchedMethods = 0;
 for (const line of lines) {
   const classMatch = line.match(/^export class (\w+) \{$/);
-  if (classMatch) className = classMatch[1];
+  if (classMatch) {
+    className = classMatch[1];
+    hasConstructor = source.includes(`export class ${className} {`) &&
+      new RegExp(`export class ${className} \\{[\\s\\S]*?\\n    constructor\\(`).test(
+        source.slice(source.indexOf(`export class ${className} {`), source.indexOf("\n}\n", source.indexOf(`export class ${className} {`))),
+      );
+  }
   if (line === "}") className = null;
-  const methodMatch = line.match(/^    (static )?(\w+)\(.*\) \{$/);
+  const methodMatch = line.match(/^    (static )?(get )?(\w+)\(.*\) \{$/);
   const functionMatch = line.match(/^export function (\w+)\(.*\) \{$/);
-  if (methodMatch) method = methodMatch[2];
+  if (methodMatch) method = methodMatch[3];
   if (functionMatch) method = functionMatch[1];
 
   const call = line.match(/^(\s+)_assertClass\((\w+), (\w+)\);$/);
   if (call) {
-    const where = className && method === "constructor" ? className : method;
+    const where = className && method === "constructor" ? className : (className === "Rotation" || !className ? method : `${className}.${method}`);
     out.push(`${call[1]}_assertClass(${call[2]}, ${call[3]}, ${JSON.stringify(where)}, ${JSON.stringify(call[2])});`);
     patchedAsserts += 1;
     continue;
   }
   out.push(line);
+  if (classMatch && !hasConstructor) {
+    // No public constructor: `new Rotation()` would make an object with no
+    // wasm behind it. Instances come from the library (Object.create).
+    out.push(`    constructor() {`);
+    out.push(`        throw _typeError(${JSON.stringify(`${className}: there is no constructor; make one with ${className}.identity() or a ${className}.from… function`)}, "wrong-type");`);
+    out.push(`    }`);
+  }
   if (className && methodMatch && !methodMatch[1]) {
-    const name = methodMatch[2];
+    const name = methodMatch[3];
     if (name === "free") {
-      out.push("        if (this.__wbg_ptr === 0) return;");
+      // free() on a freed object is a no-op; on anything else, an error.
+      const label = className === "Rotation" ? "free" : `${className}.free`;
+      out.push(`        if (!(this instanceof ${className})) throw _typeError(${JSON.stringify(`${label}: called on something that is not a ${className}`)}, "wrong-type");`);
+      out.push(`        if (!this.__wbg_ptr) return;`);
       patchedMethods += 1;
     } else if (name !== "constructor" && !name.startsWith("__")) {
       const label = className === "Rotation" ? name : `${className}.${name}`;
-      out.push(
-        `        if (this.__wbg_ptr === 0) throw new TypeError(${JSON.stringify(
-          `${label}: this ${className} was freed; use it only before calling free()`,
-        )});`,
-      );
+      out.push(`        _assertThis(this, ${className}, ${JSON.stringify(label)});`);
       patchedMethods += 1;
     }
   }

@@ -176,23 +176,20 @@ impl Rotation {
             }
             Rotation::from_unit(nearest_quaternion(&m))
         };
-        // The weighted RMS of the residuals, each scaled by the largest one so
-        // that huge vectors cannot overflow the squares.
+        // The weighted RMS of the residuals, computed on every vector scaled
+        // by one power of two (exact) that brings the largest component near
+        // 1, so that neither the rotated vectors, the differences nor the
+        // squares can overflow; each square is taken relative to the largest
+        // residual so that none underflows.
+        let scale = power_of_two_scale(a.iter().chain(b).fold([0.0; 3], |m, v| {
+            std::array::from_fn(|k| m[k].max(v[k].abs()))
+        }));
         let mut residuals = Vec::with_capacity(a.len());
         for (va, vb) in a.iter().zip(b) {
-            let r = rotation.apply(*va)?;
-            let d = [vb[0] - r[0], vb[1] - r[1], vb[2] - r[2]];
-            let residual = if d.iter().all(|x| x.is_finite()) {
-                norm::norm(&d)
-            } else {
-                // The difference overflowed: take half of each side.
-                2.0 * norm::norm(&[
-                    vb[0] / 2.0 - r[0] / 2.0,
-                    vb[1] / 2.0 - r[1] / 2.0,
-                    vb[2] / 2.0 - r[2] / 2.0,
-                ])
-            };
-            residuals.push(residual);
+            let r = rotation.apply(va.map(|x| x * scale))?;
+            residuals.push(norm::norm(&std::array::from_fn::<f64, 3, _>(|k| {
+                vb[k] * scale - r[k]
+            })));
         }
         let largest = residuals.iter().fold(0.0_f64, |m, r| m.max(*r));
         let rms = if largest == 0.0 {
@@ -204,7 +201,7 @@ impl Rotation {
                 .map(|(r, w)| w * (r / largest).powi(2))
                 .sum::<f64>()
                 / weight_sum;
-            largest * mean.sqrt()
+            largest * mean.sqrt() / scale
         };
         if !rms.is_finite() {
             return Err(Error::Overflow {

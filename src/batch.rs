@@ -324,6 +324,19 @@ fn check_output_length(len: usize, expected: usize) -> Result<(), Error> {
 /// at a time.
 const CHUNK: usize = 256;
 
+/// `count × stride` zeros for results, or an [`Error::OutOfMemory`]
+/// instead of an abort when memory cannot hold them.
+pub(crate) fn buffer<T: Copy + Default>(count: usize, stride: usize) -> Result<Vec<T>, Error> {
+    let length = count.saturating_mul(stride);
+    let mut v = Vec::new();
+    v.try_reserve_exact(length)
+        .map_err(|_| Error::OutOfMemory {
+            bytes: length.saturating_mul(std::mem::size_of::<T>()),
+        })?;
+    v.resize(length, T::default());
+    Ok(v)
+}
+
 /// Moves the element index of a batch error by `offset`.
 fn shift(error: Error, offset: usize) -> Error {
     match error {
@@ -345,11 +358,8 @@ fn chunked<T: Element>(
     mut kernel: impl FnMut(&[f64], usize, &[f64], usize, &mut [f64]) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let chunk = CHUNK.min(n);
-    let (mut wide_a, mut wide_b, mut wide_out) = (
-        vec![0.0f64; chunk * sa],
-        vec![0.0f64; chunk * sb],
-        vec![0.0f64; chunk * so],
-    );
+    let (mut wide_a, mut wide_b, mut wide_out) =
+        (buffer(chunk, sa)?, buffer(chunk, sb)?, buffer(chunk, so)?);
     let widen = |source: &[T], target: &mut [f64]| {
         for (t, s) in target.iter_mut().zip(source) {
             *t = s.to_f64();
@@ -367,26 +377,53 @@ fn chunked<T: Element>(
         );
         widen(&a[oa * sa..(oa + ca) * sa], &mut wide_a[..ca * sa]);
         widen(&b[ob * sb..(ob + cb) * sb], &mut wide_b[..cb * sb]);
-        kernel(
-            &wide_a[..ca * sa],
-            ca,
-            &wide_b[..cb * sb],
-            cb,
-            &mut wide_out[..count * so],
-        )
-        .map_err(|e| shift(e, start))?;
-        for (k, (o, w)) in output[start * so..(start + count) * so]
-            .iter_mut()
-            .zip(&wide_out)
-            .enumerate()
-        {
-            let v = T::from_f64(*w);
-            if !v.is_finite() {
-                return Err(Error::Overflow {
-                    argument: "result (beyond the range of float32)",
-                }
-                .at_index(start + k / so));
+        let mut run = |count: usize, out: &mut [f64]| {
+            let (ca, cb) = (
+                if na == 1 { 1 } else { count },
+                if nb == 1 { 1 } else { count },
+            );
+            kernel(
+                &wide_a[..ca * sa],
+                ca,
+                &wide_b[..cb * sb],
+                cb,
+                &mut out[..count * so],
+            )
+        };
+        if let Err(e) = run(count, &mut wide_out) {
+            // The elements before the bad one are valid: the first error is
+            // theirs if one of their results is beyond T's range.
+            let before = e.index().unwrap_or(0).min(count);
+            if before > 0 && run(before, &mut wide_out).is_ok() {
+                narrow::<T>(&wide_out[..before * so], so, start, &mut [])?;
             }
+            return Err(shift(e, start));
+        }
+        narrow(
+            &wide_out[..count * so],
+            so,
+            start,
+            &mut output[start * so..(start + count) * so],
+        )?;
+    }
+    Ok(())
+}
+
+/// Rounds f64 results to `T` into `output` (or only checks them when
+/// `output` is empty); a result beyond `T`'s range is an
+/// [`Error::Float32Overflow`] of its element (numbered from `start`).
+fn narrow<T: Element>(
+    wide: &[f64],
+    stride: usize,
+    start: usize,
+    output: &mut [T],
+) -> Result<(), Error> {
+    for (k, w) in wide.iter().enumerate() {
+        let v = T::from_f64(*w);
+        if !v.is_finite() {
+            return Err(Error::Float32Overflow { argument: "result" }.at_index(start + k / stride));
+        }
+        if let Some(o) = output.get_mut(k) {
             *o = v;
         }
     }
@@ -493,7 +530,7 @@ pub fn convert<T: Element>(
     let n = element_count("input", input.len(), from.stride(), || {
         format!("format \"{}\"", from.name())
     })?;
-    let mut output = vec![T::default(); n * to.stride()];
+    let mut output = buffer(n, to.stride())?;
     convert_into(input, from, to, options, &mut output)?;
     Ok(output)
 }
@@ -533,7 +570,7 @@ pub fn compose_quaternions_into<T: Element>(
 /// ```
 pub fn compose_quaternions<T: Element>(a: &[T], b: &[T]) -> Result<Vec<T>, Error> {
     let (_, _, n) = quaternion_pair_counts(a, b)?;
-    let mut output = vec![T::default(); 4 * n];
+    let mut output = buffer(n, 4)?;
     compose_quaternions_into(a, b, &mut output)?;
     Ok(output)
 }
@@ -583,7 +620,7 @@ pub fn rotate_vectors_into<T: Element>(
 /// ```
 pub fn rotate_vectors<T: Element>(quaternions: &[T], vectors: &[T]) -> Result<Vec<T>, Error> {
     let (_, _, n) = rotation_counts(quaternions, vectors)?;
-    let mut output = vec![T::default(); 3 * n];
+    let mut output = buffer(n, 3)?;
     rotate_vectors_into(quaternions, vectors, &mut output)?;
     Ok(output)
 }
@@ -625,7 +662,7 @@ pub fn slerp_quaternions_into<T: Element>(
 /// ```
 pub fn slerp_quaternions<T: Element>(a: &[T], b: &[T], t: f64) -> Result<Vec<T>, Error> {
     let (_, _, n) = quaternion_pair_counts(a, b)?;
-    let mut output = vec![T::default(); 4 * n];
+    let mut output = buffer(n, 4)?;
     slerp_quaternions_into(a, b, t, &mut output)?;
     Ok(output)
 }

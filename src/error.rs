@@ -46,6 +46,11 @@ pub enum Error {
         /// What overflowed, e.g. `"rotation vector length"`.
         argument: &'static str,
     },
+    /// A result beyond the range of `f32` (from `f32` input).
+    Float32Overflow {
+        /// What overflowed, e.g. `"result"`.
+        argument: &'static str,
+    },
     /// A matrix whose determinant is not positive: a reflection or singular.
     BadDeterminant {
         /// The determinant of the given matrix.
@@ -177,6 +182,25 @@ pub enum Error {
         /// What is undefined and what to do instead.
         what: &'static str,
     },
+    /// A JavaScript value whose reading threw (a getter, a Proxy trap).
+    Unreadable {
+        /// What was being read, e.g. `"vector[0]"`.
+        argument: String,
+        /// The exception's message.
+        message: String,
+    },
+    /// A value that must be a whole number.
+    NotWholeNumber {
+        /// The argument, e.g. `"count"`.
+        argument: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// More memory than can be had (wasm32 has at most 4 GiB).
+    OutOfMemory {
+        /// The bytes that could not be allocated.
+        bytes: usize,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -198,12 +222,15 @@ impl Error {
             Error::NonFinite { .. }
             | Error::ZeroLength { .. }
             | Error::Overflow { .. }
+            | Error::Float32Overflow { .. }
             | Error::BadDeterminant { .. }
             | Error::NotOrthogonal { .. }
             | Error::InvalidTolerance { .. }
             | Error::NotIncreasing { .. }
             | Error::OutOfRange { .. }
-            | Error::Undefined { .. } => ErrorClass::Range,
+            | Error::Undefined { .. }
+            | Error::NotWholeNumber { .. }
+            | Error::OutOfMemory { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -214,7 +241,8 @@ impl Error {
             | Error::LengthMismatch { .. }
             | Error::WrongType { .. }
             | Error::TooFewKeys { .. }
-            | Error::Empty { .. } => ErrorClass::Type,
+            | Error::Empty { .. }
+            | Error::Unreadable { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -231,7 +259,7 @@ impl Error {
         match self {
             Error::NonFinite { .. } => "non-finite",
             Error::ZeroLength { .. } => "zero-length",
-            Error::Overflow { .. } => "overflow",
+            Error::Overflow { .. } | Error::Float32Overflow { .. } => "overflow",
             Error::BadDeterminant { .. } => "not-a-rotation",
             Error::NotOrthogonal { .. } => "not-orthogonal",
             Error::InvalidTolerance { .. } => "invalid-tolerance",
@@ -249,6 +277,9 @@ impl Error {
             Error::OutOfRange { .. } => "out-of-range",
             Error::Empty { .. } => "empty",
             Error::Undefined { .. } => "undefined",
+            Error::Unreadable { .. } => "unreadable",
+            Error::NotWholeNumber { .. } => "not-whole-number",
+            Error::OutOfMemory { .. } => "out-of-memory",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -275,12 +306,24 @@ pub(crate) fn js_number(value: f64) -> String {
     crate::number_text::shortest(value)
 }
 
-/// Writes a string in double quotes (what `{:?}` does, without its escaping tables).
+/// Writes a string in double quotes (what `{:?}` does, without its escaping
+/// tables), cut to 60 characters so that a huge argument cannot make a huge message.
 struct Quoted<'a>(&'a str);
+
+impl Quoted<'_> {
+    /// The text without quotes (for messages that are not names).
+    fn clipped(&self) -> String {
+        let mut text: String = self.0.chars().take(60).collect();
+        if self.0.chars().nth(60).is_some() {
+            text.push('…');
+        }
+        text
+    }
+}
 
 impl fmt::Display for Quoted<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "\"{}\"", self.0)
+        write!(f, "\"{}\"", self.clipped())
     }
 }
 
@@ -299,6 +342,10 @@ impl fmt::Display for Error {
             Error::Overflow { argument } => write!(
                 f,
                 "{argument} overflows a 64-bit float (above 1.8e308); give smaller numbers"
+            ),
+            Error::Float32Overflow { argument } => write!(
+                f,
+                "{argument} is beyond the range of a 32-bit float (above 3.4e38); use a Float64Array"
             ),
             Error::BadDeterminant { determinant } => {
                 let kind = if *determinant < 0.0 { "a reflection" } else { "singular" };
@@ -379,6 +426,17 @@ impl fmt::Display for Error {
             ),
             Error::Empty { argument, needs } => write!(f, "{argument} is empty; give {needs}"),
             Error::Undefined { what } => write!(f, "{what}"),
+            Error::Unreadable { argument, message } => {
+                write!(f, "{argument} could not be read (it threw: {}); pass plain numbers", Quoted(message).clipped())
+            }
+            Error::NotWholeNumber { argument, value } => {
+                write!(f, "{argument} is {}; give a whole number", js_number(*value))
+            }
+            Error::OutOfMemory { bytes } => write!(
+                f,
+                "{} MB could not be allocated; convert fewer rotations at a time",
+                crate::number_text::fixed(*bytes as f64 / 1e6, 1)
+            ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
     }

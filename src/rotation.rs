@@ -417,7 +417,8 @@ impl Rotation {
     }
 
     /// The geodesic angle between two rotations, in [0, π] radians: the angle
-    /// of `self⁻¹ · other`. Exact near 0 and near π (`4·atan2(|a−b|, |a+b|)`).
+    /// of `self⁻¹ · other`, `2·atan2(|vec(ā b)|, |(ā b).w|)`: exact near 0 and
+    /// near π, and blind to the stored quaternions' last-ulp norm.
     ///
     /// ```
     /// use rotations::Rotation;
@@ -428,7 +429,7 @@ impl Rotation {
     /// ```
     pub fn angle_to(&self, other: &Rotation) -> f64 {
         // Rotations 180° apart can round an ulp above π: the range is [0, π].
-        (quaternion_angle(self.quaternion, other.quaternion) * 2.0).min(std::f64::consts::PI)
+        rotation_angle_between(self.quaternion, other.quaternion).min(std::f64::consts::PI)
     }
 
     /// True when the two rotations are within `tolerance` radians of each
@@ -456,13 +457,18 @@ impl Mul for Rotation {
     }
 }
 
-/// The angle between two unit quaternions on S³ after aligning their signs,
-/// in [0, π/2]: `2·atan2(|a−b|, |a+b|)`. Half the rotation angle between them.
-pub(crate) fn quaternion_angle(a: DQuat, b: DQuat) -> f64 {
-    let b = if a.dot(b) < 0.0 { -b } else { b };
-    let difference = norm::norm(&(a - b).to_array());
-    let sum = norm::norm(&(a + b).to_array());
-    2.0 * crate::fastmath::atan2(difference, sum)
+/// The rotation angle between the rotations of two quaternions, in [0, π]:
+/// `2·atan2(|vec(ā b)|, |(ā b).w|)`. Both parts scale with |a|·|b|, so the
+/// angle does not depend on the quaternions' norms (a unit quaternion an ulp
+/// short of norm 1 is still 0 rad from its normalised copy) nor on their signs.
+pub(crate) fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
+    let w = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+    let vector = [
+        a.w * b.x - b.w * a.x - (a.y * b.z - a.z * b.y),
+        a.w * b.y - b.w * a.y - (a.z * b.x - a.x * b.z),
+        a.w * b.z - b.w * a.z - (a.x * b.y - a.y * b.x),
+    ];
+    2.0 * crate::fastmath::atan2(norm::norm(&vector), w.abs())
 }
 
 /// `R v` for the rotation of any non-zero quaternion `q` (not necessarily

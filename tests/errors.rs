@@ -470,6 +470,22 @@ fn every_error_has_a_stable_code() {
             "empty",
         ),
         (Error::Undefined { what: "w" }, "undefined"),
+        (Error::Float32Overflow { argument: "result" }, "overflow"),
+        (
+            Error::Unreadable {
+                argument: "vector[0]".to_owned(),
+                message: "boom".to_owned(),
+            },
+            "unreadable",
+        ),
+        (
+            Error::NotWholeNumber {
+                argument: "count",
+                value: 1.5,
+            },
+            "not-whole-number",
+        ),
+        (Error::OutOfMemory { bytes: 1 << 33 }, "out-of-memory"),
     ];
     for (error, code) in cases {
         assert_eq!(error.code(), code, "{error}");
@@ -478,4 +494,59 @@ fn every_error_has_a_stable_code() {
         assert_eq!((wrapped.code(), wrapped.index()), (code, Some(3)));
         assert_eq!(wrapped.class(), error.class());
     }
+}
+
+#[test]
+fn errors_of_the_js_layer_say_what_to_do() {
+    use rotations::ErrorClass;
+    let cases = [
+        (
+            Error::Float32Overflow { argument: "result" },
+            "result is beyond the range of a 32-bit float (above 3.4e38); use a Float64Array",
+            ErrorClass::Range,
+        ),
+        (
+            Error::Unreadable {
+                argument: "vector[0]".to_owned(),
+                message: "boom".to_owned(),
+            },
+            "vector[0] could not be read (it threw: boom); pass plain numbers",
+            ErrorClass::Type,
+        ),
+        (
+            Error::NotWholeNumber {
+                argument: "count",
+                value: 1.5,
+            },
+            "count is 1.5; give a whole number",
+            ErrorClass::Range,
+        ),
+        (
+            Error::OutOfMemory {
+                bytes: 8_589_934_592,
+            },
+            "8589.9 MB could not be allocated; convert fewer rotations at a time",
+            ErrorClass::Range,
+        ),
+    ];
+    for (error, message, class) in cases {
+        assert_eq!(error.to_string(), message);
+        assert_eq!(error.class(), class, "{error}");
+    }
+}
+
+#[test]
+fn a_thrown_message_is_clipped_in_the_error() {
+    let long = "x".repeat(10_000);
+    let text = Error::Unreadable {
+        argument: "q".to_owned(),
+        message: long,
+    }
+    .to_string();
+    assert!(text.len() < 200, "{} bytes: {text}", text.len());
+    assert!(
+        text.starts_with("q could not be read (it threw: xxx")
+            && text.ends_with("x…); pass plain numbers"),
+        "{text}"
+    );
 }

@@ -147,7 +147,7 @@ fn mean_random_between() {
     assert!(Rotation::random(None).unwrap().angle_to(&r1, None).unwrap() > 0.0);
     range_error(
         Rotation::random(opt("1.5")),
-        "random: seed = 1.5 is outside [0, 9007199254740991]; give a value in that range",
+        "random: seed is 1.5; give a whole number",
     );
     range_error(
         Rotation::random(opt("-1")),

@@ -88,7 +88,7 @@ fn bad_arrays_are_refused() {
     );
     range_error(
         WasmArray::new(js("1.5"), None),
-        "WasmArray: length = 1.5 is outside [0, 268435456]; give a value in that range",
+        "WasmArray: length is 1.5; give a whole number",
     );
     type_error(
         WasmArray::new(js("4"), opt("'int32'")),

@@ -13,7 +13,7 @@ use rotations::{
 use std::f64::consts::PI;
 
 use crate::check::*;
-use crate::{Input, STRICT};
+use crate::Input;
 
 /// Every format: 6 named ones and the 24 Euler sequences.
 pub fn formats() -> Vec<Format> {
@@ -67,12 +67,21 @@ fn widen<T: Element>(values: &[T]) -> Vec<f64> {
 fn read_back(options: &ConvertOptions) -> ConvertOptions {
     ConvertOptions {
         unit: options.unit,
-        matrix: MatrixOptions { orthonormalize: true, tolerance: 0.0 },
+        matrix: MatrixOptions {
+            orthonormalize: true,
+            tolerance: 0.0,
+        },
     }
 }
 
 /// The output conventions of one element in `format`.
-fn check_convention(format: Format, values: &[f64], options: &ConvertOptions, slack: f64, what: &str) {
+fn check_convention(
+    format: Format,
+    values: &[f64],
+    options: &ConvertOptions,
+    slack: f64,
+    what: &str,
+) {
     assert!(all_finite(values), "{what}: non-finite output {values:?}");
     let half_turn = match options.unit {
         AngleUnit::Radians => PI,
@@ -84,19 +93,34 @@ fn check_convention(format: Format, values: &[f64], options: &ConvertOptions, sl
                 QuaternionOrder::Xyzw => values[3],
                 QuaternionOrder::Wxyz => values[0],
             };
-            assert!(w >= 0.0, "{what}: quaternion not canonical (w < 0): {values:?}");
+            assert!(
+                w >= 0.0,
+                "{what}: quaternion not canonical (w < 0): {values:?}"
+            );
         }
         Format::Matrix(_) => {
-            assert!(max_abs(values) <= 1.0 + slack, "{what}: matrix entry beyond 1: {values:?}");
+            assert!(
+                max_abs(values) <= 1.0 + slack,
+                "{what}: matrix entry beyond 1: {values:?}"
+            );
         }
         Format::RotationVector => {
-            assert!(norm(values) <= half_turn, "{what}: rotation vector longer than a half turn: {values:?}");
+            assert!(
+                norm(values) <= half_turn,
+                "{what}: rotation vector longer than a half turn: {values:?}"
+            );
         }
         Format::AxisAngle => {
-            assert!((0.0..=half_turn).contains(&values[3]), "{what}: angle outside [0, π]: {values:?}");
+            assert!(
+                (0.0..=half_turn).contains(&values[3]),
+                "{what}: angle outside [0, π]: {values:?}"
+            );
         }
         Format::Euler(sequence) => {
-            assert!(values.iter().all(|a| a.abs() <= half_turn), "{what}: {sequence} angle outside [-π, π]: {values:?}");
+            assert!(
+                values.iter().all(|a| a.abs() <= half_turn),
+                "{what}: {sequence} angle outside [-π, π]: {values:?}"
+            );
         }
     }
 }
@@ -105,15 +129,28 @@ fn check_convention(format: Format, values: &[f64], options: &ConvertOptions, sl
 type Scalar = Result<Rotation, Error>;
 
 fn first_failure(results: &[Scalar]) -> Option<(usize, &Error)> {
-    results.iter().enumerate().find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)))
+    results
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)))
 }
 
 /// A batch error must be the scalar error of the first bad element.
 fn check_batch_error(e: &Error, expected: Option<(usize, &Error)>, what: &str) {
     check_error(e);
-    let (index, scalar) = expected.unwrap_or_else(|| panic!("{what}: the batch failed ({e}) but every element is valid"));
-    assert_eq!(e.index(), Some(index), "{what}: error {e} names element {:?}, the first bad one is {index}", e.index());
-    assert_eq!(e.code(), scalar.code(), "{what}: error {e} vs the scalar error {scalar}");
+    let (index, scalar) = expected
+        .unwrap_or_else(|| panic!("{what}: the batch failed ({e}) but every element is valid"));
+    assert_eq!(
+        e.index(),
+        Some(index),
+        "{what}: error {e} names element {:?}, the first bad one is {index} ({scalar})",
+        e.index()
+    );
+    assert_eq!(
+        e.code(),
+        scalar.code(),
+        "{what}: error {e} vs the scalar error {scalar}"
+    );
 }
 
 pub fn run<T: Number>(data: &[u8]) {
@@ -123,7 +160,11 @@ pub fn run<T: Number>(data: &[u8]) {
     let from = formats[input.byte() as usize % formats.len()];
     let to = formats[input.byte() as usize % formats.len()];
     let options = ConvertOptions {
-        unit: if input.bool() { AngleUnit::Degrees } else { AngleUnit::Radians },
+        unit: if input.bool() {
+            AngleUnit::Degrees
+        } else {
+            AngleUnit::Radians
+        },
         matrix: MatrixOptions {
             orthonormalize: input.bool(),
             tolerance: match input.byte() % 4 {
@@ -142,26 +183,51 @@ pub fn run<T: Number>(data: &[u8]) {
     };
     let split = input.byte();
     let values: Vec<T> = T::decode(input.rest());
-    let cut = if values.is_empty() { 0 } else { split as usize % (values.len() + 1) };
+    let cut = if values.is_empty() {
+        0
+    } else {
+        split as usize % (values.len() + 1)
+    };
     let (a, b) = values.split_at(cut);
 
     match op % 7 {
         0 => convert::<T>(&values, from, to, &options, None),
         1 => convert::<T>(&values, from, to, &options, Some(split as usize % 5)),
-        2 => pairwise::<T>(a, b, 4, "compose_quaternions", |ra, rb, _| Ok(wxyz(&ra.compose(rb))), |a, b| batch::compose_quaternions(a, b)),
+        2 => pairwise::<T>(
+            a,
+            b,
+            4,
+            "compose_quaternions",
+            |ra, rb, _| Ok(wxyz(&ra.compose(rb))),
+            |a, b| batch::compose_quaternions(a, b),
+        ),
         3 => rotate::<T>(a, b),
         4 if !t.is_finite() => {
-            let e = batch::slerp_quaternions(a, b, t).expect_err("slerp_quaternions with a non-finite t");
+            let e = batch::slerp_quaternions(a, b, t)
+                .expect_err("slerp_quaternions with a non-finite t");
             check_error(&e);
             assert_eq!(e.index(), None, "a bad t is not an element's error");
         }
-        4 => pairwise::<T>(a, b, 4, "slerp_quaternions", |ra, rb, _| ra.slerp(rb, t).map(|r| wxyz(&r)), |a, b| batch::slerp_quaternions(a, b, t)),
+        4 => pairwise::<T>(
+            a,
+            b,
+            4,
+            "slerp_quaternions",
+            |ra, rb, _| ra.slerp(rb, t).map(|r| wxyz(&r)),
+            |a, b| batch::slerp_quaternions(a, b, t),
+        ),
         5 => continuous(&widen(&values)),
         _ => unwrap(&widen(&values), options.unit),
     }
 }
 
-fn convert<T: Number>(input: &[T], from: Format, to: Format, options: &ConvertOptions, wrong_output: Option<usize>) {
+fn convert<T: Number>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    wrong_output: Option<usize>,
+) {
     let what = format!("convert {} → {}", from.name(), to.name());
     let (si, so) = (from.stride(), to.stride());
     let wide = widen(input);
@@ -189,7 +255,11 @@ fn convert<T: Number>(input: &[T], from: Format, to: Format, options: &ConvertOp
     };
     match result {
         Ok(out) => {
-            assert!(first_failure(&scalar).is_none(), "{what}: accepted element {:?}", first_failure(&scalar));
+            assert!(
+                first_failure(&scalar).is_none(),
+                "{what}: accepted element {:?}",
+                first_failure(&scalar)
+            );
             assert_eq!(out.len(), n * so, "{what}: output length");
             let back_options = read_back(options);
             for (i, (chunk, truth)) in out.chunks(so).zip(&scalar).enumerate() {
@@ -197,11 +267,15 @@ fn convert<T: Number>(input: &[T], from: Format, to: Format, options: &ConvertOp
                 let values = widen(chunk);
                 let label = format!("{what}, element {i}");
                 check_convention(to, &values, options, 4.0 * T::ANGLE, &label);
-                let got = to
-                    .read(&values, &back_options)
-                    .unwrap_or_else(|e| panic!("{label}: the output {values:?} does not read back: {e}"));
+                let got = to.read(&values, &back_options).unwrap_or_else(|e| {
+                    panic!("{label}: the output {values:?} does not read back: {e}")
+                });
                 let error = angle_between(&got, truth);
-                assert!(error <= T::ANGLE, "{label}: {error:e} rad from the scalar result; input {:?}, output {values:?}", &wide[i * si..(i + 1) * si]);
+                assert!(
+                    error <= T::ANGLE,
+                    "{label}: {error:e} rad from the scalar result; input {:?}, output {values:?}",
+                    &wide[i * si..(i + 1) * si]
+                );
             }
         }
         Err(e) => check_batch_error(&e, first_failure(&scalar), &what),
@@ -253,7 +327,10 @@ fn pairwise<T: Number>(
             scalar_op(&ra, &rb, i)
         })
         .collect();
-    let first = scalar.iter().enumerate().find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
+    let first = scalar
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
     match result {
         Ok(out) => {
             assert!(first.is_none(), "{what}: accepted a bad element {first:?}");
@@ -265,7 +342,10 @@ fn pairwise<T: Number>(
                 assert!(v[3] >= 0.0, "{label}: not canonical (w < 0): {v:?}");
                 let got = [v[3], v[0], v[1], v[2]];
                 let error = geodesic(got, *truth.as_ref().unwrap());
-                assert!(error <= T::ANGLE, "{label}: {error:e} rad from the scalar result");
+                assert!(
+                    error <= T::ANGLE,
+                    "{label}: {error:e} rad from the scalar result"
+                );
             }
         }
         Err(e) => check_batch_error(&e, first, what),
@@ -288,16 +368,21 @@ fn rotate<T: Number>(q: &[T], v: &[T]) {
     let scalar: Vec<Result<[f64; 3], Error>> = (0..n)
         .map(|i| {
             let r = rotations[if rotations.len() == 1 { 0 } else { i }].clone()?;
-            r.apply(vectors[if vectors.len() == 1 { 0 } else { i }])
+            let rotated = r.apply(vectors[if vectors.len() == 1 { 0 } else { i }])?;
+            // A result beyond the range of T (f32) is an Overflow error of that element.
+            if rotated
+                .iter()
+                .any(|x| T::from_f64(*x).to_f64().is_infinite())
+            {
+                return Err(Error::Overflow { argument: "result" });
+            }
+            Ok(rotated)
         })
         .collect();
-    let first = scalar.iter().enumerate().find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
-    // KNOWN BUG (f32): a rotated vector beyond f32::MAX is written as ±inf
-    // instead of an Overflow error, e.g. rotate_vectors::<f32>(&[0, 0,
-    // 0.38268343, 0.9238795], &[3e38, 3e38, 0]) gives [.., inf, 0].
-    let narrowing_overflow = scalar.iter().position(|r| {
-        r.as_ref().is_ok_and(|v| v.iter().any(|x| x.abs() > T::MAX && T::from_f64(*x).to_f64().is_infinite()))
-    });
+    let first = scalar
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
     match result {
         Ok(out) => {
             assert!(first.is_none(), "{what}: accepted a bad element {first:?}");
@@ -305,26 +390,17 @@ fn rotate<T: Number>(q: &[T], v: &[T]) {
                 let got = widen(chunk);
                 let truth = truth.as_ref().unwrap();
                 let label = format!("{what}, element {i}");
-                if !STRICT && narrowing_overflow.is_some() && !all_finite(&got) {
-                    continue;
-                }
-                // KNOWN BUG (the batch rotation straight from non-unit
-                // quaternions, 849e389/3c8c4ba): q q̄-products times v overflow
-                // or underflow for quaternions far from unit length, e.g.
-                // rotate_vectors(&[0, 0, -1e100, -1e100], &[-1e115, 0, 0]) = [inf, -inf, 0]
-                // (scalar: [0, -1e115, 0]) and rotate_vectors(&[0, -1e-142, -1e-142,
-                // -1e-142], &[0, 1e-38, 0]) is 1.2% off the scalar apply.
-                let qi = if rotations.len() == 1 { 0 } else { i };
-                let qmax = max_abs(&widen(&q[4 * qi..4 * qi + 4]));
-                let product = qmax * qmax * norm(truth);
-                if !STRICT && !(1e-290..=1e300).contains(&product) {
-                    continue;
-                }
-                assert!(all_finite(&got), "{label}: non-finite output {got:?} for {truth:?}");
+                assert!(
+                    all_finite(&got),
+                    "{label}: non-finite output {got:?} for {truth:?}"
+                );
                 let size = norm(truth);
                 for k in 0..3 {
                     let slack = T::RELATIVE * size + 2.0 * f64::from(f32::from_bits(1));
-                    assert!((got[k] - truth[k]).abs() <= slack, "{label}: {got:?} vs the scalar {truth:?}");
+                    assert!(
+                        (got[k] - truth[k]).abs() <= slack,
+                        "{label}: {got:?} vs the scalar {truth:?}"
+                    );
                 }
             }
         }
@@ -337,34 +413,42 @@ fn continuous(values: &[f64]) {
     let mut out = values.to_vec();
     match make_quaternions_continuous(&mut out) {
         Ok(()) => {
-            assert!(values.len() % 4 == 0 && all_finite(values), "accepted {values:?}");
+            assert!(
+                values.len() % 4 == 0 && all_finite(values),
+                "accepted {values:?}"
+            );
             for (i, (before, after)) in values.chunks(4).zip(out.chunks(4)).enumerate() {
                 let same = before == after;
                 let negated = before.iter().zip(after).all(|(x, y)| *y == -*x);
-                assert!(same || negated, "quaternion {i} changed beyond a sign: {before:?} → {after:?}");
+                assert!(
+                    same || negated,
+                    "quaternion {i} changed beyond a sign: {before:?} → {after:?}"
+                );
                 if i == 0 {
                     assert!(same, "the first quaternion changed");
                 }
             }
             for (i, pair) in out.chunks(4).collect::<Vec<_>>().windows(2).enumerate() {
-                let (Some(p), Some(c)) = (unit([pair[0][0], pair[0][1], pair[0][2], pair[0][3]]), unit([pair[1][0], pair[1][1], pair[1][2], pair[1][3]])) else {
+                let (Some(p), Some(c)) = (
+                    unit([pair[0][0], pair[0][1], pair[0][2], pair[0][3]]),
+                    unit([pair[1][0], pair[1][1], pair[1][2], pair[1][3]]),
+                ) else {
                     continue;
                 };
                 let d = dot(p, c);
-                // KNOWN BUG: the sign test uses the raw dot product, which
-                // underflows (|q| below ~1e-154) or overflows (above ~1e154),
-                // so such quaternions are left flipped, e.g.
-                // make_quaternions_continuous(&mut [0, 0, 1e-200, 0, 0, 0, -1e-200, 0]) keeps the −.
-                let size = max_abs(pair[0]) * max_abs(pair[1]);
-                if !crate::STRICT && !(1e-290..=1e290).contains(&size) {
-                    continue;
-                }
-                assert!(d >= -1e-12, "quaternions {i} and {} still flip sign (unit dot {d:e}): {pair:?}", i + 1);
+                assert!(
+                    d >= -1e-12,
+                    "quaternions {i} and {} still flip sign (unit dot {d:e}): {pair:?}",
+                    i + 1
+                );
             }
         }
         Err(e) => {
             check_error(&e);
-            assert!(values.len() % 4 != 0 || !all_finite(values), "refused {values:?}: {e}");
+            assert!(
+                values.len() % 4 != 0 || !all_finite(values),
+                "refused {values:?}: {e}"
+            );
         }
     }
 }
@@ -378,32 +462,44 @@ fn unwrap(values: &[f64], unit: AngleUnit) {
     let mut out = values.to_vec();
     match unwrap_euler_angles(&mut out, unit) {
         Ok(()) => {
-            assert!(values.len() % 3 == 0 && all_finite(values), "accepted {values:?}");
-            assert_eq!(out[..values.len().min(3)], values[..values.len().min(3)], "the first frame changed");
-            // KNOWN BUG: the jump between neighbours overflows for angles near
-            // ±f64::MAX and the output becomes ±inf, e.g.
-            // unwrap_euler_angles(&mut [1e308, 0, 0, -1e308, 0, 0], Radians) → [.., inf, ..].
-            let jump_overflows = max_abs(values) > 0.25 * f64::MAX;
-            if !STRICT && jump_overflows {
-                return;
-            }
-            assert!(all_finite(&out), "unwrap_euler_angles gave {out:?} for {values:?}");
+            assert!(
+                values.len() % 3 == 0 && all_finite(values),
+                "accepted {values:?}"
+            );
+            assert_eq!(
+                out[..values.len().min(3)],
+                values[..values.len().min(3)],
+                "the first frame changed"
+            );
+            assert!(
+                all_finite(&out),
+                "unwrap_euler_angles gave {out:?} for {values:?}"
+            );
             if max_abs(values) < 1e12 {
                 for (i, (a, b)) in values.iter().zip(&out).enumerate() {
                     let turns = (b - a) / turn;
                     let rounding = 1e-9 + 8.0 * f64::EPSILON * (a.abs() + b.abs()) / turn;
-                    assert!((turns - turns.round()).abs() <= rounding, "angle {i} moved by {turns} turns");
+                    assert!(
+                        (turns - turns.round()).abs() <= rounding,
+                        "angle {i} moved by {turns} turns"
+                    );
                 }
                 for w in out.chunks(3).collect::<Vec<_>>().windows(2) {
                     for k in 0..3 {
-                        assert!((w[1][k] - w[0][k]).abs() <= 0.5 * turn * (1.0 + 1e-9), "a jump is left: {w:?}");
+                        assert!(
+                            (w[1][k] - w[0][k]).abs() <= 0.5 * turn * (1.0 + 1e-9),
+                            "a jump is left: {w:?}"
+                        );
                     }
                 }
             }
         }
         Err(e) => {
             check_error(&e);
-            assert!(values.len() % 3 != 0 || !all_finite(values), "refused {values:?}: {e}");
+            assert!(
+                values.len() % 3 != 0 || !all_finite(values),
+                "refused {values:?}: {e}"
+            );
         }
     }
 }

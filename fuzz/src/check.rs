@@ -1,9 +1,7 @@
 //! An independent f64 reference for the simple formulas (quaternion products,
 //! matrices, norms without overflow) and the checks every rotation gets.
 
-use rotations::{
-    EulerKind, EulerSequence, Error, MatrixLayout, QuaternionOrder, Rotation,
-};
+use rotations::{Error, EulerKind, EulerSequence, MatrixLayout, QuaternionOrder, Rotation};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// A quaternion as `[w, x, y, z]`.
@@ -117,9 +115,21 @@ pub fn matrix_of(q: Q) -> M3 {
     let [w, x, y, z] = q;
     let s = 2.0 / dot(q, q);
     [
-        [1.0 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y)],
-        [s * (x * y + w * z), 1.0 - s * (x * x + z * z), s * (y * z - w * x)],
-        [s * (x * z - w * y), s * (y * z + w * x), 1.0 - s * (x * x + y * y)],
+        [
+            1.0 - s * (y * y + z * z),
+            s * (x * y - w * z),
+            s * (x * z + w * y),
+        ],
+        [
+            s * (x * y + w * z),
+            1.0 - s * (x * x + z * z),
+            s * (y * z - w * x),
+        ],
+        [
+            s * (x * z - w * y),
+            s * (y * z + w * x),
+            1.0 - s * (x * x + y * y),
+        ],
     ]
 }
 
@@ -181,7 +191,11 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 pub fn gram_schmidt(m: &M3) -> Option<M3> {
     let r0 = unit(m[0])?;
     let d = dot(m[1], r0);
-    let r1 = unit([m[1][0] - d * r0[0], m[1][1] - d * r0[1], m[1][2] - d * r0[2]])?;
+    let r1 = unit([
+        m[1][0] - d * r0[0],
+        m[1][1] - d * r0[1],
+        m[1][2] - d * r0[2],
+    ])?;
     Some([r0, r1, cross(r0, r1)])
 }
 
@@ -202,7 +216,12 @@ pub fn elementary(axis: usize, angle: f64) -> Q {
 /// The reference quaternion of Euler angles (scipy's conventions).
 pub fn euler_reference(sequence: EulerSequence, angles: [f64; 3]) -> Q {
     let axes = sequence.axes();
-    let q = axes.map(|a| a.index()).iter().zip(angles).map(|(i, a)| elementary(*i, a)).collect::<Vec<_>>();
+    let q = axes
+        .map(|a| a.index())
+        .iter()
+        .zip(angles)
+        .map(|(i, a)| elementary(*i, a))
+        .collect::<Vec<_>>();
     match sequence.kind() {
         EulerKind::Intrinsic => qmul(qmul(q[0], q[1]), q[2]),
         EulerKind::Extrinsic => qmul(qmul(q[2], q[1]), q[0]),
@@ -229,9 +248,16 @@ pub fn check_unit(r: &Rotation, what: &str) {
     assert!(all_finite(&q), "{what}: non-finite quaternion {q:?}");
     let n = plain_norm(&q);
     assert!((n - 1.0).abs() <= 1e-15, "{what}: |q| = {n:e}, q = {q:?}");
-    assert!(canonical(q), "{what}: not canonical (w >= 0, first non-zero positive, no -0): {q:?}");
+    assert!(
+        canonical(q),
+        "{what}: not canonical (w >= 0, first non-zero positive, no -0): {q:?}"
+    );
     let d = r.to_dquat();
-    assert_eq!([d.w, d.x, d.y, d.z], q, "{what}: to_dquat differs from to_quaternion");
+    assert_eq!(
+        [d.w, d.x, d.y, d.z],
+        q,
+        "{what}: to_dquat differs from to_quaternion"
+    );
     let xyzw = r.to_quaternion_array(QuaternionOrder::Xyzw);
     assert_eq!(xyzw, [q[1], q[2], q[3], q[0]], "{what}: xyzw array");
     let w_first = r.to_quaternion_array(QuaternionOrder::Wxyz);
@@ -247,106 +273,156 @@ pub fn check_outputs(r: &Rotation, what: &str) {
     // Quaternion.
     let back = Rotation::from_quaternion(r.to_quaternion())
         .unwrap_or_else(|e| panic!("{what}: from_quaternion(to_quaternion) failed: {e}"));
-    assert!(angle_between(r, &back) <= 1e-15, "{what}: quaternion round trip");
+    assert!(
+        angle_between(r, &back) <= 1e-15,
+        "{what}: quaternion round trip"
+    );
 
     // Matrix.
     let m = r.to_matrix();
-    assert!(all_finite(&flat(&m)) && max_abs(&flat(&m)) <= 1.0 + 1e-15, "{what}: matrix {m:?}");
+    assert!(
+        all_finite(&flat(&m)) && max_abs(&flat(&m)) <= 1.0 + 1e-15,
+        "{what}: matrix {m:?}"
+    );
     let reference = matrix_of(q);
     for i in 0..3 {
         for j in 0..3 {
-            assert!((m[i][j] - reference[i][j]).abs() <= 1e-15, "{what}: matrix entry ({i},{j}) {m:?} vs {reference:?}");
+            assert!(
+                (m[i][j] - reference[i][j]).abs() <= 1e-15,
+                "{what}: matrix entry ({i},{j}) {m:?} vs {reference:?}"
+            );
         }
     }
     let orth = orthogonality_error(&m);
-    assert!(orth <= 1e-14 && (det(&m) - 1.0).abs() <= 1e-14, "{what}: matrix off SO(3): {orth:e}, det {}", det(&m));
+    assert!(
+        orth <= 1e-14 && (det(&m) - 1.0).abs() <= 1e-14,
+        "{what}: matrix off SO(3): {orth:e}, det {}",
+        det(&m)
+    );
     let back = Rotation::from_matrix(&m)
         .unwrap_or_else(|e| panic!("{what}: from_matrix(to_matrix) failed: {e}; m = {m:?}"));
     let error = angle_between(r, &back);
-    assert!(error <= ROUND_TRIP, "{what}: matrix round trip off by {error:e} rad; q = {q:?}");
+    assert!(
+        error <= ROUND_TRIP,
+        "{what}: matrix round trip off by {error:e} rad; q = {q:?}"
+    );
     for layout in [MatrixLayout::RowMajor, MatrixLayout::ColumnMajor] {
         let array = r.to_matrix_array(layout);
         let back = Rotation::from_matrix_array(&array, layout, Default::default())
             .unwrap_or_else(|e| panic!("{what}: from_matrix_array({layout:?}) failed: {e}"));
-        assert!(angle_between(r, &back) <= ROUND_TRIP, "{what}: {layout:?} round trip");
-        assert_eq!(layout.read(&array), m, "{what}: {layout:?} layout read/write");
+        assert!(
+            angle_between(r, &back) <= ROUND_TRIP,
+            "{what}: {layout:?} round trip"
+        );
+        assert_eq!(
+            layout.read(&array),
+            m,
+            "{what}: {layout:?} layout read/write"
+        );
     }
 
     // Axis-angle.
     let a = r.to_axis_angle();
-    assert!(all_finite(&a.axis) && a.angle.is_finite(), "{what}: axis-angle {a:?}");
-    assert!((0.0..=PI).contains(&a.angle), "{what}: angle {} outside [0, π]", a.angle);
-    // KNOWN BUG: for a vector part below ~1e-300 (subnormal components) the
-    // axis is divided by |v| without scaling and loses its unit length, e.g.
-    // Rotation::from_quaternion(Quaternion { w: 1.0, x: -3e-321, y: -6.2e-319,
-    // z: 0.0 })?.to_axis_angle().axis has norm 1 − 3.6e-6.
-    if crate::STRICT || norm(&q[1..]) > 1e-290 {
-        assert!((plain_norm(&a.axis) - 1.0).abs() <= 1e-15, "{what}: axis not unit (|axis| − 1 = {:e}): {a:?}, q = {q:?}", plain_norm(&a.axis) - 1.0);
-    }
+    assert!(
+        all_finite(&a.axis) && a.angle.is_finite(),
+        "{what}: axis-angle {a:?}"
+    );
+    assert!(
+        (0.0..=PI).contains(&a.angle),
+        "{what}: angle {} outside [0, π]",
+        a.angle
+    );
+    assert!(
+        (plain_norm(&a.axis) - 1.0).abs() <= 1e-15,
+        "{what}: axis not unit (|axis| − 1 = {:e}): {a:?}, q = {q:?}",
+        plain_norm(&a.axis) - 1.0
+    );
     if a.angle == 0.0 {
         assert_eq!(a.axis, [1.0, 0.0, 0.0], "{what}: the axis at angle 0");
     }
-    if a.angle == PI && (crate::STRICT || q[0] == 0.0) {
-        // KNOWN BUG: when w is not 0 but below an ulp of π/2 relative to |v|
-        // (e.g. w = 6.1e-17 = cos(π/2) in f64), the angle rounds to exactly π
-        // but the axis is not made canonical:
-        // Rotation::from_rotation_vector([-π, 0, 0]).to_axis_angle() is
-        // ((-1, 0, 0), π), against "at exactly π the axis has its first
-        // non-zero component positive".
+    if a.angle == PI {
+        // At exactly π (or an angle that rounds to π) the axis is canonical.
         let first = a.axis.iter().copied().find(|c| *c != 0.0).unwrap();
-        assert!(first > 0.0, "{what}: the axis at exactly π is not canonical: {a:?}, q = {q:?}");
+        assert!(
+            first > 0.0,
+            "{what}: the axis at exactly π is not canonical: {a:?}, q = {q:?}"
+        );
     }
     let back = Rotation::from_axis_angle(a.axis, a.angle)
         .unwrap_or_else(|e| panic!("{what}: from_axis_angle(to_axis_angle) failed: {e}"));
     let error = angle_between(r, &back);
-    assert!(error <= ROUND_TRIP, "{what}: axis-angle round trip off by {error:e}; {a:?}");
+    assert!(
+        error <= ROUND_TRIP,
+        "{what}: axis-angle round trip off by {error:e}; {a:?}"
+    );
 
     // Rotation vector.
     let v = r.to_rotation_vector();
-    assert!(all_finite(&v) && plain_norm(&v) <= PI * (1.0 + 1e-15), "{what}: rotation vector {v:?}");
+    assert!(
+        all_finite(&v) && plain_norm(&v) <= PI * (1.0 + 1e-15),
+        "{what}: rotation vector {v:?}"
+    );
     let back = Rotation::from_rotation_vector(v)
         .unwrap_or_else(|e| panic!("{what}: from_rotation_vector(to_rotation_vector) failed: {e}"));
     let error = angle_between(r, &back);
-    assert!(error <= ROUND_TRIP, "{what}: rotation-vector round trip off by {error:e}; {v:?}");
+    assert!(
+        error <= ROUND_TRIP,
+        "{what}: rotation-vector round trip off by {error:e}; {v:?}"
+    );
 
     // Euler angles, all 24 sequences.
     for sequence in EulerSequence::ALL {
         let e = r.to_euler(sequence);
         let [first, middle, third] = e.angles;
         assert_eq!(e.sequence, sequence);
-        assert!(all_finite(&e.angles), "{what}: {sequence} angles {:?}", e.angles);
-        assert!((-PI..=PI).contains(&first) && (-PI..=PI).contains(&third), "{what}: {sequence} outer angles {:?}", e.angles);
+        assert!(
+            all_finite(&e.angles),
+            "{what}: {sequence} angles {:?}",
+            e.angles
+        );
+        assert!(
+            (-PI..=PI).contains(&first) && (-PI..=PI).contains(&third),
+            "{what}: {sequence} outer angles {:?}",
+            e.angles
+        );
         let (range, distance) = if sequence.is_proper() {
             ((0.0..=PI), middle.min(PI - middle))
         } else {
             ((-FRAC_PI_2..=FRAC_PI_2), FRAC_PI_2 - middle.abs())
         };
-        assert!(range.contains(&middle), "{what}: {sequence} middle angle {middle}");
-        assert!((0.0..=FRAC_PI_2).contains(&e.lock_distance), "{what}: {sequence} lock distance {}", e.lock_distance);
-        assert!((e.lock_distance - distance).abs() <= 1e-14, "{what}: {sequence} lock distance {} vs middle angle {middle}", e.lock_distance);
-        assert_eq!(e.gimbal_lock, e.lock_distance <= rotations::GIMBAL_LOCK_TOLERANCE, "{what}: {sequence} lock flag");
+        assert!(
+            range.contains(&middle),
+            "{what}: {sequence} middle angle {middle}"
+        );
+        assert!(
+            (0.0..=FRAC_PI_2).contains(&e.lock_distance),
+            "{what}: {sequence} lock distance {}",
+            e.lock_distance
+        );
+        assert!(
+            (e.lock_distance - distance).abs() <= 1e-14,
+            "{what}: {sequence} lock distance {} vs middle angle {middle}",
+            e.lock_distance
+        );
+        assert_eq!(
+            e.gimbal_lock,
+            e.lock_distance <= rotations::GIMBAL_LOCK_TOLERANCE,
+            "{what}: {sequence} lock flag"
+        );
         if e.gimbal_lock {
-            assert_eq!(third, 0.0, "{what}: {sequence} at lock the third angle is 0: {:?}", e.angles);
+            assert_eq!(
+                third, 0.0,
+                "{what}: {sequence} at lock the third angle is 0: {:?}",
+                e.angles
+            );
         }
         let back = Rotation::from_euler(sequence, e.angles)
             .unwrap_or_else(|err| panic!("{what}: from_euler({sequence}, to_euler) failed: {err}"));
         let error = angle_between(r, &back);
-        assert!(error <= ROUND_TRIP, "{what}: {sequence} round trip off by {error:e}; angles {:?}, q = {q:?}", e.angles);
-    }
-}
-
-/// True when `from` and `to` are opposite to within 1e-290 but not exactly:
-/// their perpendicular part is subnormal.
-///
-/// KNOWN BUG: there `Rotation::between` builds its axis from a cross product
-/// with subnormal components (a few bits) and misses `to` by up to degrees:
-/// see fuzz/tests/known_bugs.rs, between_nearly_opposite_subnormal.
-pub fn subnormal_opposite(from: [f64; 3], to: [f64; 3]) -> bool {
-    match (unit(from), unit(to)) {
-        (Some(f), Some(t)) => {
-            let gap = norm(&[f[0] + t[0], f[1] + t[1], f[2] + t[2]]);
-            gap > 0.0 && gap < 1e-290
-        }
-        _ => false,
+        assert!(
+            error <= ROUND_TRIP,
+            "{what}: {sequence} round trip off by {error:e}; angles {:?}, q = {q:?}",
+            e.angles
+        );
     }
 }

@@ -42,20 +42,15 @@ fn valid_keys(times: &[f64], count: usize) -> bool {
 fn tame_keys(times: &[f64], keys: &[Rotation]) -> bool {
     let span = times[times.len() - 1] - times[0];
     let gaps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let (smallest, largest) = (gaps.iter().copied().fold(f64::INFINITY, f64::min), max_abs(&gaps));
+    let (smallest, largest) = (
+        gaps.iter().copied().fold(f64::INFINITY, f64::min),
+        max_abs(&gaps),
+    );
     span.is_finite()
         && (1e-6..=1e6).contains(&span)
         && times.iter().all(|t| t.abs() <= 1e6)
         && largest <= 4.0 * smallest
         && keys.windows(2).all(|k| angle_between(&k[0], &k[1]) < 1.0)
-        // KNOWN BUG: neighbours a subnormal angle apart (below ~1e-300 rad)
-        // can make the Newton iteration miss its stopping test and the spline
-        // is refused as "no solution": see fuzz/tests/known_bugs.rs,
-        // spline_accepts_nearly_equal_keys.
-        && (crate::STRICT || keys.windows(2).all(|k| {
-            let d = norm(&k[0].difference(&k[1]).to_rotation_vector());
-            d == 0.0 || d > 1e-290
-        }))
 }
 
 pub fn run(data: &[u8]) {
@@ -82,12 +77,21 @@ fn keyframe_slerp(times: Vec<f64>, keys: Vec<Rotation>, t: f64) {
     let valid = valid_keys(&times, keys.len());
     match KeyframeSlerp::new(times.clone(), keys.clone()) {
         Ok(s) => {
-            assert!(valid, "KeyframeSlerp::new accepted times {times:?} for {} keys", keys.len());
+            assert!(
+                valid,
+                "KeyframeSlerp::new accepted times {times:?} for {} keys",
+                keys.len()
+            );
             assert_eq!(s.times(), &times[..]);
             assert_eq!(s.rotations().len(), keys.len());
             for (time, key) in times.iter().zip(&keys) {
-                let r = s.at(*time).unwrap_or_else(|e| panic!("KeyframeSlerp::at({time}) at a key: {e}"));
-                assert!(angle_between(&r, key) <= 1e-15, "KeyframeSlerp::at({time}) is not the key");
+                let r = s
+                    .at(*time)
+                    .unwrap_or_else(|e| panic!("KeyframeSlerp::at({time}) at a key: {e}"));
+                assert!(
+                    angle_between(&r, key) <= 1e-15,
+                    "KeyframeSlerp::at({time}) is not the key"
+                );
             }
             let inside = t.is_finite() && times[0] <= t && t <= times[times.len() - 1];
             match s.at(t) {
@@ -96,17 +100,26 @@ fn keyframe_slerp(times: Vec<f64>, keys: Vec<Rotation>, t: f64) {
                     check_unit(&r, "KeyframeSlerp::at");
                     let i = times.partition_point(|k| *k <= t).clamp(1, times.len() - 1) - 1;
                     let span = angle_between(&keys[i], &keys[i + 1]);
-                    assert!(angle_between(&keys[i], &r) <= span + 1e-14, "KeyframeSlerp::at({t}) left its segment");
+                    assert!(
+                        angle_between(&keys[i], &r) <= span + 1e-14,
+                        "KeyframeSlerp::at({t}) left its segment"
+                    );
                 }
                 Err(e) => {
                     check_error(&e);
-                    assert!(!inside, "KeyframeSlerp::at({t}) inside {times:?} failed: {e}");
+                    assert!(
+                        !inside,
+                        "KeyframeSlerp::at({t}) inside {times:?} failed: {e}"
+                    );
                 }
             }
         }
         Err(e) => {
             check_error(&e);
-            assert!(!valid, "KeyframeSlerp::new refused valid keys {times:?}: {e}");
+            assert!(
+                !valid,
+                "KeyframeSlerp::new refused valid keys {times:?}: {e}"
+            );
         }
     }
 }
@@ -115,12 +128,21 @@ fn spline(times: Vec<f64>, keys: Vec<Rotation>, t: f64) {
     let valid = valid_keys(&times, keys.len());
     match RotationSpline::new(times.clone(), keys.clone()) {
         Ok(s) => {
-            assert!(valid, "RotationSpline::new accepted times {times:?} for {} keys", keys.len());
+            assert!(
+                valid,
+                "RotationSpline::new accepted times {times:?} for {} keys",
+                keys.len()
+            );
             assert_eq!(s.times(), &times[..]);
             for (time, key) in times.iter().zip(&keys) {
-                let r = s.at(*time).unwrap_or_else(|e| panic!("RotationSpline::at({time}) at a key: {e}"));
+                let r = s
+                    .at(*time)
+                    .unwrap_or_else(|e| panic!("RotationSpline::at({time}) at a key: {e}"));
                 let error = angle_between(&r, key);
-                assert!(error <= 1e-13, "RotationSpline::at({time}) is {error:e} rad from the key; times {times:?}");
+                assert!(
+                    error <= 1e-13,
+                    "RotationSpline::at({time}) is {error:e} rad from the key; times {times:?}"
+                );
             }
             let inside = t.is_finite() && times[0] <= t && t <= times[times.len() - 1];
             match s.at(t) {
@@ -130,18 +152,30 @@ fn spline(times: Vec<f64>, keys: Vec<Rotation>, t: f64) {
                 }
                 Err(e) => {
                     check_error(&e);
-                    assert!(!inside || !tame_keys(&times, &keys), "RotationSpline::at({t}) failed for tame keys {times:?}: {e}");
+                    assert!(
+                        !inside || !tame_keys(&times, &keys),
+                        "RotationSpline::at({t}) failed for tame keys {times:?}: {e}"
+                    );
                 }
             }
-            for (name, value) in [("angular_velocity", s.angular_velocity(t)), ("angular_acceleration", s.angular_acceleration(t))] {
+            for (name, value) in [
+                ("angular_velocity", s.angular_velocity(t)),
+                ("angular_acceleration", s.angular_acceleration(t)),
+            ] {
                 match value {
                     Ok(w) => {
-                        assert!(inside, "RotationSpline::{name}({t}) outside the keys succeeded");
+                        assert!(
+                            inside,
+                            "RotationSpline::{name}({t}) outside the keys succeeded"
+                        );
                         assert!(all_finite(&w), "RotationSpline::{name}({t}) = {w:?}");
                     }
                     Err(e) => {
                         check_error(&e);
-                        assert!(!inside || !tame_keys(&times, &keys), "RotationSpline::{name}({t}) failed for tame keys {times:?}: {e}");
+                        assert!(
+                            !inside || !tame_keys(&times, &keys),
+                            "RotationSpline::{name}({t}) failed for tame keys {times:?}: {e}"
+                        );
                     }
                 }
             }
@@ -149,32 +183,49 @@ fn spline(times: Vec<f64>, keys: Vec<Rotation>, t: f64) {
         Err(e) => {
             check_error(&e);
             let q: Vec<Q> = keys.iter().map(wxyz).collect();
-            assert!(!valid || !tame_keys(&times, &keys), "RotationSpline::new refused tame keys {times:?} {q:?}: {e}");
+            assert!(
+                !valid || !tame_keys(&times, &keys),
+                "RotationSpline::new refused tame keys {times:?} {q:?}: {e}"
+            );
         }
     }
 }
 
 /// `Σ wᵢ (q·qᵢ)²`, which the mean maximises.
 fn mean_score(q: Q, keys: &[Rotation], weights: &[f64]) -> f64 {
-    keys.iter().zip(weights).map(|(k, w)| w * dot(q, wxyz(k)).powi(2)).sum()
+    keys.iter()
+        .zip(weights)
+        .map(|(k, w)| w * dot(q, wxyz(k)).powi(2))
+        .sum()
 }
 
 fn mean(keys: &[Rotation], input: &mut Input) {
     let weights: Option<Vec<f64>> = match input.byte() % 3 {
         0 => None,
         1 => Some((0..keys.len()).map(|_| input.number()).collect()),
-        _ => Some((0..(input.byte() % 9)).map(|_| f64::from(input.byte())).collect()),
+        _ => Some(
+            (0..(input.byte() % 9))
+                .map(|_| f64::from(input.byte()))
+                .collect(),
+        ),
     };
     let valid = !keys.is_empty()
         && match &weights {
             None => true,
             Some(w) => {
-                w.len() == keys.len() && all_finite(w) && w.iter().all(|x| *x >= 0.0) && w.iter().any(|x| *x > 0.0)
+                w.len() == keys.len()
+                    && all_finite(w)
+                    && w.iter().all(|x| *x >= 0.0)
+                    && w.iter().any(|x| *x > 0.0)
             }
         };
     match Rotation::mean(keys, weights.as_deref()) {
         Ok(m) => {
-            assert!(valid, "mean accepted {} keys with weights {weights:?}", keys.len());
+            assert!(
+                valid,
+                "mean accepted {} keys with weights {weights:?}",
+                keys.len()
+            );
             check_unit(&m, "mean");
             let w: Vec<f64> = match &weights {
                 None => vec![1.0; keys.len()],
@@ -187,7 +238,10 @@ fn mean(keys: &[Rotation], input: &mut Input) {
             let score = mean_score(wxyz(&m), keys, &w);
             for k in keys {
                 let other = mean_score(wxyz(k), keys, &w);
-                assert!(score >= other - 1e-12 * total, "mean is not optimal: {score} < {other} at a key");
+                assert!(
+                    score >= other - 1e-12 * total,
+                    "mean is not optimal: {score} < {other} at a key"
+                );
             }
             if keys.len() == 1 {
                 let error = angle_between(&m, &keys[0]);
@@ -196,7 +250,11 @@ fn mean(keys: &[Rotation], input: &mut Input) {
         }
         Err(e) => {
             check_error(&e);
-            assert!(!valid, "mean refused {} keys with weights {weights:?}: {e}", keys.len());
+            assert!(
+                !valid,
+                "mean refused {} keys with weights {weights:?}: {e}",
+                keys.len()
+            );
         }
     }
 }
@@ -213,6 +271,12 @@ fn loss(r: &Rotation, a: &[[f64; 3]], b: &[[f64; 3]], w: &[f64]) -> f64 {
         .sum()
 }
 
+/// |v| / 2, without overflow for components up to f64::MAX.
+fn half_norm(v: [f64; 3]) -> f64 {
+    let h = v.map(|x| x / 2.0);
+    h[0].hypot(h[1]).hypot(h[2])
+}
+
 fn align(input: &mut Input, n: usize) {
     let truth = rotation(input);
     let exact = input.bool();
@@ -224,7 +288,11 @@ fn align(input: &mut Input, n: usize) {
             _ => input.numbers(),
         })
         .collect();
-    let weights: Option<Vec<f64>> = if input.bool() { Some((0..n).map(|_| f64::from(input.byte())).collect()) } else { None };
+    let weights: Option<Vec<f64>> = if input.bool() {
+        Some((0..n).map(|_| f64::from(input.byte())).collect())
+    } else {
+        None
+    };
     let finite = a.iter().chain(&b).all(|v| all_finite(v));
     let result = Rotation::align_vectors(&a, &b, weights.as_deref());
     let must_fail = a.len() != b.len() || a.is_empty() || !finite;
@@ -232,11 +300,22 @@ fn align(input: &mut Input, n: usize) {
         Ok(fit) => {
             assert!(!must_fail, "align_vectors accepted {a:?} → {b:?}");
             check_unit(&fit.rotation, "align_vectors");
-            assert!(fit.rms.is_finite() && fit.rms >= 0.0, "align_vectors rms {}", fit.rms);
-            let sizes = a.iter().chain(&b).map(|v| max_abs(v)).fold(0.0_f64, f64::max);
-            let smallest = a.iter().chain(&b).map(|v| max_abs(v)).fold(f64::INFINITY, f64::min);
-            let known_bug = !crate::STRICT && a.len() == 1 && subnormal_opposite(a[0], b[0]);
-            if sizes < 1e100 && smallest > 1e-100 && !known_bug {
+            assert!(
+                fit.rms.is_finite() && fit.rms >= 0.0,
+                "align_vectors rms {}",
+                fit.rms
+            );
+            let sizes = a
+                .iter()
+                .chain(&b)
+                .map(|v| max_abs(v))
+                .fold(0.0_f64, f64::max);
+            let smallest = a
+                .iter()
+                .chain(&b)
+                .map(|v| max_abs(v))
+                .fold(f64::INFINITY, f64::min);
+            if sizes < 1e100 && smallest > 1e-100 {
                 let w = weights.clone().unwrap_or_else(|| vec![1.0; n]);
                 let total: f64 = w.iter().sum();
                 let scale = sizes * sizes * total;
@@ -246,20 +325,28 @@ fn align(input: &mut Input, n: usize) {
                     assert!(found <= other + 1e-12 * scale, "align_vectors is not optimal: loss {found:e} > {other:e}; a {a:?}, b {b:?}, w {w:?}");
                 }
                 let rms = (found / total).sqrt();
-                assert!((rms - fit.rms).abs() <= 1e-6 * sizes, "align_vectors rms {} vs {rms}", fit.rms);
+                assert!(
+                    (rms - fit.rms).abs() <= 1e-6 * sizes,
+                    "align_vectors rms {} vs {rms}",
+                    fit.rms
+                );
             }
         }
         Err(e) => {
             check_error(&e);
-            // KNOWN BUG: the RMS residual is summed from unscaled vectors and
-            // overflows for vectors above ~1e154, although the rotation and the
-            // RMS are representable: align_vectors(&[[1.0, 4.6e300, 0.0]],
-            // &[[4e298, -4.6e300, 0.0]], None) is an Overflow error.
-            let huge = a.iter().chain(&b).any(|v| max_abs(v) > 1e150);
-            if !crate::STRICT && huge && e.code() == "overflow" {
-                return;
-            }
-            if !must_fail && a.len() == 1 && unit(a[0]).is_some() && unit(b[0]).is_some() && weights.as_ref().is_none_or(|w| w[0] > 0.0) {
+            // One valid pair always aligns; its RMS residual is ||b| − |a||,
+            // an Overflow error only when that exceeds f64::MAX.
+            let residual_overflows = a.len() == 1
+                && b.len() == 1
+                && e.code() == "overflow"
+                && (half_norm(b[0]) - half_norm(a[0])).abs() >= f64::MAX / 2.0 * (1.0 - 1e-12);
+            if !must_fail
+                && !residual_overflows
+                && a.len() == 1
+                && unit(a[0]).is_some()
+                && unit(b[0]).is_some()
+                && weights.as_ref().is_none_or(|w| w[0] > 0.0)
+            {
                 panic!("align_vectors refused one valid pair {a:?} → {b:?}: {e}");
             }
         }

@@ -17,12 +17,6 @@ pub mod interpolate;
 pub mod parse;
 pub mod rotation;
 
-/// True with `--features strict`: also assert the properties that known,
-/// reported bugs break. Each such place is marked `KNOWN BUG` with its repro;
-/// the smoke run in `make test` leaves them out so that it stays green until
-/// `src/` is fixed, and whoever fixes a bug turns it on (and removes the mark).
-pub const STRICT: bool = cfg!(feature = "strict");
-
 /// Awkward values: signed zeros, NaNs with payloads, infinities, the extremes
 /// of the range, subnormals, values near 0, π/2, π and 1.
 pub const SPECIAL: [f64; 44] = [

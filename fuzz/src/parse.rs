@@ -60,7 +60,16 @@ fn text(input: &mut Input) -> String {
 fn check_message(e: &Error, text: &str) {
     crate::check::check_error(e);
     let message = e.to_string();
-    assert!(message.contains(text), "the message does not quote the input {text:?}: {message}");
+    // Names are quoted whole up to 60 characters, then cut with "…".
+    let quoted = if text.chars().count() > 60 {
+        format!("\"{}…\"", text.chars().take(60).collect::<String>())
+    } else {
+        format!("\"{text}\"")
+    };
+    assert!(
+        message.contains(&quoted),
+        "the message does not quote the input as {quoted:?}: {message}"
+    );
 }
 
 /// The number `prefix` … `suffix` in a message reads back as `value`.
@@ -68,18 +77,30 @@ fn check_number_text(message: &str, prefix: &str, suffix: &str, value: f64) {
     let start = message.find(prefix).expect("prefix") + prefix.len();
     let end = start + message[start..].find(suffix).expect("suffix");
     let printed = &message[start..end];
-    let back: f64 = printed
-        .parse()
-        .unwrap_or_else(|_| panic!("the message prints {value:e} as {printed:?}, which is not a number"));
+    let back: f64 = printed.parse().unwrap_or_else(|_| {
+        panic!("the message prints {value:e} as {printed:?}, which is not a number")
+    });
     if value.is_nan() {
-        assert!(back.is_nan() && printed == "NaN", "NaN printed as {printed:?}");
+        assert!(
+            back.is_nan() && printed == "NaN",
+            "NaN printed as {printed:?}"
+        );
     } else {
-        assert_eq!(back, value, "{value:e} printed as {printed:?}, which reads back as {back:e}");
+        assert_eq!(
+            back, value,
+            "{value:e} printed as {printed:?}, which reads back as {back:e}"
+        );
         if value == 0.0 {
-            assert_eq!(printed, "0", "zero printed as {printed:?} (JavaScript prints 0 for -0)");
+            assert_eq!(
+                printed, "0",
+                "zero printed as {printed:?} (JavaScript prints 0 for -0)"
+            );
         }
     }
-    assert!(!printed.contains("inf") && !printed.contains("e+-"), "not JavaScript's spelling: {printed:?}");
+    assert!(
+        !printed.contains("inf") && !printed.contains("e+-"),
+        "not JavaScript's spelling: {printed:?}"
+    );
 }
 
 pub fn run(data: &[u8]) {
@@ -95,14 +116,21 @@ pub fn run(data: &[u8]) {
             assert_eq!(text.parse::<EulerSequence>().ok(), Some(s));
         }
         Err(e) => {
-            assert!(!is_sequence(&text), "EulerSequence::parse refused {text:?}: {e}");
+            assert!(
+                !is_sequence(&text),
+                "EulerSequence::parse refused {text:?}: {e}"
+            );
             check_message(&e, &text);
         }
     }
     match Format::parse(&text) {
         Ok(f) => {
             assert!(is_format(&text), "Format::parse accepted {text:?}");
-            assert_eq!(Format::parse(&f.name()).ok(), Some(f), "parse(name()) of {text:?}");
+            assert_eq!(
+                Format::parse(&f.name()).ok(),
+                Some(f),
+                "parse(name()) of {text:?}"
+            );
             assert!([3, 4, 9].contains(&f.stride()));
         }
         Err(e) => {
@@ -131,17 +159,46 @@ pub fn run(data: &[u8]) {
     // Numbers in messages read back exactly (JavaScript's shortest form).
     let e = Error::InvalidTolerance { value };
     check_number_text(&e.to_string(), "tolerance is ", ";", value);
-    let e = Error::OutOfRange { argument: text.clone(), value, min: -value, max: value };
+    let e = Error::OutOfRange {
+        argument: text.clone(),
+        value,
+        min: -value,
+        max: value,
+    };
     check_error_only(&e);
-    let e = Error::NonFinite { argument: "x".into(), value };
+    let e = Error::NonFinite {
+        argument: "x".into(),
+        value,
+    };
     check_number_text(&e.to_string(), "x is ", ";", value);
     for e in [
         Error::BadDeterminant { determinant: value },
-        Error::NotOrthogonal { error: value, tolerance: value.abs() },
-        Error::NotIncreasing { argument: "times", index: 1 + (value.to_bits() % 1000) as usize, value, previous: value },
-        Error::AtIndex { index: usize::MAX, error: Box::new(Error::NonFinite { argument: text.clone(), value }) },
-        Error::UnknownOptionName { name: text.clone(), known: "a" },
-        Error::WrongType { argument: text.clone(), expected: "a number", actual: text.clone() },
+        Error::NotOrthogonal {
+            error: value,
+            tolerance: value.abs(),
+        },
+        Error::NotIncreasing {
+            argument: "times",
+            index: 1 + (value.to_bits() % 1000) as usize,
+            value,
+            previous: value,
+        },
+        Error::AtIndex {
+            index: usize::MAX,
+            error: Box::new(Error::NonFinite {
+                argument: text.clone(),
+                value,
+            }),
+        },
+        Error::UnknownOptionName {
+            name: text.clone(),
+            known: "a",
+        },
+        Error::WrongType {
+            argument: text.clone(),
+            expected: "a number",
+            actual: text.clone(),
+        },
     ] {
         check_error_only(&e);
     }

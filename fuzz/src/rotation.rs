@@ -10,7 +10,7 @@ use rotations::{
 use std::f64::consts::PI;
 
 use crate::check::*;
-use crate::{nudge, Input};
+use crate::Input;
 
 fn matrix(v: &[f64; 9]) -> M3 {
     [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]
@@ -59,7 +59,10 @@ fn expect_rotation_vector(v: [f64; 3]) -> Expect {
             let (s, c) = (0.5 * theta).sin_cos();
             // θ = |v| is itself rounded: the rotation cannot be better
             // than a few ulp of θ (for |v| = 1e6, ~5e-10 rad).
-            Expect::Rotation([c, n[0] * s, n[1] * s, n[2] * s], 1e-15 + 4.0 * theta * f64::EPSILON)
+            Expect::Rotation(
+                [c, n[0] * s, n[1] * s, n[2] * s],
+                1e-15 + 4.0 * theta * f64::EPSILON,
+            )
         }
     }
 }
@@ -125,7 +128,11 @@ pub fn run(data: &[u8]) {
     let op = input.byte();
     let v: [f64; 9] = input.numbers();
     let sequence = EulerSequence::ALL[input.byte() as usize % 24];
-    let layout = if input.bool() { MatrixLayout::ColumnMajor } else { MatrixLayout::RowMajor };
+    let layout = if input.bool() {
+        MatrixLayout::ColumnMajor
+    } else {
+        MatrixLayout::RowMajor
+    };
     let options = MatrixOptions {
         orthonormalize: input.bool(),
         tolerance: match input.byte() % 4 {
@@ -141,7 +148,12 @@ pub fn run(data: &[u8]) {
     let (what, result, expect): (&str, Result<Rotation, Error>, Expect) = match op % 12 {
         0 => (
             "from_quaternion",
-            Rotation::from_quaternion(Quaternion { w: v[0], x: v[1], y: v[2], z: v[3] }),
+            Rotation::from_quaternion(Quaternion {
+                w: v[0],
+                x: v[1],
+                y: v[2],
+                z: v[3],
+            }),
             expect_quaternion(q4),
         ),
         1 => (
@@ -191,24 +203,37 @@ pub fn run(data: &[u8]) {
                 (Some(_), Some(_)) => Expect::Unknown, // checked below
                 _ => Expect::Fail,
             };
-            let known_bug = !crate::STRICT && subnormal_opposite(from, to);
-            if let (Ok(r), false) = (&result, known_bug) {
+            if let Ok(r) = &result {
                 let (f, t) = (unit(from).unwrap(), unit(to).unwrap());
                 let mapped = r.apply(f).expect("apply of a unit vector");
                 let miss = norm(&[mapped[0] - t[0], mapped[1] - t[1], mapped[2] - t[2]]);
-                assert!(miss <= 2e-15, "between: R·from̂ misses tô by {miss:e}; from {from:?}, to {to:?}");
+                assert!(
+                    miss <= 2e-15,
+                    "between: R·from̂ misses tô by {miss:e}; from {from:?}, to {to:?}"
+                );
                 // The shortest arc: the rotation angle is the angle between the vectors.
-                let c = [f[1] * t[2] - f[2] * t[1], f[2] * t[0] - f[0] * t[2], f[0] * t[1] - f[1] * t[0]];
+                let c = [
+                    f[1] * t[2] - f[2] * t[1],
+                    f[2] * t[0] - f[0] * t[2],
+                    f[0] * t[1] - f[1] * t[0],
+                ];
                 let angle = norm(&c).atan2(dot(f, t));
                 let got = r.to_axis_angle().angle;
-                assert!((got - angle).abs() <= 1e-14, "between: angle {got} vs {angle}; from {from:?}, to {to:?}");
+                assert!(
+                    (got - angle).abs() <= 1e-14,
+                    "between: angle {got} vs {angle}; from {from:?}, to {to:?}"
+                );
             }
             ("between", result, expect)
         }
         10 => {
             let seed = v[0].to_bits();
             let r = Rotation::random(seed);
-            assert_eq!(wxyz(&r), wxyz(&Rotation::random(seed)), "random({seed}) is not deterministic");
+            assert_eq!(
+                wxyz(&r),
+                wxyz(&Rotation::random(seed)),
+                "random({seed}) is not deterministic"
+            );
             ("random", Ok(r), Expect::Unknown)
         }
         _ => {
@@ -220,7 +245,10 @@ pub fn run(data: &[u8]) {
     match (&result, &expect) {
         (Ok(r), Expect::Rotation(truth, tolerance)) => {
             let error = geodesic(wxyz(r), *truth);
-            assert!(error <= *tolerance, "{what}: {error:e} rad from the reference {truth:?}; input {v:?}");
+            assert!(
+                error <= *tolerance,
+                "{what}: {error:e} rad from the reference {truth:?}; input {v:?}"
+            );
         }
         (Ok(r), Expect::Fail) => panic!("{what}: accepted {v:?} (should fail), gave {:?}", wxyz(r)),
         (Err(e), Expect::Rotation(..)) => panic!("{what}: refused valid input {v:?}: {e}"),
@@ -244,7 +272,9 @@ pub fn run(data: &[u8]) {
         if clearly_positive && tolerance_ok {
             let strict_ok = orthogonality_error(&m) < options.tolerance * (1.0 - 1e-9);
             if options.orthonormalize || strict_ok {
-                let r = result.as_ref().unwrap_or_else(|e| panic!("{what}: refused {m:?} ({options:?}): {e}"));
+                let r = result
+                    .as_ref()
+                    .unwrap_or_else(|e| panic!("{what}: refused {m:?} ({options:?}): {e}"));
                 check_nearest(r, &m, what);
             }
         }
@@ -252,19 +282,32 @@ pub fn run(data: &[u8]) {
             let c = check_matrix(&m).expect("check_matrix of a finite matrix");
             let own = orthogonality_error(&m);
             if own.is_finite() && c.orthogonality_error.is_finite() {
-                assert!((c.orthogonality_error - own).abs() <= 1e-12 * (1.0 + own), "check_matrix: orthogonality {} vs {own}", c.orthogonality_error);
+                assert!(
+                    (c.orthogonality_error - own).abs() <= 1e-12 * (1.0 + own),
+                    "check_matrix: orthogonality {} vs {own}",
+                    c.orthogonality_error
+                );
             }
             match nearest_rotation_matrix(&m) {
                 Ok(n) => {
-                    assert!(orthogonality_error(&n) <= 1e-14 && (det(&n) - 1.0).abs() <= 1e-14, "nearest_rotation_matrix: {n:?} of {m:?}");
+                    assert!(
+                        orthogonality_error(&n) <= 1e-14 && (det(&n) - 1.0).abs() <= 1e-14,
+                        "nearest_rotation_matrix: {n:?} of {m:?}"
+                    );
                 }
                 Err(e) => {
                     check_error(&e);
-                    assert!(!clearly_positive, "nearest_rotation_matrix refused {m:?} (det > 0): {e}");
+                    assert!(
+                        !clearly_positive,
+                        "nearest_rotation_matrix refused {m:?} (det > 0): {e}"
+                    );
                 }
             }
         } else {
-            assert!(check_matrix(&m).is_err(), "check_matrix accepted a non-finite matrix");
+            assert!(
+                check_matrix(&m).is_err(),
+                "check_matrix accepted a non-finite matrix"
+            );
         }
     }
 
@@ -287,33 +330,50 @@ fn operations(r: &Rotation, input: &mut Input) {
     let own = geodesic(q1, q2);
 
     // angle_to: in [0, π], symmetric, equal to the reference.
-    // KNOWN BUG: for rotations 180° apart angle_to can exceed π by an ulp
-    // (3.1415926535897936), against its documented range [0, π]: see
-    // fuzz/tests/known_bugs.rs, angle_to_stays_within_pi.
-    let top = if crate::STRICT { PI } else { nudge(PI, 2) };
-    assert!((0.0..=top).contains(&angle), "angle_to {angle} ({ctx})");
-    assert!((angle - r2.angle_to(r)).abs() <= 1e-15, "angle_to is not symmetric");
-    assert!((angle - own).abs() <= 2e-15, "angle_to {angle} vs reference {own}; {q1:?} {q2:?}");
+    assert!((0.0..=PI).contains(&angle), "angle_to {angle} ({ctx})");
+    assert!(
+        (angle - r2.angle_to(r)).abs() <= 1e-15,
+        "angle_to is not symmetric"
+    );
+    assert!(
+        (angle - own).abs() <= 2e-15,
+        "angle_to {angle} vs reference {own}; {q1:?} {q2:?}"
+    );
 
     // compose, inverse, difference.
     let c = r.compose(&r2);
     check_unit(&c, &format!("compose ({ctx})"));
-    assert!(geodesic(wxyz(&c), qmul(q1, q2)) <= 1e-15, "compose vs the Hamilton product");
+    assert!(
+        geodesic(wxyz(&c), qmul(q1, q2)) <= 1e-15,
+        "compose vs the Hamilton product"
+    );
     assert_eq!(wxyz(&(*r * r2)), wxyz(&c), "a * b is a.compose(b)");
     let product = matmul(&r.to_matrix(), &r2.to_matrix());
     let composed = c.to_matrix();
     for i in 0..3 {
         for j in 0..3 {
-            assert!((product[i][j] - composed[i][j]).abs() <= 2e-15, "compose vs the matrix product");
+            assert!(
+                (product[i][j] - composed[i][j]).abs() <= 2e-15,
+                "compose vs the matrix product"
+            );
         }
     }
     let inverse = r.inverse();
     check_unit(&inverse, &format!("inverse ({ctx})"));
-    assert!(geodesic(wxyz(&r.compose(&inverse)), [1.0, 0.0, 0.0, 0.0]) <= 2e-15, "r · r⁻¹ is not the identity");
+    assert!(
+        geodesic(wxyz(&r.compose(&inverse)), [1.0, 0.0, 0.0, 0.0]) <= 2e-15,
+        "r · r⁻¹ is not the identity"
+    );
     let d = r.difference(&r2);
     check_unit(&d, &format!("difference ({ctx})"));
-    assert!(geodesic(wxyz(&d), qmul(conj(q1), q2)) <= 1e-15, "difference vs r⁻¹ · r2");
-    assert!((d.to_axis_angle().angle - angle).abs() <= 1e-14, "angle of the difference vs angle_to");
+    assert!(
+        geodesic(wxyz(&d), qmul(conj(q1), q2)) <= 1e-15,
+        "difference vs r⁻¹ · r2"
+    );
+    assert!(
+        (d.to_axis_angle().angle - angle).abs() <= 1e-14,
+        "angle of the difference vs angle_to"
+    );
 
     // equals with a fuzzed tolerance.
     match r.equals(&r2, t) {
@@ -323,10 +383,16 @@ fn operations(r: &Rotation, input: &mut Input) {
         }
         Err(e) => {
             check_error(&e);
-            assert!(!(t.is_finite() && t >= 0.0), "equals refused tolerance {t}: {e}");
+            assert!(
+                !(t.is_finite() && t >= 0.0),
+                "equals refused tolerance {t}: {e}"
+            );
         }
     }
-    assert!(r.equals(r, 0.0).unwrap(), "a rotation equals itself at tolerance 0");
+    assert!(
+        r.equals(r, 0.0).unwrap(),
+        "a rotation equals itself at tolerance 0"
+    );
 
     // apply: finite and the norm kept, equal to the matrix product.
     match r.apply(vector) {
@@ -340,8 +406,10 @@ fn operations(r: &Rotation, input: &mut Input) {
             for i in 0..3 {
                 // Subnormal outputs lose bits to underflow: one ulp of 5e-324, scaled.
                 let slack = if k > 0 { ldexp(1e-323, k) } else { 0.0 };
-                assert!((got[i] - reference[i]).abs() <= 2e-15 * size + slack,
-                    "apply({vector:?}) = {out:?}, reference (scaled) {reference:?}");
+                assert!(
+                    (got[i] - reference[i]).abs() <= 2e-15 * size + slack,
+                    "apply({vector:?}) = {out:?}, reference (scaled) {reference:?}"
+                );
             }
         }
         Err(e) => {
@@ -358,8 +426,15 @@ fn operations(r: &Rotation, input: &mut Input) {
             if (0.0..=1.0).contains(&t) {
                 let from_start = angle_between(r, &s);
                 let to_end = angle_between(&s, &r2);
-                assert!((from_start - t * angle).abs() <= 1e-13, "slerp({t}): {from_start} from the start, expected {}", t * angle);
-                assert!((to_end - (1.0 - t) * angle).abs() <= 1e-13, "slerp({t}): {to_end} from the end");
+                assert!(
+                    (from_start - t * angle).abs() <= 1e-13,
+                    "slerp({t}): {from_start} from the start, expected {}",
+                    t * angle
+                );
+                assert!(
+                    (to_end - (1.0 - t) * angle).abs() <= 1e-13,
+                    "slerp({t}): {to_end} from the end"
+                );
             }
         }
         Err(e) => {
@@ -378,24 +453,29 @@ fn operations(r: &Rotation, input: &mut Input) {
                 // The long path's direction is u = b − a(a·b) normalised: its
                 // rounding grows as ε / angle for nearly equal rotations.
                 let allowed = 1e-12 + 8.0 * f64::EPSILON / angle;
-                assert!((from_start - expected).abs() <= allowed, "slerp_long({t}): {from_start} from the start, expected {expected} ({ctx})");
+                assert!(
+                    (from_start - expected).abs() <= allowed,
+                    "slerp_long({t}): {from_start} from the start, expected {expected} ({ctx})"
+                );
             }
         }
         Err(e) => {
             check_error(&e);
-            assert!(!((0.0..=1.0).contains(&t) && angle > 1e-6), "slerp_long refused t = {t} for angle {angle}: {e}");
+            assert!(
+                !((0.0..=1.0).contains(&t) && angle > 1e-6),
+                "slerp_long refused t = {t} for angle {angle}: {e}"
+            );
         }
     }
     // nlerp: must work on [0, 1], and stays on the arc.
     match r.nlerp(&r2, t) {
-        // KNOWN BUG: for |t| near f64::MAX the weighted sum overflows to ±inf
-        // and nlerp returns Ok with a NaN quaternion instead of an error, e.g.
-        // a = (w 0.8, z −0.6), b = (w 0.8, z 0.6): a.nlerp(&b, f64::MAX).
-        Ok(_) if !crate::STRICT && t.abs() > 1e307 => {}
         Ok(s) => {
             check_unit(&s, &format!("nlerp ({ctx})"));
             if (0.0..=1.0).contains(&t) {
-                assert!(angle_between(r, &s) <= angle + 1e-15, "nlerp({t}) left the arc");
+                assert!(
+                    angle_between(r, &s) <= angle + 1e-15,
+                    "nlerp({t}) left the arc"
+                );
             }
         }
         Err(e) => {
@@ -412,7 +492,10 @@ fn operations(r: &Rotation, input: &mut Input) {
                 let turned = (t * theta).abs() % (2.0 * PI);
                 let expected = turned.min(2.0 * PI - turned);
                 let got = p.to_axis_angle().angle;
-                assert!((got - expected).abs() <= 1e-12, "pow({t}) angle {got}, expected {expected} (θ = {theta})");
+                assert!(
+                    (got - expected).abs() <= 1e-12,
+                    "pow({t}) angle {got}, expected {expected} (θ = {theta})"
+                );
             }
         }
         Err(e) => {
@@ -420,9 +503,15 @@ fn operations(r: &Rotation, input: &mut Input) {
             assert!(!(t.is_finite() && t.abs() <= 1e3), "pow refused {t}: {e}");
         }
     }
-    assert!(angle_between(&r.pow(0.0).unwrap(), &Rotation::identity()) == 0.0, "pow(0)");
+    assert!(
+        angle_between(&r.pow(0.0).unwrap(), &Rotation::identity()) == 0.0,
+        "pow(0)"
+    );
     assert!(angle_between(&r.pow(1.0).unwrap(), r) <= 1e-15, "pow(1)");
-    assert!(angle_between(&r.pow(-1.0).unwrap(), &inverse) <= 1e-15, "pow(-1)");
+    assert!(
+        angle_between(&r.pow(-1.0).unwrap(), &inverse) <= 1e-15,
+        "pow(-1)"
+    );
 
     let _ = EulerSequence::ALL; // (sequence conversions are in check_outputs)
 }

@@ -1,12 +1,11 @@
 //! Batch conversion and operations over typed arrays.
 
-use js_sys::Reflect;
 use js_sys::{Float32Array, Float64Array};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::error::OrThrow;
-use super::values::{describe, number, string, Options};
+use super::values::{describe, float32_numbers, float64_numbers, number, string, Options};
 use crate::batch::{self, ConvertOptions, Format};
 use crate::{Error, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 
@@ -19,15 +18,10 @@ pub(crate) enum Numbers {
 const TYPED_EXPECTED: &str = "a Float64Array or a Float32Array";
 
 pub(crate) fn typed(argument: &str, value: &JsValue) -> Result<Numbers, Error> {
-    let empty = Reflect::get(value, &"length".into())
-        .ok()
-        .and_then(|l| l.as_f64())
-        == Some(0.0);
-    if let Some(a) = value.dyn_ref::<Float64Array>() {
-        // An empty view (a detached buffer included) reads as no numbers.
-        Ok(Numbers::F64(if empty { Vec::new() } else { a.to_vec() }))
-    } else if let Some(a) = value.dyn_ref::<Float32Array>() {
-        Ok(Numbers::F32(if empty { Vec::new() } else { a.to_vec() }))
+    if value.is_instance_of::<Float64Array>() {
+        Ok(Numbers::F64(float64_numbers(value)?))
+    } else if value.is_instance_of::<Float32Array>() {
+        Ok(Numbers::F32(float32_numbers(value)?))
     } else {
         Err(Error::WrongType {
             argument: argument.to_owned(),

@@ -1,11 +1,13 @@
 //! JS bindings of the mean, random rotations, shortest arcs and vector alignment.
 
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::error::OrThrow;
 use super::rotation::{read_rotations, JsRotation};
-use super::values::{fixed_numbers, numbers};
+use super::values::{
+    element, fixed_numbers, is_array_of_objects, length_of, numbers, whole_number,
+};
 use crate::{Error, QuaternionOrder, RandomRotations, Rotation};
 
 /// Reads vectors given as an array of `[x, y, z]` or as flat numbers (3 per vector).
@@ -14,21 +16,19 @@ fn read_vectors(
     argument: &'static str,
     value: &JsValue,
 ) -> Result<Vec<[f64; 3]>, JsValue> {
-    if Array::is_array(value) {
-        let array = Array::from(value);
-        if array.length() > 0 && array.get(0).is_object() {
-            return array
-                .iter()
-                .map(|v| {
-                    fixed_numbers::<3>(
-                        argument,
-                        "an array of [x, y, z] or of numbers (3 per vector)",
-                        &v,
-                    )
-                })
-                .collect::<Result<Vec<_>, Error>>()
-                .or_throw(function);
-        }
+    if is_array_of_objects(argument, value).or_throw(function)? {
+        let length = length_of(argument, value).or_throw(function)?;
+        return (0..length)
+            .map(|i| {
+                let v = element(argument, value, i)?;
+                fixed_numbers::<3>(
+                    argument,
+                    "an array of [x, y, z] or of numbers (3 per vector)",
+                    &v,
+                )
+            })
+            .collect::<Result<Vec<_>, Error>>()
+            .or_throw(function);
     }
     let flat = numbers(
         argument,
@@ -57,16 +57,7 @@ fn read_weights(function: &str, weights: Option<JsValue>) -> Result<Option<Vec<f
 fn read_seed(function: &str, seed: Option<JsValue>) -> Result<u64, JsValue> {
     match seed {
         Some(s) if !s.is_undefined() => {
-            let value = super::values::number("seed", &s).or_throw(function)?;
-            if value.fract() != 0.0 || !(0.0..9007199254740992.0).contains(&value) {
-                return Err(Error::OutOfRange {
-                    argument: "seed".to_owned(),
-                    value,
-                    min: 0.0,
-                    max: 9007199254740991.0,
-                })
-                .or_throw(function);
-            }
+            let value = whole_number("seed", &s, 9007199254740991.0).or_throw(function)?;
             Ok(value as u64)
         }
         _ => Ok((js_sys::Math::random() * 9007199254740992.0) as u64),
@@ -166,16 +157,7 @@ pub fn random_quaternions(
     #[wasm_bindgen(unchecked_optional_param_type = "number")] seed: Option<JsValue>,
 ) -> Result<Float64Array, JsValue> {
     const F: &str = "randomQuaternions";
-    let n = super::values::number("count", &count).or_throw(F)?;
-    if n.fract() != 0.0 || !(0.0..=16777216.0).contains(&n) {
-        return Err(Error::OutOfRange {
-            argument: "count".to_owned(),
-            value: n,
-            min: 0.0,
-            max: 16777216.0,
-        })
-        .or_throw(F);
-    }
+    let n = whole_number("count", &count, 16777216.0).or_throw(F)?;
     let seed = read_seed(F, seed)?;
     let out: Vec<f64> = RandomRotations::new(seed)
         .take(n as usize)

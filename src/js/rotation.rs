@@ -6,7 +6,8 @@ use wasm_bindgen::JsCast;
 
 use super::error::{to_js, OrThrow};
 use super::values::{
-    field, fixed_numbers, is_array_like, is_plain_object, nested_matrix, number, string, Options,
+    element, field, fixed_numbers, is_array_like, is_array_of_objects, is_plain_object, length_of,
+    nested_matrix, number, string, Options,
 };
 use crate::{
     AngleUnit, Error, EulerSequence, MatrixLayout, MatrixOptions, Quaternion, QuaternionOrder,
@@ -173,8 +174,7 @@ impl JsRotation {
             Some(name) => Some(MatrixLayout::parse(&name).or_throw(F)?),
             None => None,
         };
-        let is_nested =
-            js_sys::Array::is_array(&matrix) && js_sys::Array::from(&matrix).get(0).is_object();
+        let is_nested = is_array_of_objects("matrix", &matrix).or_throw(F)?;
         let m = if is_nested {
             if layout.is_some() {
                 return Err(Error::InapplicableOption {
@@ -585,15 +585,14 @@ pub(crate) fn read_rotations(
     argument: &'static str,
     value: &JsValue,
 ) -> Result<Vec<Rotation>, JsValue> {
-    if js_sys::Array::is_array(value) {
-        let array = js_sys::Array::from(value);
-        if array.length() > 0 && array.get(0).is_object() {
-            return array
-                .iter()
-                .enumerate()
-                .map(|(i, item)| read_rotation_object(function, argument, i, &item))
-                .collect();
-        }
+    if is_array_of_objects(argument, value).or_throw(function)? {
+        let length = length_of(argument, value).or_throw(function)?;
+        return (0..length)
+            .map(|i| {
+                let item = element(argument, value, i).or_throw(function)?;
+                read_rotation_object(function, argument, i, &item)
+            })
+            .collect();
     }
     let flat = super::values::numbers(argument, ROTATIONS_EXPECTED, value).or_throw(function)?;
     let count = crate::batch::element_count(argument, flat.len(), 4, || {

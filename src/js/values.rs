@@ -6,6 +6,51 @@ use wasm_bindgen::{JsCast, JsValue};
 
 use crate::Error;
 
+/// Reads property `key` of `value` without letting an exception escape
+/// through wasm (a throwing getter or Proxy trap becomes an error).
+fn get(
+    argument: impl FnOnce() -> String,
+    value: &JsValue,
+    key: &JsValue,
+) -> Result<JsValue, Error> {
+    Reflect::get(value, key).map_err(|e| Error::Unreadable {
+        argument: argument(),
+        message: exception_message(&e),
+    })
+}
+
+/// The message of a caught JS exception.
+fn exception_message(exception: &JsValue) -> String {
+    exception
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .or_else(|| exception.as_string())
+        .unwrap_or_else(|| "an exception".to_owned())
+}
+
+/// The `length` of an array or typed array (no user code runs for a real
+/// array; a Proxy's trap is caught).
+pub(crate) fn length_of(argument: &str, value: &JsValue) -> Result<usize, Error> {
+    let length = get(
+        || format!("{argument}.length"),
+        value,
+        &JsValue::from_str("length"),
+    )?;
+    Ok(length
+        .as_f64()
+        .filter(|n| n.is_finite() && *n >= 0.0)
+        .map_or(0, |n| n as usize))
+}
+
+/// Element `index` of an array, read with the same care.
+pub(crate) fn element(argument: &str, value: &JsValue, index: usize) -> Result<JsValue, Error> {
+    get(
+        || format!("{argument}[{index}]"),
+        value,
+        &JsValue::from_f64(index as f64),
+    )
+}
+
 /// How a JS value reads in a message: "a string", "undefined", "an array of 2", …
 pub(crate) fn describe(value: &JsValue) -> String {
     if value.is_undefined() {
@@ -33,7 +78,10 @@ pub(crate) fn describe(value: &JsValue) -> String {
         return "a function".to_owned();
     }
     if Array::is_array(value) {
-        return format!("an array of {}", Array::from(value).length());
+        return match length_of("value", value) {
+            Ok(n) => format!("an array of {n}"),
+            Err(_) => "an array".to_owned(),
+        };
     }
     if value.is_instance_of::<Float64Array>() {
         return "a Float64Array".to_owned();
@@ -72,6 +120,27 @@ pub(crate) fn number(argument: &str, value: &JsValue) -> Result<f64, Error> {
         .ok_or_else(|| wrong_type(argument, "a number", value))
 }
 
+/// A JS number that is a whole number in `[0, max]`.
+pub(crate) fn whole_number(
+    argument: &'static str,
+    value: &JsValue,
+    max: f64,
+) -> Result<f64, Error> {
+    let n = number(argument, value)?;
+    if n.is_finite() && n.fract() != 0.0 {
+        return Err(Error::NotWholeNumber { argument, value: n });
+    }
+    if !(0.0..=max).contains(&n) {
+        return Err(Error::OutOfRange {
+            argument: argument.to_owned(),
+            value: n,
+            min: 0.0,
+            max,
+        });
+    }
+    Ok(n)
+}
+
 /// A JS string.
 pub(crate) fn string(argument: &str, value: &JsValue) -> Result<String, Error> {
     value
@@ -88,20 +157,68 @@ fn is_number_array(value: &JsValue) -> bool {
             && !value.is_instance_of::<js_sys::BigUint64Array>())
 }
 
-/// The numbers of a typed array as `f64` (widened exactly). An empty view,
-/// including one over a detached buffer, reads as no numbers.
-pub(crate) fn typed_array_numbers(value: &JsValue) -> Vec<f64> {
-    let length = Reflect::get(value, &"length".into())
-        .ok()
-        .and_then(|l| l.as_f64())
-        .unwrap_or(0.0);
-    if length == 0.0 {
-        return Vec::new();
+/// A vector of `length` zeros, or an error instead of a trap when wasm
+/// memory cannot hold it.
+pub(crate) fn zeros<T: Copy + Default>(length: usize) -> Result<Vec<T>, Error> {
+    crate::batch::buffer(length, 1)
+}
+
+/// True when a typed array is a view into this module's own wasm memory
+/// (a `WasmArray`'s `array`): copying it must not allocate first, since an
+/// allocation can grow the memory and detach the view.
+fn is_view_of_wasm_memory(view: &JsValue) -> bool {
+    let buffer = Reflect::get(view, &"buffer".into()).unwrap_or(JsValue::UNDEFINED);
+    let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+    Object::is(&buffer, &memory.buffer())
+}
+
+/// A JS-owned copy of a typed array when it views wasm memory, else itself.
+fn detached_from_wasm(view: &JsValue) -> JsValue {
+    if is_view_of_wasm_memory(view) {
+        Reflect::get(view, &"slice".into())
+            .ok()
+            .and_then(|f| f.dyn_into::<js_sys::Function>().ok())
+            .and_then(|f| f.call0(view).ok())
+            .unwrap_or_else(|| view.clone())
+    } else {
+        view.clone()
     }
-    match value.dyn_ref::<Float64Array>() {
-        Some(a) => a.to_vec(),
-        None => Float64Array::new(value).to_vec(),
+}
+
+/// The numbers of a Float64Array as `f64`. An empty view, including one
+/// over a detached buffer, reads as no numbers.
+pub(crate) fn float64_numbers(view: &JsValue) -> Result<Vec<f64>, Error> {
+    let length = length_of("array", view)?;
+    if length == 0 {
+        return Ok(Vec::new());
     }
+    let source: Float64Array = detached_from_wasm(view).unchecked_into();
+    let mut out = zeros(length)?;
+    source.copy_to(&mut out);
+    Ok(out)
+}
+
+/// The numbers of a Float32Array.
+pub(crate) fn float32_numbers(view: &JsValue) -> Result<Vec<f32>, Error> {
+    let length = length_of("array", view)?;
+    if length == 0 {
+        return Ok(Vec::new());
+    }
+    let source: Float32Array = detached_from_wasm(view).unchecked_into();
+    let mut out = zeros(length)?;
+    source.copy_to(&mut out);
+    Ok(out)
+}
+
+/// The numbers of any numeric typed array as `f64` (widened exactly).
+fn typed_array_numbers(value: &JsValue) -> Result<Vec<f64>, Error> {
+    if value.is_instance_of::<Float64Array>() {
+        return float64_numbers(value);
+    }
+    if length_of("array", value)? == 0 {
+        return Ok(Vec::new());
+    }
+    float64_numbers(&Float64Array::new(value).into())
 }
 
 /// The numbers of an array or any numeric typed array.
@@ -111,28 +228,45 @@ pub(crate) fn numbers(
     value: &JsValue,
 ) -> Result<Vec<f64>, Error> {
     if Array::is_array(value) {
-        let array = Array::from(value);
-        let mut out = Vec::with_capacity(array.length() as usize);
-        for (i, item) in array.iter().enumerate() {
-            out.push(
-                item.as_f64()
-                    .ok_or_else(|| wrong_type(format!("{argument}[{i}]"), "a number", &item))?,
-            );
+        let length = length_of(argument, value)?;
+        let mut out = Vec::new();
+        for i in 0..length {
+            let item = element(argument, value, i)?;
+            // The first element that is not a number ends the read (a huge
+            // sparse array fails at once, without being copied).
+            let n = item
+                .as_f64()
+                .ok_or_else(|| wrong_type(format!("{argument}[{i}]"), "a number", &item))?;
+            out.try_reserve(1)
+                .map_err(|_| Error::OutOfMemory { bytes: (i + 1) * 8 })?;
+            out.push(n);
         }
         return Ok(out);
     }
     if is_number_array(value) {
-        return Ok(typed_array_numbers(value));
+        return typed_array_numbers(value);
     }
     Err(wrong_type(argument, expected, value))
 }
 
-/// Exactly `N` numbers from an array or typed array.
+/// Exactly `N` numbers from an array or typed array (the length is checked
+/// before any element is read).
 pub(crate) fn fixed_numbers<const N: usize>(
     argument: &'static str,
     expected: &'static str,
     value: &JsValue,
 ) -> Result<[f64; N], Error> {
+    if !is_number_array(value) {
+        return Err(wrong_type(argument, expected, value));
+    }
+    let length = length_of(argument, value)?;
+    if length != N {
+        return Err(Error::WrongLength {
+            argument,
+            expected: N,
+            actual: length,
+        });
+    }
     let values = numbers(argument, expected, value)?;
     values.try_into().map_err(|v: Vec<f64>| Error::WrongLength {
         argument,
@@ -154,9 +288,22 @@ pub(crate) fn is_plain_object(value: &JsValue) -> bool {
         && !value.is_function()
 }
 
+/// True when `value` is an array whose first element is an object (the
+/// nested forms: rows of a matrix, `Rotation`s, `[x, y, z]` vectors).
+pub(crate) fn is_array_of_objects(argument: &str, value: &JsValue) -> Result<bool, Error> {
+    if !Array::is_array(value) || length_of(argument, value)? == 0 {
+        return Ok(false);
+    }
+    Ok(element(argument, value, 0)?.is_object())
+}
+
 /// A named numeric field of an object: `quaternion.w` and so on.
 pub(crate) fn field(object: &JsValue, argument: &str, name: &str) -> Result<f64, Error> {
-    let value = Reflect::get(object, &JsValue::from_str(name)).unwrap_or(JsValue::UNDEFINED);
+    let value = get(
+        || format!("{argument}.{name}"),
+        object,
+        &JsValue::from_str(name),
+    )?;
     number(&format!("{argument}.{name}"), &value)
 }
 
@@ -165,29 +312,29 @@ pub(crate) fn nested_matrix(
     argument: &'static str,
     value: &JsValue,
 ) -> Result<[[f64; 3]; 3], Error> {
-    let rows = Array::from(value);
-    if rows.length() != 3 {
+    let rows = length_of(argument, value)?;
+    if rows != 3 {
         return Err(Error::WrongLength {
             argument,
             expected: 3,
-            actual: rows.length() as usize,
+            actual: rows,
         });
     }
     let mut m = [[0.0; 3]; 3];
-    for (r, row_value) in rows.iter().enumerate() {
-        let row = numbers(
-            &format!("{argument}[{r}]"),
-            "an array of 3 numbers",
-            &row_value,
-        )?;
-        if row.len() != 3 {
+    for (r, out) in m.iter_mut().enumerate() {
+        let row_value = element(argument, value, r)?;
+        let name = format!("{argument}[{r}]");
+        if !is_number_array(&row_value) {
+            return Err(wrong_type(name, "an array of 3 numbers", &row_value));
+        }
+        if length_of(&name, &row_value)? != 3 {
             return Err(Error::WrongType {
-                argument: format!("{argument}[{r}]"),
+                argument: name,
                 expected: "a row of 3 numbers",
                 actual: describe(&row_value),
             });
         }
-        m[r].copy_from_slice(&row);
+        out.copy_from_slice(&numbers(&name, "an array of 3 numbers", &row_value)?);
     }
     Ok(m)
 }
@@ -217,8 +364,15 @@ impl Options {
             ));
         }
         let object: Object = value.unchecked_into();
-        for key in Object::keys(&object).iter() {
-            let name = key.as_string().unwrap_or_default();
+        let keys = Reflect::own_keys(&object).map_err(|e| Error::Unreadable {
+            argument: "options".to_owned(),
+            message: exception_message(&e),
+        })?;
+        for key in keys.iter() {
+            // Symbol keys are not options; skip them.
+            let Some(name) = key.as_string() else {
+                continue;
+            };
             if !known.contains(&name.as_str()) {
                 return Err(Error::UnknownOptionName {
                     name,
@@ -231,15 +385,21 @@ impl Options {
         })
     }
 
-    fn get(&self, name: &str) -> Option<JsValue> {
-        let object = self.object.as_ref()?;
-        let value = Reflect::get(object, &JsValue::from_str(name)).ok()?;
-        (!value.is_undefined()).then_some(value)
+    fn get(&self, name: &str) -> Result<Option<JsValue>, Error> {
+        let Some(object) = self.object.as_ref() else {
+            return Ok(None);
+        };
+        let value = get(
+            || format!("options.{name}"),
+            object,
+            &JsValue::from_str(name),
+        )?;
+        Ok((!value.is_undefined()).then_some(value))
     }
 
     /// A boolean option (absent: `None`).
     pub(crate) fn boolean(&self, name: &'static str) -> Result<Option<bool>, Error> {
-        match self.get(name) {
+        match self.get(name)? {
             None => Ok(None),
             Some(v) => v
                 .as_bool()
@@ -250,7 +410,7 @@ impl Options {
 
     /// A string option (absent: `None`).
     pub(crate) fn string(&self, name: &'static str) -> Result<Option<String>, Error> {
-        match self.get(name) {
+        match self.get(name)? {
             None => Ok(None),
             Some(v) => string(&format!("options.{name}"), &v).map(Some),
         }
@@ -258,7 +418,7 @@ impl Options {
 
     /// A number option (absent: `None`).
     pub(crate) fn number(&self, name: &'static str) -> Result<Option<f64>, Error> {
-        match self.get(name) {
+        match self.get(name)? {
             None => Ok(None),
             Some(v) => number(&format!("options.{name}"), &v).map(Some),
         }

@@ -9,7 +9,9 @@ use wasm_bindgen::JsCast;
 
 use super::batch::convert_options;
 use super::error::OrThrow;
-use super::values::{describe, number, string};
+use super::values::{
+    describe, float32_numbers, float64_numbers, number, string, whole_number, zeros,
+};
 use crate::batch::{self, Format};
 use crate::Error;
 
@@ -38,17 +40,7 @@ pub struct JsWasmArray {
 }
 
 fn length_of(function: &str, length: &JsValue) -> Result<usize, JsValue> {
-    let n = number("length", length).or_throw(function)?;
-    if n.fract() != 0.0 || !(0.0..=268435456.0).contains(&n) {
-        return Err(Error::OutOfRange {
-            argument: "length".to_owned(),
-            value: n,
-            min: 0.0,
-            max: 268435456.0,
-        })
-        .or_throw(function);
-    }
-    Ok(n as usize)
+    Ok(whole_number("length", length, 268435456.0).or_throw(function)? as usize)
 }
 
 #[wasm_bindgen(js_class = WasmArray)]
@@ -81,9 +73,9 @@ impl JsWasmArray {
             _ => false,
         };
         let data = if single {
-            Data::F32(vec![0.0; n])
+            Data::F32(zeros(n).or_throw(F)?)
         } else {
-            Data::F64(vec![0.0; n])
+            Data::F64(zeros(n).or_throw(F)?)
         };
         Ok(JsWasmArray {
             data: RefCell::new(data),
@@ -98,18 +90,10 @@ impl JsWasmArray {
         #[wasm_bindgen(unchecked_param_type = "Float64Array | Float32Array")] values: JsValue,
     ) -> Result<JsWasmArray, JsValue> {
         const F: &str = "WasmArray.from";
-        let data = if let Some(a) = values.dyn_ref::<Float64Array>() {
-            Data::F64(if a.length() == 0 {
-                Vec::new()
-            } else {
-                a.to_vec()
-            })
-        } else if let Some(a) = values.dyn_ref::<Float32Array>() {
-            Data::F32(if a.length() == 0 {
-                Vec::new()
-            } else {
-                a.to_vec()
-            })
+        let data = if values.is_instance_of::<Float64Array>() {
+            Data::F64(float64_numbers(&values).or_throw(F)?)
+        } else if values.is_instance_of::<Float32Array>() {
+            Data::F32(float32_numbers(&values).or_throw(F)?)
         } else {
             return Err(Error::WrongType {
                 argument: "values".to_owned(),

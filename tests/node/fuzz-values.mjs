@@ -81,7 +81,7 @@ export function discover(mod) {
       const text = typeof key === "symbol" ? `[${key.description}]` : key;
       if (typeof key === "string" && key.startsWith("__")) { skipped.push(`${name}.prototype.${key} (wasm-bindgen internal)`); continue; }
       const d = Object.getOwnPropertyDescriptor(value.prototype, key);
-      const prefixes = [typeof key === "symbol" ? "free" : key, `${name}.${text}`];
+      const prefixes = typeof key === "symbol" ? ["free", `${name}.free`] : [key, `${name}.${text}`];
       if (typeof d.value === "function") {
         targets.push({ kind: "method", owner: name, key, fn: d.value, label: `${name}.prototype.${text}`, prefixes });
       }
@@ -188,8 +188,8 @@ export class Values {
    * `pool()` returns the live objects to draw from: { Rotation: [...],
    * Slerp: [...], ... } plus `freed` instances of each class.
    */
-  constructor(rng, mod, classes, pool, strict) {
-    Object.assign(this, { rng, mod, classes, pool, strict });
+  constructor(rng, mod, classes, pool) {
+    Object.assign(this, { rng, mod, classes, pool });
   }
 
   number() {

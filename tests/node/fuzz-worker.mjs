@@ -6,13 +6,13 @@
 // never a WebAssembly.RuntimeError, a plain Error or a hang. Every 1000 calls
 // a known conversion checks that the module still works.
 //
-// workerData: { seed, calls, strict, progress (SharedArrayBuffer) }
+// workerData: { seed, calls, progress (SharedArrayBuffer) }
 // Posts { type: "done", report } at the end.
 import { workerData, parentPort } from "node:worker_threads";
 import { readFileSync } from "node:fs";
 import { random, discover, signatures, Values, SENTINEL } from "./fuzz-values.mjs";
 
-const { seed, calls, strict } = workerData;
+const { seed, calls } = workerData;
 const progress = new Int32Array(workerData.progress, 0, 1);
 const label = new Uint8Array(workerData.progress, 4);
 const encoder = new TextEncoder();
@@ -42,14 +42,7 @@ const dts = readFileSync(new URL("../../pkg/node/rotations.d.ts", import.meta.ur
 const sigs = signatures(dts);
 const discovered = discover(mod);
 const { skipped, classes } = discovered;
-// KNOWN BUG: `new Rotation()` (no public constructor) gives an object that
-// every method refuses with a plain Error "null pointer passed to rust"; only
-// classes with a declared constructor are constructed unless strict.
-const targets = discovered.targets.filter((t) => {
-  const keep = strict || t.kind !== "new" || sigs.has(t.label);
-  if (!keep) skipped.push(`${t.label} (no public constructor; known bug, see tests/node/known-bugs.mjs)`);
-  return keep;
-});
+const targets = discovered.targets;
 const { Rotation } = mod;
 const rng = random(seed);
 
@@ -105,7 +98,7 @@ function settle() {
   }
 }
 const inPool = (x) => [...classes.keys()].some((n) => pool[n].includes(x) || pool.freed[n].includes(x));
-const values = new Values(rng, mod, classes, () => pool, strict);
+const values = new Values(rng, mod, classes, () => pool);
 
 // --- checks
 
@@ -148,57 +141,13 @@ function badException(e, target) {
   return null;
 }
 
-// KNOWN BUGS, reported with exact repros (tests/node/known-bugs.mjs); the
-// fuzzer tolerates exactly these outcomes unless ROTATIONS_FUZZ_STRICT=1.
-const KNOWN = [
-  {
-    id: "unwrapEulerAngles-infinity",
-    test: (t, args, problems) => t.label === "unwrapEulerAngles" && problems.length > 0 && ArrayBuffer.isView(args[0]) &&
-      Array.prototype.some.call(args[0], (x) => Math.abs(x) > Number.MAX_VALUE / 4),
-  },
-  {
-    // A rotated Float32Array vector beyond f32's range is written as ±Infinity.
-    id: "rotateVectors-f32-infinity",
-    test: (t, args, problems) => /^rotateVectors/.test(t.label) && problems.every((p) => /Infinity/.test(p)) &&
-      [args[0], args[1]].some((a) => a instanceof Float32Array || (mod.WasmArray && a instanceof mod.WasmArray && a.type === "float32")),
-  },
-  {
-    // A non-unit quaternion of large norm overflows the batch rotation (the scalar apply is fine).
-    id: "rotateVectors-large-quaternion-infinity",
-    test: (t, args, problems) => /^rotateVectors/.test(t.label) && problems.every((p) => /Infinity/.test(p)) && (() => {
-      const q = mod.WasmArray && args[0] instanceof mod.WasmArray ? args[0].array : args[0];
-      return ArrayBuffer.isView(q) && Array.prototype.some.call(q, (x) => Math.abs(x) > 1e50);
-    })(),
-  },
-  {
-    id: "nlerp-huge-t-NaN",
-    test: (t, args, problems) => t.key === "nlerp" && problems.length > 0 && typeof args[1] === "number" && Math.abs(args[1]) > 1e307,
-  },
-];
-
-const KNOWN_THROWS = [
-  {
-    // A freed WasmArray's getters (array, length, type) throw wasm-bindgen's
-    // plain Error; the methods throw "…: this WasmArray was freed" TypeErrors.
-    id: "freed-WasmArray-getter-plain-Error",
-    test: (t, receiverText, e) => t.owner === "WasmArray" && t.kind === "getter" && /freed/.test(receiverText) && e?.message === "null pointer passed to rust",
-  },
-  {
-    // A view into wasm memory (a WasmArray's .array) passed as input: when
-    // copying it grows the memory, the view is detached mid-copy and V8's
-    // unnamed TypeError escapes (the allocation leaks).
-    id: "wasm-memory-view-detached-by-growth",
-    test: (t, receiverText, e) => e instanceof TypeError && /^Cannot perform %TypedArray%.prototype.set on a detached ArrayBuffer$/.test(e.message),
-  },
-];
-
 // --- the calls
 
 const report = {
-  seed, calls: 0, strict, startMemory, skipped,
+  seed, calls: 0, startMemory, skipped,
   targets: targets.map((t) => t.label),
   declared: [...sigs.keys()],
-  outcomes: {}, failures: [], known: {}, health: 0, growth: [],
+  outcomes: {}, failures: [], health: 0, growth: [],
 };
 refill();
 const outcome = (label, kind) => {
@@ -255,13 +204,12 @@ for (let index = 0; report.calls < calls; index++) {
     descriptions[i] = d;
   }
   // The receiver of a method or getter: a live instance, sometimes a freed
-  // one; with ROTATIONS_FUZZ_STRICT also undefined, {}, a forged instance or
-  // another class's instance (KNOWN BUG: those reach wasm with a wrong pointer).
+  // one, undefined, {}, a forged instance or another class's instance.
   let receiver, receiverText = null;
   if (target.kind === "method" || target.kind === "getter" || target.kind === "setter") {
     const roll = rng.float();
     if (roll < 0.92) [receiver, receiverText] = values.instance(target.owner, true);
-    else if (roll < 0.98 || !strict) [receiver, receiverText] = values.instance(target.owner, false);
+    else if (roll < 0.98) [receiver, receiverText] = values.instance(target.owner, false);
     else [receiver, receiverText] = rng.pick([[undefined, "undefined"], [{}, "{}"], [Object.create(classes.get(target.owner).prototype), "a forged instance"], values.instance(rng.pick([...classes.keys()]))]);
     if (receiverText.startsWith("no ")) [receiver, receiverText] = values.instance(target.owner, true);
   }
@@ -284,32 +232,10 @@ for (let index = 0; report.calls < calls; index++) {
     report.growth.sort((a, b) => b.bytes - a.bytes);
     report.growth.length = Math.min(report.growth.length, 5);
   }
-  if (threw && !(thrown instanceof TypeError || thrown instanceof RangeError) && !strict) {
-    // KNOWN BUG: a JS exception from an argument (a throwing getter or Proxy,
-    // the fuzzer's SENTINEL) unwinds through wasm, so the receiver and the
-    // instances passed stay borrowed: a later free() throws "attempted to take
-    // ownership of Rust value while it was borrowed". Retire them unused.
-    const involved = [receiver, ...args.filter((a) => typeof a === "object" && a !== null)];
-    for (const name of classes.keys()) {
-      for (const x of involved) {
-        const i = pool[name].indexOf(x);
-        if (i >= 0) { pool[name].splice(i, 1); report.known["exception-leaves-borrowed"] = (report.known["exception-leaves-borrowed"] ?? 0) + 1; }
-      }
-    }
-    for (const name of classes.keys()) {
-      pool[name] = pool[name].filter((x) => !args.some((a) => {
-        try { return Array.isArray(a) && a.includes(x); } catch { return true; } // a hostile array: retire to be safe
-      }));
-    }
-  }
   settle();
   if (threw) {
     const bad = badException(thrown, target);
-    const known = bad && !strict && KNOWN_THROWS.find((k) => k.test(target, receiverText, thrown));
-    if (known) {
-      report.known[known.id] = (report.known[known.id] ?? 0) + 1;
-      outcome(target.label, "TypeError");
-    } else if (bad) {
+    if (bad) {
       outcome(target.label, "bad");
       fail(index, target, descriptions, receiverText, `threw ${bad}`);
     } else outcome(target.label, thrown === SENTINEL ? "sentinel" : thrown.constructor.name);
@@ -321,11 +247,7 @@ for (let index = 0; report.calls < calls; index++) {
     sig.forEach((p, i) => {
       if (p.name === "output" && mod.WasmArray && args[i] instanceof mod.WasmArray && isLive(args[i])) inspect(args[i].array, "output.array", problems);
     });
-    const known = problems.length && !strict && KNOWN.find((k) => k.test(target, args, problems));
-    if (known) {
-      report.known[known.id] = (report.known[known.id] ?? 0) + 1;
-      outcome(target.label, "ok");
-    } else if (problems.length) {
+    if (problems.length) {
       outcome(target.label, "bad");
       fail(index, target, descriptions, receiverText, `returned ${problems.slice(0, 3).join("; ")}`);
     } else outcome(target.label, "ok");

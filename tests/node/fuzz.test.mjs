@@ -5,7 +5,6 @@
 //
 //   make test-js-fuzz                               (builds pkg/ first)
 //   ROTATIONS_FUZZ_CALLS=1000000 ROTATIONS_FUZZ_SEED=7 node --test tests/node/fuzz.test.mjs
-//   ROTATIONS_FUZZ_STRICT=1 …   also the known bugs' inputs and outcomes (red until fixed)
 //
 // The calls run in a worker thread; this thread watches its progress and
 // fails the test, naming the call, if one call runs for 60 s (a hang).
@@ -16,14 +15,13 @@ import { readFileSync } from "node:fs";
 
 const seed = Number(process.env.ROTATIONS_FUZZ_SEED ?? 20261214);
 const calls = Number(process.env.ROTATIONS_FUZZ_CALLS ?? 300000);
-const strict = process.env.ROTATIONS_FUZZ_STRICT === "1";
 const HANG_SECONDS = 60;
 
 function runWorker() {
   const progress = new SharedArrayBuffer(4 + 4096);
   const counter = new Int32Array(progress, 0, 1);
   const label = new Uint8Array(progress, 4);
-  const worker = new Worker(new URL("./fuzz-worker.mjs", import.meta.url), { workerData: { seed, calls, strict, progress } });
+  const worker = new Worker(new URL("./fuzz-worker.mjs", import.meta.url), { workerData: { seed, calls, progress } });
   return new Promise((resolve, reject) => {
     let last = -1, still = 0;
     const watchdog = setInterval(() => {
@@ -46,7 +44,7 @@ function runWorker() {
 
 let report;
 
-test(`${calls} seeded random calls (seed ${seed}${strict ? ", strict" : ""}): valid results or TypeError/RangeError naming the function`, { timeout: 30 * 60 * 1000 }, async () => {
+test(`${calls} seeded random calls (seed ${seed}): valid results or TypeError/RangeError naming the function`, { timeout: 30 * 60 * 1000 }, async () => {
   report = await runWorker();
   const rows = Object.entries(report.outcomes).sort(([a], [b]) => a.localeCompare(b));
   console.log(`fuzz: ${report.calls} calls in ${report.seconds.toFixed(1)} s (${Math.round(report.calls / report.seconds)} calls/s), seed ${seed}`);
@@ -57,8 +55,6 @@ test(`${calls} seeded random calls (seed ${seed}${strict ? ", strict" : ""}): va
   }
   console.log(`fuzz: wasm memory ${report.startMemory} → ${report.endMemory} bytes; ${report.health} health checks`);
   for (const g of report.growth) console.log(`fuzz: wasm memory grew by ${g.bytes} bytes in ${g.call.slice(0, 160)}`);
-  const known = Object.entries(report.known);
-  if (known.length) console.log(`fuzz: KNOWN BUGS tolerated (see tests/node/known-bugs.mjs): ${known.map(([k, n]) => `${k} ×${n}`).join(", ")}`);
   for (const f of report.failures) {
     console.log(`fuzz: FAILURE at call ${f.call}: ${f.target}(${(f.args ?? []).join(", ")})${f.receiver ? ` on ${f.receiver}` : ""}: ${f.what}`);
   }

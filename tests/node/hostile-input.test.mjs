@@ -1,12 +1,7 @@
-// KNOWN BUGS of the JS API found by the fuzzer (tests/node/fuzz.test.mjs),
-// one test each, asserting the documented behaviour (DESIGN.md, "Errors":
-// never a wasm trap, a plain Error or a silent NaN). They FAIL until fixed, so
-// they are not part of `make test` (the file name has no `.test.`); run
-//
-//     make pkg && node --expose-gc --test tests/node/known-bugs.mjs
-//
-// When one passes, remove the matching KNOWN entry in fuzz-worker.mjs (or run
-// the fuzzer with ROTATIONS_FUZZ_STRICT=1) and move the test into the suite.
+// Hostile and sloppy input to the JS API: the cases the fuzzer
+// (tests/node/fuzz.test.mjs) found, one regression test each, asserting the
+// documented behaviour (DESIGN.md, "Errors": never a wasm trap, a plain
+// Error or a silent NaN). Part of `make test` (make test-js-fuzz).
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import * as mod from "../../pkg/node/index.js";
@@ -46,7 +41,7 @@ test("an argument whose getter throws does not leave the receiver borrowed", () 
 test("a freed WasmArray's getters throw a named TypeError", () => {
   const w = new WasmArray(4);
   w.free();
-  for (const getter of ["array", "length", "type"]) assert.throws(() => w[getter], named(getter), getter);
+  for (const getter of ["array", "length", "type"]) assert.throws(() => w[getter], named(`WasmArray.${getter}`), getter);
 });
 
 test("a view into wasm memory (a WasmArray's .array) can be copied even when wasm memory grows", () => {
@@ -62,8 +57,13 @@ test("a view into wasm memory (a WasmArray's .array) can be copied even when was
 });
 
 test("unwrapEulerAngles never returns ±Infinity", () => {
-  const out = unwrapEulerAngles(new Float64Array([1e308, 0, 0, -1e308, 0, 0]));
-  assert.ok(out.every(Number.isFinite), `[${out}]`);
+  // Angles near ±1.8e308 cannot be unwrapped in f64: a named RangeError.
+  try {
+    const out = unwrapEulerAngles(new Float64Array([1e308, 0, 0, -1e308, 0, 0]));
+    assert.ok(out.every(Number.isFinite), `[${out}]`);
+  } catch (e) {
+    assert.ok(named("unwrapEulerAngles")(e) && e instanceof RangeError && e.code === "overflow", e.message);
+  }
 });
 
 test("rotateVectors of Float32Array: beyond f32's range is a RangeError, not ±Infinity", () => {
