@@ -542,21 +542,7 @@ pub fn compose_quaternions_into<T: Element>(
     b: &[T],
     output: &mut [T],
 ) -> Result<(), Error> {
-    let (na, nb, n) = quaternion_pair_counts(a, b)?;
-    check_output_length(output.len(), 4 * n)?;
-    let kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
-        crate::kernels::compose_loop(
-            a.as_chunks().0,
-            na,
-            b.as_chunks().0,
-            nb,
-            o.as_chunks_mut().0,
-        )
-    };
-    if let (Some(a64), Some(b64), Some(o64)) = (T::as_f64(a), T::as_f64(b), T::as_f64_mut(output)) {
-        return kernel(a64, na, b64, nb, o64);
-    }
-    chunked((a, 4, na), (b, 4, nb), (output, 4, n), kernel)
+    quaternion_pairs_into(a, b, output, crate::kernels::compose_loop)
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (canonical output).
@@ -634,15 +620,27 @@ pub fn slerp_quaternions_into<T: Element>(
     output: &mut [T],
 ) -> Result<(), Error> {
     finite(|| "t".to_owned(), t)?;
+    quaternion_pairs_into(a, b, output, |a, na, b, nb, o| {
+        crate::kernels::slerp_loop(a, na, b, nb, t, o)
+    })
+}
+
+/// Runs a quaternion-pair kernel (`a[i]`, `b[i]` → `output[i]`, x,y,z,w) on
+/// f64 slices directly and on f32 slices through f64 chunks.
+fn quaternion_pairs_into<T: Element>(
+    a: &[T],
+    b: &[T],
+    output: &mut [T],
+    kernel: impl Fn(&[[f64; 4]], usize, &[[f64; 4]], usize, &mut [[f64; 4]]) -> Result<(), Error>,
+) -> Result<(), Error> {
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
     let kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
-        crate::kernels::slerp_loop(
+        kernel(
             a.as_chunks().0,
             na,
             b.as_chunks().0,
             nb,
-            t,
             o.as_chunks_mut().0,
         )
     };

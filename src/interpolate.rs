@@ -260,6 +260,39 @@ impl KeyframeSlerp {
         let u = u.clamp(0.0, 1.0);
         self.rotations[i].slerp(&self.rotations[i + 1], u)
     }
+
+    /// The rotations at many times, each within the key times; an error names
+    /// the index of the first time that fails.
+    ///
+    /// ```
+    /// use rotations::{KeyframeSlerp, Rotation};
+    /// let keys = vec![Rotation::identity(), Rotation::from_rotation_vector([0.0, 0.0, 1.0])?];
+    /// let slerp = KeyframeSlerp::new(vec![0.0, 1.0], keys)?;
+    /// let frames = slerp.sample(&[0.0, 0.5, 1.0])?;
+    /// assert!((frames[1].to_rotation_vector()[2] - 0.5).abs() < 1e-15);
+    /// assert!(slerp.sample(&[0.5, 2.0]).is_err()); // times[1] is outside the keys
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn sample(&self, times: &[f64]) -> Result<Vec<Rotation>, Error> {
+        at_each(times, |t| self.at(t))
+    }
+}
+
+/// `f` at every time, in order; the first error is tagged with the index of
+/// its time. The result is allocated once, and running out of memory is an error.
+pub(crate) fn at_each<T>(
+    times: &[f64],
+    f: impl Fn(f64) -> Result<T, Error>,
+) -> Result<Vec<T>, Error> {
+    let mut out = Vec::new();
+    out.try_reserve_exact(times.len())
+        .map_err(|_| Error::OutOfMemory {
+            bytes: times.len().saturating_mul(std::mem::size_of::<T>()),
+        })?;
+    for (i, &t) in times.iter().enumerate() {
+        out.push(f(t).map_err(|e| e.at_index(i))?);
+    }
+    Ok(out)
 }
 
 /// Checks keyframes: as many rotations as times, at least two, times finite

@@ -98,6 +98,24 @@ fn matrix_out(m: [[f64; 3]; 3], column_major: bool) -> [f64; 9] {
     }
 }
 
+/// Stores two lanes of quaternions in canonical sign, in `order`.
+#[inline(always)]
+fn store_canonical_pair<T: Element>(target: &mut [[T; 4]], q: Quat<f64x2>, order: QuaternionOrder) {
+    let c = canonical_lanes(q);
+    let [w, x, y, z] = [c.w, c.x, c.y, c.z].map(lanes);
+    for l in 0..2 {
+        store(
+            &mut target[l],
+            order.write(Quaternion {
+                w: w[l],
+                x: x[l],
+                y: y[l],
+                z: z[l],
+            }),
+        );
+    }
+}
+
 #[inline(always)]
 fn matrix_in(v: [f64; 9], column_major: bool) -> [[f64; 3]; 3] {
     if column_major {
@@ -169,19 +187,7 @@ fn matrices_to_quaternions<T: Element>(
             if !f64x2::all(plain & !q.w.eq(f64x2::splat(0.0))) {
                 return false;
             }
-            let c = canonical_lanes(q);
-            let [w, x, y, z] = [c.w, c.x, c.y, c.z].map(lanes);
-            for l in 0..2 {
-                store(
-                    &mut target[l],
-                    order.write(Quaternion {
-                        w: w[l],
-                        x: x[l],
-                        y: y[l],
-                        z: z[l],
-                    }),
-                );
-            }
+            store_canonical_pair(target, q, order);
             true
         },
         |i, source, target| {
@@ -219,19 +225,7 @@ fn eulers_to_quaternions<T: Element>(
             if !f64x2::all(!q.w.eq(f64x2::splat(0.0))) {
                 return false;
             }
-            let c = canonical_lanes(q);
-            let [w, x, y, z] = [c.w, c.x, c.y, c.z].map(lanes);
-            for l in 0..2 {
-                store(
-                    &mut target[l],
-                    order.write(Quaternion {
-                        w: w[l],
-                        x: x[l],
-                        y: y[l],
-                        z: z[l],
-                    }),
-                );
-            }
+            store_canonical_pair(target, q, order);
             true
         },
         |i, source, target| {

@@ -33,7 +33,7 @@
 use glam::{DMat3, DVec3};
 
 use crate::error::Error;
-use crate::interpolate::{check_keys, segment};
+use crate::interpolate::{at_each, check_keys, segment};
 use crate::rotation::Rotation;
 
 /// The coefficients of a function of θ = |θ| with a removable singularity at
@@ -311,12 +311,41 @@ impl RotationSpline {
         self.rotation_at(i, theta)
     }
 
+    /// The rotations at many times, each within the key times; an error names
+    /// the index of the first time that fails.
+    ///
+    /// ```
+    /// use rotations::{Rotation, RotationSpline};
+    /// let keys = vec![Rotation::identity(), Rotation::from_rotation_vector([0.0, 0.0, 1.0])?];
+    /// let spline = RotationSpline::new(vec![0.0, 1.0], keys)?;
+    /// assert_eq!(spline.sample(&[0.0, 0.25, 1.0])?.len(), 3);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn sample(&self, times: &[f64]) -> Result<Vec<Rotation>, Error> {
+        at_each(times, |t| self.at(t))
+    }
+
     /// The angular velocity at time `t` in the world frame (`Ṙ Rᵀ = [ω]×`),
     /// in radians per unit of time.
     pub fn angular_velocity(&self, t: f64) -> Result<[f64; 3], Error> {
         let (i, theta, rate, _) = self.local(t)?;
         let body = jacobian(theta, rate) / self.scale;
         self.rotation_at(i, theta)?.apply(body.to_array())
+    }
+
+    /// The angular velocities at many times (world frame, radians per unit of
+    /// time); an error names the index of the first time that fails.
+    ///
+    /// ```
+    /// use rotations::{Rotation, RotationSpline};
+    /// let keys = vec![Rotation::identity(), Rotation::from_rotation_vector([0.0, 0.0, 1.0])?];
+    /// let spline = RotationSpline::new(vec![0.0, 2.0], keys)?;
+    /// let w = spline.angular_velocities(&[0.5, 1.5])?;
+    /// assert!((w[0][2] - 0.5).abs() < 1e-12); // two keys: constant 0.5 rad per time unit
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn angular_velocities(&self, times: &[f64]) -> Result<Vec<[f64; 3]>, Error> {
+        at_each(times, |t| self.angular_velocity(t))
     }
 
     /// The angular acceleration at time `t` in the world frame, in radians per

@@ -10,6 +10,9 @@
 //! adds at most a few 1e-17 rad. Every case must be within 2e-15 rad.
 //! Run with `--nocapture` to see the worst error per category and operation.
 
+mod reference;
+use reference::geodesic_error;
+
 use std::collections::BTreeMap;
 
 use rotations::{EulerSequence, MatrixOptions, Quaternion, Rotation};
@@ -64,25 +67,6 @@ fn rotation_of_matrix(m: &[[f64; 3]; 3]) -> Rotation {
         },
     )
     .unwrap()
-}
-
-/// Geodesic angle between `r` and the double-double truth.
-fn geodesic_error(r: &Rotation, hi: &[f64; 4], lo: &[f64; 4]) -> f64 {
-    let q = r.to_quaternion();
-    let mut o = [q.w, q.x, q.y, q.z];
-    let dot: f64 = (0..4).map(|i| o[i] * hi[i]).sum();
-    if dot < 0.0 {
-        o = o.map(|v| -v);
-    }
-    let difference: f64 = (0..4)
-        .map(|i| ((o[i] - hi[i]) - lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let sum: f64 = (0..4)
-        .map(|i| ((o[i] + hi[i]) + lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    4.0 * difference.atan2(sum)
 }
 
 /// Runs one case: the rotation the output represents, and the lock flag if any.

@@ -5,6 +5,9 @@
 //! against the scalar API in tests/batch.rs.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod reference;
+use reference::geodesic_error;
+
 use rotations::batch::{convert, slerp_quaternions, ConvertOptions, Format};
 use rotations::{Quaternion, Rotation};
 use serde::Deserialize;
@@ -21,23 +24,6 @@ struct Case {
     sequence: Option<String>,
     truth_hi: [f64; 4],
     truth_lo: [f64; 4],
-}
-
-fn geodesic_error(r: &Rotation, hi: &[f64; 4], lo: &[f64; 4]) -> f64 {
-    let q = r.to_quaternion();
-    let mut o = [q.w, q.x, q.y, q.z];
-    if (0..4).map(|i| o[i] * hi[i]).sum::<f64>() < 0.0 {
-        o = o.map(|v| -v);
-    }
-    let difference: f64 = (0..4)
-        .map(|i| ((o[i] - hi[i]) - lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let sum: f64 = (0..4)
-        .map(|i| ((o[i] + hi[i]) + lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    4.0 * difference.atan2(sum)
 }
 
 /// wxyz → xyzw

@@ -134,3 +134,23 @@ fn pow_scales_the_angle() {
         Err(rotations::Error::Overflow { .. })
     ));
 }
+
+#[test]
+fn keyframe_sampling_equals_one_at_a_time() {
+    let keys = vec![
+        Rotation::identity(),
+        Rotation::from_rotation_vector([0.0, 0.0, 1.0]).unwrap(),
+        Rotation::from_rotation_vector([1.0, 0.0, 1.0]).unwrap(),
+    ];
+    let slerp = rotations::KeyframeSlerp::new(vec![0.0, 1.0, 3.0], keys).unwrap();
+    let times = [0.0, 0.5, 1.0, 2.2, 3.0];
+    let frames = slerp.sample(&times).unwrap();
+    for (frame, t) in frames.iter().zip(times) {
+        assert_eq!(frame.to_quaternion(), slerp.at(t).unwrap().to_quaternion());
+    }
+    let error = slerp.sample(&[0.0, 1.0, -1.0]).unwrap_err();
+    assert!(
+        matches!(error, rotations::Error::AtIndex { index: 2, .. }),
+        "{error}"
+    );
+}

@@ -11,6 +11,9 @@
 //! largest rate of the case. `--nocapture` prints the worst cases.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod reference;
+use reference::geodesic_error;
+
 use std::collections::BTreeMap;
 
 use rotations::{KeyframeSlerp, Quaternion, Rotation, RotationSpline};
@@ -31,23 +34,6 @@ struct Case {
     truth_hi: Vec<[f64; 4]>,
     truth_lo: Vec<[f64; 4]>,
     velocity: Option<Vec<[f64; 3]>>,
-}
-
-fn geodesic_error(r: &Rotation, hi: &[f64; 4], lo: &[f64; 4]) -> f64 {
-    let q = r.to_quaternion();
-    let mut o = [q.w, q.x, q.y, q.z];
-    if (0..4).map(|i| o[i] * hi[i]).sum::<f64>() < 0.0 {
-        o = o.map(|v| -v);
-    }
-    let difference: f64 = (0..4)
-        .map(|i| ((o[i] - hi[i]) - lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let sum: f64 = (0..4)
-        .map(|i| ((o[i] + hi[i]) + lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    4.0 * difference.atan2(sum)
 }
 
 #[test]

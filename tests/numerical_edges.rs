@@ -26,6 +26,9 @@
 //!
 //! Run with `--nocapture` for the worst error per category and operation.
 
+mod reference;
+use reference::geodesic_error;
+
 use std::collections::BTreeMap;
 
 use rotations::batch::{compose_quaternions, convert, ConvertOptions, Format};
@@ -84,24 +87,6 @@ fn of_matrix(m: &[f64]) -> Rotation {
 
 fn of_euler(sequence: EulerSequence, angles: [f64; 3]) -> Rotation {
     Rotation::from_euler(sequence, angles).unwrap()
-}
-
-/// Geodesic angle between `r` and the double-double truth (as in tests/accuracy.rs).
-fn geodesic_error(r: &Rotation, hi: &[f64; 4], lo: &[f64; 4]) -> f64 {
-    let q = r.to_quaternion();
-    let mut o = [q.w, q.x, q.y, q.z];
-    if (0..4).map(|i| o[i] * hi[i]).sum::<f64>() < 0.0 {
-        o = o.map(|v| -v);
-    }
-    let d = (0..4)
-        .map(|i| ((o[i] - hi[i]) - lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let s = (0..4)
-        .map(|i| ((o[i] + hi[i]) + lo[i]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    4.0 * d.atan2(s)
 }
 
 fn batch(case: &Case, from: &str, to: &str) -> Vec<f64> {

@@ -160,3 +160,22 @@ fn bad_keys_and_times_are_refused() {
     .unwrap();
     assert!(s.at(0.0).unwrap().angle_to(&r) > 0.4);
 }
+
+#[test]
+fn sampling_many_times_equals_one_at_a_time() {
+    let (_, _, s) = spline();
+    let times = [-1.0, -0.3, 0.2, 1.7, 4.0];
+    let rotations = s.sample(&times).unwrap();
+    let velocities = s.angular_velocities(&times).unwrap();
+    for (i, t) in times.iter().enumerate() {
+        assert_eq!(
+            rotations[i].to_quaternion(),
+            s.at(*t).unwrap().to_quaternion()
+        );
+        assert_eq!(velocities[i], s.angular_velocity(*t).unwrap());
+    }
+    let error = s.sample(&[0.0, 5.0]).unwrap_err();
+    assert!(matches!(error, Error::AtIndex { index: 1, .. }), "{error}");
+    let error = s.angular_velocities(&[f64::NAN]).unwrap_err();
+    assert!(matches!(error, Error::AtIndex { index: 0, .. }), "{error}");
+}

@@ -4,11 +4,11 @@ use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::error::OrThrow;
-use super::rotation::{read_rotations, JsRotation};
+use super::rotation::{quaternions_xyzw, read_rotations, JsRotation};
 use super::values::{
     element, fixed_numbers, is_array_of_objects, length_of, numbers, whole_number,
 };
-use crate::{Error, QuaternionOrder, RandomRotations, Rotation};
+use crate::{Error, RandomRotations, Rotation};
 
 /// Reads vectors given as an array of `[x, y, z]` or as flat numbers (3 per vector).
 fn read_vectors(
@@ -159,9 +159,5 @@ pub fn random_quaternions(
     const F: &str = "randomQuaternions";
     let n = whole_number("count", &count, 16777216.0).or_throw(F)?;
     let seed = read_seed(F, seed)?;
-    let out: Vec<f64> = RandomRotations::new(seed)
-        .take(n as usize)
-        .flat_map(|r| r.to_quaternion_array(QuaternionOrder::Xyzw))
-        .collect();
-    Ok(Float64Array::from(&out[..]))
+    quaternions_xyzw(RandomRotations::new(seed).take(n as usize)).or_throw(F)
 }

@@ -577,6 +577,19 @@ impl JsRotation {
 const ROTATIONS_EXPECTED: &str =
     "an array of Rotation objects or of numbers (x,y,z,w per rotation)";
 
+/// Rotations as flat x,y,z,w quaternions (4 numbers each, canonical sign),
+/// in one allocation: running out of memory is an error, not a trap.
+pub(crate) fn quaternions_xyzw(
+    rotations: impl Iterator<Item = Rotation>,
+) -> Result<js_sys::Float64Array, Error> {
+    let mut flat = crate::batch::buffer::<f64>(rotations.size_hint().0, 4)?;
+    flat.clear();
+    for r in rotations {
+        flat.extend_from_slice(&r.to_quaternion_array(QuaternionOrder::Xyzw));
+    }
+    Ok(js_sys::Float64Array::from(&flat[..]))
+}
+
 /// Reads rotations given as an array of `Rotation` objects (each read through
 /// its public `toQuaternionArray()`, so the caller's objects stay usable) or
 /// as flat x,y,z,w numbers.

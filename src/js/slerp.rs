@@ -4,9 +4,9 @@ use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 use super::error::OrThrow;
-use super::rotation::{read_rotations, JsRotation};
+use super::rotation::{quaternions_xyzw, read_rotations, JsRotation};
 use super::values::{number, numbers};
-use crate::{KeyframeSlerp, QuaternionOrder};
+use crate::KeyframeSlerp;
 
 /// Piecewise slerp through keyframes at strictly increasing times, like
 /// scipy's `Slerp`. Times outside the keys throw a `RangeError` (as scipy raises).
@@ -64,11 +64,6 @@ impl JsSlerp {
         const F: &str = "Slerp.sample";
         let times =
             numbers("times", "a Float64Array or an array of numbers", &times).or_throw(F)?;
-        let mut out = Vec::with_capacity(4 * times.len());
-        for (i, t) in times.iter().enumerate() {
-            let r = self.inner.at(*t).map_err(|e| e.at_index(i)).or_throw(F)?;
-            out.extend_from_slice(&r.to_quaternion_array(QuaternionOrder::Xyzw));
-        }
-        Ok(Float64Array::from(&out[..]))
+        quaternions_xyzw(self.inner.sample(&times).or_throw(F)?.into_iter()).or_throw(F)
     }
 }

@@ -4,9 +4,9 @@ use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 use super::error::{to_js, OrThrow};
-use super::rotation::{read_rotations, JsRotation};
+use super::rotation::{quaternions_xyzw, read_rotations, JsRotation};
 use super::values::{number, numbers};
-use crate::{QuaternionOrder, RotationSpline};
+use crate::RotationSpline;
 
 /// A rotation spline through keyframes with continuous angular velocity and
 /// acceleration (C², like scipy's `RotationSpline`; natural: zero angular
@@ -64,12 +64,7 @@ impl JsRotationSpline {
         const F: &str = "RotationSpline.sample";
         let times =
             numbers("times", "a Float64Array or an array of numbers", &times).or_throw(F)?;
-        let mut out = Vec::with_capacity(4 * times.len());
-        for (i, t) in times.iter().enumerate() {
-            let r = self.inner.at(*t).map_err(|e| e.at_index(i)).or_throw(F)?;
-            out.extend_from_slice(&r.to_quaternion_array(QuaternionOrder::Xyzw));
-        }
-        Ok(Float64Array::from(&out[..]))
+        quaternions_xyzw(self.inner.sample(&times).or_throw(F)?.into_iter()).or_throw(F)
     }
 
     /// The angular velocity at time `t`, world frame (`Ṙ Rᵀ = [ω]×`), in
@@ -99,17 +94,8 @@ impl JsRotationSpline {
         const F: &str = "RotationSpline.angularVelocities";
         let times =
             numbers("times", "a Float64Array or an array of numbers", &times).or_throw(F)?;
-        let mut out = Vec::with_capacity(3 * times.len());
-        for (i, t) in times.iter().enumerate() {
-            out.extend_from_slice(
-                &self
-                    .inner
-                    .angular_velocity(*t)
-                    .map_err(|e| e.at_index(i))
-                    .or_throw(F)?,
-            );
-        }
-        Ok(Float64Array::from(&out[..]))
+        let velocities = self.inner.angular_velocities(&times).or_throw(F)?;
+        Ok(Float64Array::from(velocities.as_flattened()))
     }
 
     /// The angular acceleration at time `t`, world frame, in radians per time unit squared.
