@@ -4,7 +4,7 @@
 // lock the middle ring lies in the outer ring's plane, and the inner ring's
 // axis lines up with the outer ring's.
 import { Rotation } from "../pkg/rotations.js";
-import { mul, viewMatrix, projector, trackSize, begin, AXIS_COLORS } from "./projection.js";
+import { mul, viewMatrix, projector, trackSize, begin, line, AXIS_COLORS } from "./projection.js";
 import { axisVector, isIntrinsic } from "./sequences.js";
 
 const RADII = [1.0, 0.8, 0.6];
@@ -59,12 +59,12 @@ export class GimbalView {
         const a0 = (2 * Math.PI * s) / STEPS, a1 = (2 * Math.PI * (s + 1)) / STEPS;
         const p = mul(m, u.map((c, i) => r * (c * Math.cos(a0) + v[i] * Math.sin(a0))));
         const q = mul(m, u.map((c, i) => r * (c * Math.cos(a1) + v[i] * Math.sin(a1))));
-        items.push({ depth: (p[2] + q[2]) / 2, paint: () => seg(ctx, project(p), project(q), color, 5) });
+        items.push({ depth: (p[2] + q[2]) / 2, paint: () => line(ctx, project(p), project(q), color, 5) });
       }
       for (const sign of [1, -1]) {
         const pin = mul(m, u.map((c) => sign * c * (r + 0.08)));
         const base = mul(m, u.map((c) => sign * c * (r - 0.02)));
-        items.push({ depth: pin[2], paint: () => seg(ctx, project(base), project(pin), "#444", 3) });
+        items.push({ depth: pin[2], paint: () => line(ctx, project(base), project(pin), "#444", 3) });
       }
     }
     items.sort((p, q) => p.depth - q.depth).forEach((it) => it.paint());
@@ -72,14 +72,4 @@ export class GimbalView {
     ctx.fillStyle = "#555";
     ctx.fillText(`outer → inner: ${letters.join(" → ")}`, 8, h - 8);
   }
-}
-
-function seg(ctx, a, b, color, width) {
-  ctx.beginPath();
-  ctx.moveTo(a[0], a[1]);
-  ctx.lineTo(b[0], b[1]);
-  ctx.strokeStyle = color;
-  ctx.lineWidth = width;
-  ctx.lineCap = "round";
-  ctx.stroke();
 }

@@ -1,6 +1,6 @@
 // Drawing helpers shared by the 3D and gimbal views: the fixed camera (a
 // Rotation from the library), matrix-times-vector for projecting points, and
-// a canvas that tracks its CSS size.
+// a canvas that tracks its CSS size, and a line.
 import { Rotation } from "../pkg/rotations.js";
 
 let cameraRotation = null;
@@ -67,6 +67,17 @@ export function begin(canvas) {
   const w = canvas.width / ratio, h = canvas.height / ratio;
   ctx.clearRect(0, 0, w, h);
   return [ctx, w, h];
+}
+
+/** A round-capped line from screen point `a` to `b`. */
+export function line(ctx, a, b, color, width) {
+  ctx.beginPath();
+  ctx.moveTo(a[0], a[1]);
+  ctx.lineTo(b[0], b[1]);
+  ctx.strokeStyle = color;
+  ctx.lineWidth = width;
+  ctx.lineCap = "round";
+  ctx.stroke();
 }
 
 export const AXIS_COLORS = { x: "#d62728", y: "#2ca02c", z: "#1f5fd6" };

@@ -3,7 +3,7 @@
 // turning two mouse positions into an axis and an angle; the rotation itself
 // is composed by the library.
 import { Rotation } from "../pkg/rotations.js";
-import { camera, mul, viewMatrix, projector, trackSize, begin, AXIS_COLORS } from "./projection.js";
+import { camera, mul, viewMatrix, projector, trackSize, begin, line, AXIS_COLORS } from "./projection.js";
 
 const N = [1.1, 0, 0], E = [-1.0, 0, 0.06];
 const T = [0.25, 0, 0.16], B = [0.25, 0, -0.12], L = [0.25, 0.14, 0], R = [0.25, -0.14, 0];
@@ -142,15 +142,5 @@ function polygon(ctx, pts, fill) {
   ctx.fill();
   ctx.strokeStyle = "rgba(0,0,0,0.35)";
   ctx.lineWidth = 0.8;
-  ctx.stroke();
-}
-
-function line(ctx, a, b, color, width) {
-  ctx.beginPath();
-  ctx.moveTo(a[0], a[1]);
-  ctx.lineTo(b[0], b[1]);
-  ctx.strokeStyle = color;
-  ctx.lineWidth = width;
-  ctx.lineCap = "round";
   ctx.stroke();
 }
