@@ -77,7 +77,8 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
 }
 
 /// The common case of shortest-path slerp per lane, for `t` in [0, 1]: the
-/// weights `sin((1−t)Ω)/sin Ω`, `sin(tΩ)/sin Ω`, then normalised. The mask is
+/// weights `sin((1−t)Ω)/sin Ω = cos tΩ − cos Ω · sin tΩ / sin Ω` and
+/// `sin(tΩ)/sin Ω`, then normalised. The mask is
 /// false for lanes that need the general code (the quaternions equal or
 /// nearly so, where |a − b|² needs rescaling).
 #[inline(always)]
@@ -92,11 +93,18 @@ pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (
     let difference = squares([a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w]);
     let sum = squares([a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w]);
     let in_range = |s: R| s.gt(R::splat(1e-290)) & s.lt(R::splat(1e290));
-    let omega = R::splat(2.0) * fastmath::atan2_lanes(difference.sqrt(), sum.sqrt());
-    let s = fastmath::sin_cos_lanes(omega).0;
-    let t = R::splat(t);
-    let wa = fastmath::sin_cos_lanes((R::splat(1.0) - t) * omega).0 / s;
-    let wb = fastmath::sin_cos_lanes(t * omega).0 / s;
+    // |a − b| = 2 sin(Ω/2) and |a + b| = 2 cos(Ω/2), so sin Ω and cos Ω need
+    // no trigonometry (divided by |a − b|² + |a + b|² = 4, up to the inputs'
+    // last-ulp norms); sin((1 − t)Ω) = sin Ω cos tΩ − cos Ω sin tΩ leaves one
+    // sin_cos for the weights.
+    let (d, e) = (difference.sqrt(), sum.sqrt());
+    let omega = R::splat(2.0) * fastmath::atan2_lanes(d, e);
+    let total = difference + sum;
+    let sin_omega = R::splat(2.0) * d * e / total;
+    let cos_omega = (sum - difference) / total;
+    let (sin_t, cos_t) = fastmath::sin_cos_lanes(R::splat(t) * omega);
+    let wb = sin_t / sin_omega;
+    let wa = cos_t - cos_omega * wb;
     let q = Quat {
         w: a.w * wa + b.w * wb,
         x: a.x * wa + b.x * wb,
