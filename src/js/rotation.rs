@@ -554,12 +554,18 @@ impl JsRotation {
     }
 
     /// The canonical quaternion `{w, x, y, z}`, so `JSON.stringify(rotation)` works.
+    ///
+    /// @example
+    /// JSON.stringify(Rotation.identity()); // '{"w":1,"x":0,"y":0,"z":0}'
     #[wasm_bindgen(js_name = toJSON, unchecked_return_type = "Quaternion")]
     pub fn to_json(&self) -> Result<JsValue, JsValue> {
         to_js("toJSON", &self.inner.to_quaternion())
     }
 
-    /// A readable form, e.g. `Rotation(w=1, x=0, y=0, z=0)`.
+    /// A readable form of the canonical quaternion.
+    ///
+    /// @example
+    /// String(Rotation.identity()); // "Rotation(w=1, x=0, y=0, z=0)"
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
         let q = self.inner.to_quaternion();

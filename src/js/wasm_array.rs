@@ -108,6 +108,9 @@ impl JsWasmArray {
     }
 
     /// How many numbers it holds.
+    ///
+    /// @example
+    /// new WasmArray(12).length; // 12
     #[wasm_bindgen(getter)]
     pub fn length(&self) -> usize {
         match &*self.data.borrow() {
@@ -117,6 +120,9 @@ impl JsWasmArray {
     }
 
     /// `"float64"` or `"float32"`.
+    ///
+    /// @example
+    /// new WasmArray(4, "float32").type; // "float32"
     #[wasm_bindgen(getter, js_name = type, unchecked_return_type = "\"float64\" | \"float32\"")]
     pub fn element_type(&self) -> String {
         match &*self.data.borrow() {

@@ -5,6 +5,8 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { dirname, join } from "node:path";
 import init, {
   Rotation,
   Slerp,
@@ -226,4 +228,37 @@ test("WasmArray: zero-copy batch work in wasm memory", () => {
   assert.throws(() => convertInto(input, "quaternion", new WasmArray(5), "matrix"), { name: "TypeError", message: "convertInto: output needs 900 numbers, got 5" });
   assert.throws(() => convertInto(q, "quaternion", output, "matrix"), { name: "TypeError", message: /^convertInto: input must be a WasmArray/ });
   for (const a of [input, output, q32, m32, product, rotated]) a.free();
+});
+
+test("every exported class, function, method and getter of the .d.ts has JSDoc with an @example", () => {
+  // The installed package's declarations, found through its package.json.
+  const root = dirname(createRequire(import.meta.url).resolve("rotations/package.json"));
+  const text = readFileSync(join(root, "node", "rotations.d.ts"), "utf8");
+  let doc = null;
+  let inComment = false;
+  let inType = false; // the fields of an object type are data, not API
+  const missing = [];
+  let declarations = 0;
+  for (const line of text.split("\n")) {
+    const trimmed = line.trim();
+    if (trimmed.startsWith("/**")) { inComment = true; doc = ""; }
+    if (inComment) {
+      doc += trimmed + "\n";
+      if (trimmed.endsWith("*/")) inComment = false;
+      continue;
+    }
+    if (inType) { inType = trimmed !== "};"; doc = null; continue; }
+    if (trimmed.startsWith("export type")) { inType = trimmed.endsWith("{"); doc = null; continue; }
+    if (trimmed === "" || trimmed.startsWith("//") || trimmed === "}") continue;
+    // wasm-bindgen's own members, undocumented by design.
+    if (/^(private constructor\(\)|free\(\): void|\[Symbol\.dispose\]\(\): void);$/.test(trimmed)) { doc = null; continue; }
+    const declaration = trimmed.match(/^(?:export (?:function|class) (\w+)|(?:static |readonly )*(\w+)\s*[(:<])/);
+    if (declaration) {
+      declarations++;
+      if (!doc || !doc.includes("@example")) missing.push(declaration[1] ?? declaration[2]);
+    }
+    doc = null;
+  }
+  assert.ok(declarations > 50, `only ${declarations} declarations found: the parser no longer matches the .d.ts`);
+  assert.deepEqual(missing, [], `without an @example: ${missing.join(", ")}`);
 });
