@@ -340,10 +340,7 @@ pub(crate) fn compose_loop<T: Element>(
                 && f64x2::all(plain)
                 && f64x2::all(!unit.w.eq(f64x2::splat(0.0)));
             if ok {
-                let c = canonical_lanes(unit);
-                let [x, y, z, w] = [c.x, c.y, c.z, c.w].map(lanes);
-                store(&mut target[0], [x[0], y[0], z[0], w[0]]);
-                store(&mut target[1], [x[1], y[1], z[1], w[1]]);
+                store_canonical_pair(target, unit, QuaternionOrder::Xyzw);
             } else {
                 let [t0, t1] = target;
                 single(i, t0)?;
@@ -468,10 +465,7 @@ pub(crate) fn slerp_loop<T: Element>(
             let (qb, plain_b) = normalize_lanes(quaternion_pair(read(&b[i]), read(&b[j])));
             let (q, plain) = shortest_slerp_lanes(qa, qb, t);
             if f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0))) {
-                let c = canonical_lanes(q);
-                let [x, y, z, w] = [c.x, c.y, c.z, c.w].map(lanes);
-                store(&mut target[0], [x[0], y[0], z[0], w[0]]);
-                store(&mut target[1], [x[1], y[1], z[1], w[1]]);
+                store_canonical_pair(target, q, QuaternionOrder::Xyzw);
             } else {
                 let [t0, t1] = target;
                 single(i, t0)?;

@@ -11,7 +11,7 @@
 //! Run with `--nocapture` to see the worst error per category and operation.
 
 mod reference;
-use reference::geodesic_error;
+use reference::{geodesic_error, read_fixture};
 
 use std::collections::BTreeMap;
 
@@ -35,12 +35,6 @@ struct Case {
     gimbal_lock: Option<bool>,
     truth_hi: [f64; 4],
     truth_lo: [f64; 4],
-}
-
-fn load() -> Fixture {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/accuracy.json");
-    let text = std::fs::read_to_string(path).expect("the fixture is committed");
-    serde_json::from_str(&text).expect("the fixture is valid JSON")
 }
 
 fn quaternion(w: &[f64]) -> Rotation {
@@ -137,7 +131,7 @@ fn run(case: &Case) -> (Rotation, Option<bool>) {
 
 #[test]
 fn every_fixture_case_is_within_2e_15_radians() {
-    let fixture = load();
+    let fixture: Fixture = read_fixture("accuracy.json");
     assert!(fixture.digits >= 40);
     assert!(
         fixture.cases.len() > 1000,

@@ -6,7 +6,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod reference;
-use reference::geodesic_error;
+use reference::{geodesic_error, read_fixture};
 
 use rotations::batch::{convert, slerp_quaternions, ConvertOptions, Format};
 use rotations::{Quaternion, Rotation};
@@ -33,8 +33,7 @@ fn xyzw(q: &[f64]) -> [f64; 4] {
 
 #[test]
 fn batch_kernels_are_as_exact_as_the_scalar_api() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/accuracy.json");
-    let fixture: Fixture = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let fixture: Fixture = read_fixture("accuracy.json");
     let options = ConvertOptions::default();
     let quaternion = Format::parse("quaternion").unwrap();
     let matrix = Format::parse("matrix").unwrap();

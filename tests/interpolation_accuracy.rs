@@ -12,7 +12,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 mod reference;
-use reference::geodesic_error;
+use reference::{geodesic_error, read_fixture};
 
 use std::collections::BTreeMap;
 
@@ -38,11 +38,7 @@ struct Case {
 
 #[test]
 fn keyframe_slerp_and_the_spline_match_the_high_precision_reference() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/interpolation.json"
-    );
-    let fixture: Fixture = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let fixture: Fixture = read_fixture("interpolation.json");
     let mut worst: BTreeMap<(String, String), (f64, f64)> = BTreeMap::new();
     let mut failures = Vec::new();
     for (index, case) in fixture.cases.iter().enumerate() {

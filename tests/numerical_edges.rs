@@ -27,7 +27,7 @@
 //! Run with `--nocapture` for the worst error per category and operation.
 
 mod reference;
-use reference::geodesic_error;
+use reference::{geodesic_error, read_fixture};
 
 use std::collections::BTreeMap;
 
@@ -51,12 +51,6 @@ struct Case {
     degrees: Option<bool>,
     truth_hi: [f64; 4],
     truth_lo: [f64; 4],
-}
-
-fn load() -> Fixture {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/edges.json");
-    serde_json::from_str(&std::fs::read_to_string(path).expect("the fixture is committed"))
-        .expect("valid JSON")
 }
 
 fn wxyz(w: &[f64]) -> Rotation {
@@ -195,7 +189,7 @@ fn budget(case: &Case) -> f64 {
 
 #[test]
 fn every_edge_case_is_within_its_budget() {
-    let fixture = load();
+    let fixture: Fixture = read_fixture("edges.json");
     assert!(fixture.cases.len() > 300, "{} cases", fixture.cases.len());
     let mut worst: BTreeMap<(String, String), (f64, f64, usize)> = BTreeMap::new();
     let mut failures = Vec::new();

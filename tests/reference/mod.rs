@@ -3,6 +3,14 @@
 #![allow(dead_code)]
 
 use rotations::Rotation;
+use serde::de::DeserializeOwned;
+
+/// A committed fixture of `tests/fixtures/`, e.g. `read_fixture("accuracy.json")`.
+pub fn read_fixture<T: DeserializeOwned>(name: &str) -> T {
+    let path = format!("{}/tests/fixtures/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
 
 /// The geodesic angle (rad) between `r` and the true rotation, a unit
 /// quaternion w,x,y,z given as a double-double `hi + lo` (the fixtures'
