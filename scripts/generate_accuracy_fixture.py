@@ -95,7 +95,9 @@ from collections import Counter
 from pathlib import Path
 
 from mpmath import mp, mpf
-from mpmath.libmp import to_float
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from exact_algebra import canonical, f64, qmul, qneg, qnorm, qnormalize, quat_to_matrix, split_dd  # noqa: E402,F401
 
 DIGITS = 40
 SEED = 20261213
@@ -173,71 +175,21 @@ def exact(x: float) -> mpf:
     return mpf(x)
 
 
-def f64(x) -> float:
-    """Round an mpf to the nearest f64 (ties to even), checked."""
-    x = mpf(x)
-    r = to_float(x._mpf_, rnd="n")
-    assert math.isfinite(r)
-    assert abs(x - mpf(r)) <= mpf(math.ulp(r)) / 2, (x, r)
-    return r
-
-
 def clean(values):
     """Set the components below TINY (round-off level at 40 digits) to exactly 0."""
     return tuple(mpf(0) if abs(c) < TINY else c for c in values)
-
-
-def split_dd(c: mpf) -> tuple[float, float]:
-    hi = f64(c)
-    lo = f64(c - mpf(hi))
-    return hi, lo
 
 
 # ---------------------------------------------------------------------------
 # exact quaternion and matrix algebra (tuples of mpf)
 
 
-def qmul(p, q):
-    pw, px, py, pz = p
-    qw, qx, qy, qz = q
-    return (
-        pw * qw - px * qx - py * qy - pz * qz,
-        pw * qx + px * qw + py * qz - pz * qy,
-        pw * qy - px * qz + py * qw + pz * qx,
-        pw * qz + px * qy - py * qx + pz * qw,
-    )
-
-
 def qconj(q):
     return (q[0], -q[1], -q[2], -q[3])
 
 
-def qneg(q):
-    return tuple(-c for c in q)
-
-
 def qdot(p, q):
     return sum(a * b for a, b in zip(p, q))
-
-
-def qnorm(q):
-    return mp.sqrt(sum(c * c for c in q))
-
-
-def qnormalize(q):
-    n = qnorm(q)
-    assert n > 0
-    return tuple(c / n for c in q)
-
-
-def canonical(q):
-    """w > 0; for w == 0 the first non-zero of x, y, z positive."""
-    for c in q:
-        if c > 0:
-            return tuple(q)
-        if c < 0:
-            return qneg(q)
-    raise AssertionError("zero quaternion")
 
 
 def angle_between(p, q):
@@ -247,16 +199,6 @@ def angle_between(p, q):
     a = qnorm(tuple(x - y for x, y in zip(p, q)))
     b = qnorm(tuple(x + y for x, y in zip(p, q)))
     return 4 * mp.atan2(a, b)  # the angle on S^3 is 2 atan2(a, b); in SO(3) twice that
-
-
-def quat_to_matrix(q):
-    """Rotation matrix (rows) of a unit quaternion, Hamilton, column vectors."""
-    w, x, y, z = q
-    return [
-        [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z],
-    ]
 
 
 def matmul(a, b):

@@ -57,7 +57,9 @@ from collections import Counter
 from pathlib import Path
 
 from mpmath import mp, mpf
-from mpmath.libmp import to_float
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from exact_algebra import canonical, f64, qmul, qnormalize, quat_to_matrix, split_dd  # noqa: E402
 
 SEED = 20261214
 ROOT = Path(__file__).resolve().parent.parent
@@ -67,48 +69,6 @@ NORMAL_DIGITS = 60
 DEEP_DIGITS = 420  # subnormal and huge-angle cases
 
 SEQUENCES = ("ZYX", "zyx", "XYZ", "ZYZ", "zxz", "YXY")
-
-
-def f64(x) -> float:
-    x = mpf(x)
-    r = to_float(x._mpf_, rnd="n")
-    assert math.isfinite(r), x
-    return r
-
-
-def split_dd(c):
-    hi = f64(c)
-    lo = f64(c - mpf(hi))
-    return hi, lo
-
-
-def qmul(p, q):
-    pw, px, py, pz = p
-    qw, qx, qy, qz = q
-    return (pw * qw - px * qx - py * qy - pz * qz, pw * qx + px * qw + py * qz - pz * qy,
-            pw * qy - px * qz + py * qw + pz * qx, pw * qz + px * qy - py * qx + pz * qw)
-
-
-def qnormalize(q):
-    n = mp.sqrt(sum(c * c for c in q))
-    assert n > 0
-    return tuple(c / n for c in q)
-
-
-def canonical(q):
-    for c in q:
-        if c > 0:
-            return tuple(q)
-        if c < 0:
-            return tuple(-x for x in q)
-    raise AssertionError("zero quaternion")
-
-
-def quat_to_matrix(q):
-    w, x, y, z = q
-    return [[w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]]
 
 
 def elementary(axis, t):
