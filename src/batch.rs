@@ -350,7 +350,8 @@ fn shift(error: Error, offset: usize) -> Error {
 
 /// Runs an `f64` kernel over `f32` (or any element type) data a chunk at a
 /// time. `kernel(a, na, b, nb, out)` gets the chunk's elements of each input
-/// (a single broadcast element stays single).
+/// (a single broadcast element stays single), and must write its elements in
+/// order: when it fails at element i, elements 0..i are written.
 fn chunked<T: Element>(
     (a, sa, na): (&[T], usize, usize),
     (b, sb, nb): (&[T], usize, usize),
@@ -377,26 +378,19 @@ fn chunked<T: Element>(
         );
         widen(&a[oa * sa..(oa + ca) * sa], &mut wide_a[..ca * sa]);
         widen(&b[ob * sb..(ob + cb) * sb], &mut wide_b[..cb * sb]);
-        let mut run = |count: usize, out: &mut [f64]| {
-            let (ca, cb) = (
-                if na == 1 { 1 } else { count },
-                if nb == 1 { 1 } else { count },
-            );
-            kernel(
-                &wide_a[..ca * sa],
-                ca,
-                &wide_b[..cb * sb],
-                cb,
-                &mut out[..count * so],
-            )
-        };
-        if let Err(e) = run(count, &mut wide_out) {
-            // The elements before the bad one are valid: the first error is
-            // theirs if one of their results is beyond T's range.
+        let result = kernel(
+            &wide_a[..ca * sa],
+            ca,
+            &wide_b[..cb * sb],
+            cb,
+            &mut wide_out[..count * so],
+        );
+        if let Err(e) = result {
+            // Kernels write their elements in order, so the results before
+            // the bad element are in `wide_out`: the first error is theirs
+            // if one of them is beyond T's range.
             let before = e.index().unwrap_or(0).min(count);
-            if before > 0 && run(before, &mut wide_out).is_ok() {
-                narrow::<T>(&wide_out[..before * so], so, start, &mut [])?;
-            }
+            narrow::<T>(&wide_out[..before * so], so, start, &mut [])?;
             return Err(shift(e, start));
         }
         narrow(
