@@ -19,7 +19,6 @@ use crate::matrix::MatrixLayout;
 use crate::matrix::{
     matrix_lanes, matrix_of_quaternion, plain_matrix_lanes, shepperd_column_lanes,
 };
-use crate::rotation::Quaternion;
 use crate::rotation::{canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_lanes};
 use crate::rotation::{QuaternionOrder, Rotation};
 
@@ -61,14 +60,37 @@ fn paired<I, O>(
     Ok(())
 }
 
-/// Two quaternions as lanes.
+/// Number `k` of elements `a` and `b` as lanes, read where they are: copying
+/// the elements into arrays first made LLVM spill them to the stack and read
+/// them back as vectors, which stalls store-to-load forwarding (about 40% of
+/// the matrix → quaternion time in wasm).
 #[inline(always)]
-fn quaternion_pair(a: Quaternion, b: Quaternion) -> Quat<f64x2> {
+fn lanes_at<T: Element, const N: usize>(a: &[T; N], b: &[T; N], k: usize) -> f64x2 {
+    pair(a[k].to_f64(), b[k].to_f64())
+}
+
+/// Two quaternions stored in `order` as lanes.
+#[inline(always)]
+fn quaternion_pair<T: Element>(a: &[T; 4], b: &[T; 4], order: QuaternionOrder) -> Quat<f64x2> {
+    let [w, x, y, z] = match order {
+        QuaternionOrder::Xyzw => [3, 0, 1, 2],
+        QuaternionOrder::Wxyz => [0, 1, 2, 3],
+    };
     Quat {
-        w: pair(a.w, b.w),
-        x: pair(a.x, b.x),
-        y: pair(a.y, b.y),
-        z: pair(a.z, b.z),
+        w: lanes_at(a, b, w),
+        x: lanes_at(a, b, x),
+        y: lanes_at(a, b, y),
+        z: lanes_at(a, b, z),
+    }
+}
+
+/// Stores lane 0 of each number in `a` and lane 1 in `b`.
+#[inline(always)]
+fn store_lanes<T: Element, const N: usize>(a: &mut [T; N], b: &mut [T; N], values: [f64x2; N]) {
+    for (k, v) in values.into_iter().enumerate() {
+        let [va, vb] = lanes(v);
+        a[k] = T::from_f64(va);
+        b[k] = T::from_f64(vb);
     }
 }
 
@@ -79,14 +101,9 @@ fn plain_pair(q: Quat<f64x2>) -> bool {
     f64x2::all(n2.gt(f64x2::splat(1e-290)) & n2.lt(f64x2::splat(1e290)))
 }
 
-/// Lane `l` of a matrix of lanes.
+/// A matrix's nine numbers in storage order.
 #[inline(always)]
-fn matrix_lane(m: [[f64x2; 3]; 3], l: usize) -> [[f64; 3]; 3] {
-    m.map(|row| row.map(|v| lanes(v)[l]))
-}
-
-#[inline(always)]
-fn matrix_out(m: [[f64; 3]; 3], column_major: bool) -> [f64; 9] {
+fn matrix_out<R: Copy>(m: [[R; 3]; 3], column_major: bool) -> [R; 9] {
     if column_major {
         [
             m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2],
@@ -100,20 +117,18 @@ fn matrix_out(m: [[f64; 3]; 3], column_major: bool) -> [f64; 9] {
 
 /// Stores two lanes of quaternions in canonical sign, in `order`.
 #[inline(always)]
-fn store_canonical_pair<T: Element>(target: &mut [[T; 4]], q: Quat<f64x2>, order: QuaternionOrder) {
+fn store_canonical_pair<T: Element>(
+    target: &mut [[T; 4]; 2],
+    q: Quat<f64x2>,
+    order: QuaternionOrder,
+) {
     let c = canonical_lanes(q);
-    let [w, x, y, z] = [c.w, c.x, c.y, c.z].map(lanes);
-    for l in 0..2 {
-        store(
-            &mut target[l],
-            order.write(Quaternion {
-                w: w[l],
-                x: x[l],
-                y: y[l],
-                z: z[l],
-            }),
-        );
-    }
+    let [t0, t1] = target;
+    let values = match order {
+        QuaternionOrder::Xyzw => [c.x, c.y, c.z, c.w],
+        QuaternionOrder::Wxyz => [c.w, c.x, c.y, c.z],
+    };
+    store_lanes(t0, t1, values);
 }
 
 #[inline(always)]
@@ -134,14 +149,13 @@ fn quaternions_to_matrices<T: Element>(
     paired(
         input,
         output,
-        |source, target| {
-            let q = quaternion_pair(order.read(load(&source[0])), order.read(load(&source[1])));
+        move |source, target| {
+            let q = quaternion_pair(&source[0], &source[1], order);
             if !plain_pair(q) {
                 return false;
             }
-            let m = matrix_lanes(q);
-            store(&mut target[0], matrix_out(matrix_lane(m, 0), column_major));
-            store(&mut target[1], matrix_out(matrix_lane(m, 1), column_major));
+            let [t0, t1] = target;
+            store_lanes(t0, t1, matrix_out(matrix_lanes(q), column_major));
             true
         },
         |i, source, target| {
@@ -173,13 +187,12 @@ fn matrices_to_quaternions<T: Element>(
     paired(
         input,
         output,
-        |source, target| {
-            let (ma, mb) = (
-                matrix_in(load(&source[0]), column_major),
-                matrix_in(load(&source[1]), column_major),
-            );
-            let m: [[f64x2; 3]; 3] =
-                std::array::from_fn(|r| std::array::from_fn(|c| pair(ma[r][c], mb[r][c])));
+        move |source, target| {
+            let at = |r: usize, c: usize| {
+                let k = if column_major { 3 * c + r } else { 3 * r + c };
+                lanes_at(&source[0], &source[1], k)
+            };
+            let m: [[f64x2; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
             if !(tolerance.is_finite() && f64x2::all(plain_matrix_lanes(m, tolerance, rounding))) {
                 return false;
             }
@@ -211,12 +224,11 @@ fn eulers_to_quaternions<T: Element>(
     paired(
         input,
         output,
-        |source, target| {
-            let (a, b) = (
-                load(&source[0]).map(|x| unit.to_radians(x)),
-                load(&source[1]).map(|x| unit.to_radians(x)),
-            );
-            let angles = [0, 1, 2].map(|k| pair(a[k], b[k]));
+        move |source, target| {
+            let angles = [0, 1, 2].map(|k| {
+                let [a, b] = lanes(lanes_at(&source[0], &source[1], k));
+                pair(unit.to_radians(a), unit.to_radians(b))
+            });
             let halves = angles.map(|x| x * f64x2::splat(0.5));
             if !halves.iter().all(|h| f64x2::all(sin_cos_applies(*h))) {
                 return false; // non-finite or huge: the scalar path names or reduces them
@@ -248,9 +260,8 @@ fn quaternions_to_eulers<T: Element>(
     paired(
         input,
         output,
-        |source, target| {
-            let q = quaternion_pair(order.read(load(&source[0])), order.read(load(&source[1])));
-            let (q, plain) = normalize_lanes(q);
+        move |source, target| {
+            let (q, plain) = normalize_lanes(quaternion_pair(&source[0], &source[1], order));
             if !f64x2::all(plain) {
                 return false;
             }
@@ -331,9 +342,8 @@ pub(crate) fn compose_loop<T: Element>(
         let (pairs, _) = output.as_chunks_mut::<2>();
         for (k, target) in pairs.iter_mut().enumerate() {
             let (i, j) = (2 * k, 2 * k + 1);
-            let read = |v: &[T; 4]| QuaternionOrder::Xyzw.read(load(v));
-            let qa = quaternion_pair(read(&a[i]), read(&a[j]));
-            let qb = quaternion_pair(read(&b[i]), read(&b[j]));
+            let qa = quaternion_pair(&a[i], &a[j], QuaternionOrder::Xyzw);
+            let qb = quaternion_pair(&b[i], &b[j], QuaternionOrder::Xyzw);
             let (unit, plain) = normalize_lanes(qa.mul(qb));
             let ok = plain_pair(qa)
                 && plain_pair(qb)
@@ -397,10 +407,8 @@ pub(crate) fn rotate_loop<T: Element>(
         let (pairs, _) = output.as_chunks_mut::<2>();
         for (k, target) in pairs.iter_mut().enumerate() {
             let (i, j) = (2 * k, 2 * k + 1);
-            let read = |v: &[T; 4]| QuaternionOrder::Xyzw.read(load(v));
-            let quaternion = quaternion_pair(read(&q[i]), read(&q[j]));
-            let (vi, vj) = (load(&v[i]), load(&v[j]));
-            let vector = [0, 1, 2].map(|c| pair(vi[c], vj[c]));
+            let quaternion = quaternion_pair(&q[i], &q[j], QuaternionOrder::Xyzw);
+            let vector = [0, 1, 2].map(|c| lanes_at(&v[i], &v[j], c));
             // Plain: finite (x − x = 0), far from overflow and underflow.
             let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
             let zero = f64x2::splat(0.0);
@@ -412,14 +420,11 @@ pub(crate) fn rotate_loop<T: Element>(
             let n2 = quaternion.norm_squared();
             let moderate = n2.gt(f64x2::splat(ROTATE_MIN)) & n2.lt(f64x2::splat(ROTATE_MAX));
             if f64x2::all(moderate & finite & in_range) {
-                let rotated = rotate_lanes(quaternion, vector).map(|x| lanes(x.positive_zero()));
-                store(
-                    &mut target[0],
-                    [rotated[0][0], rotated[1][0], rotated[2][0]],
-                );
-                store(
-                    &mut target[1],
-                    [rotated[0][1], rotated[1][1], rotated[2][1]],
+                let [t0, t1] = target;
+                store_lanes(
+                    t0,
+                    t1,
+                    rotate_lanes(quaternion, vector).map(|x| x.positive_zero()),
                 );
             } else {
                 let [t0, t1] = target;
@@ -460,9 +465,9 @@ pub(crate) fn slerp_loop<T: Element>(
         let (pairs, _) = output.as_chunks_mut::<2>();
         for (k, target) in pairs.iter_mut().enumerate() {
             let (i, j) = (2 * k, 2 * k + 1);
-            let read = |v: &[T; 4]| QuaternionOrder::Xyzw.read(load(v));
-            let (qa, plain_a) = normalize_lanes(quaternion_pair(read(&a[i]), read(&a[j])));
-            let (qb, plain_b) = normalize_lanes(quaternion_pair(read(&b[i]), read(&b[j])));
+            let xyzw = QuaternionOrder::Xyzw;
+            let (qa, plain_a) = normalize_lanes(quaternion_pair(&a[i], &a[j], xyzw));
+            let (qb, plain_b) = normalize_lanes(quaternion_pair(&b[i], &b[j], xyzw));
             let (q, plain) = shortest_slerp_lanes(qa, qb, t);
             if f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0))) {
                 store_canonical_pair(target, q, QuaternionOrder::Xyzw);
