@@ -186,202 +186,244 @@ function objectApi(op, d) {
 // A hand-written loop over Float64Array: the straightforward correct formulas
 // (unit quaternions in; Shepperd's branch for matrix -> quaternion; slerp with the
 // shortest-path flip and a lerp fallback when nearly equal; asin for the pitch).
+// Each loop is a top-level function of its arrays, as a user would write it. The
+// loops used to be closures over the arrays, created again for every size; V8
+// then stops specialising on the closure's context, and quaternion -> matrix ran
+// at 8.2 ns instead of 4.1 in a standalone run: a handicap for the peers.
+function plainQuaternionsToMatrices(q, o, n) {
+  for (let i = 0; i < n; i++) {
+    const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3], j = 9 * i;
+    const x2 = x + x, y2 = y + y, z2 = z + z;
+    const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
+    const wx = w * x2, wy = w * y2, wz = w * z2;
+    o[j] = 1 - (yy + zz); o[j + 1] = xy - wz; o[j + 2] = xz + wy;
+    o[j + 3] = xy + wz; o[j + 4] = 1 - (xx + zz); o[j + 5] = yz - wx;
+    o[j + 6] = xz - wy; o[j + 7] = yz + wx; o[j + 8] = 1 - (xx + yy);
+  }
+  return o;
+}
+function plainMatricesToQuaternions(m, o, n) {
+  for (let i = 0; i < n; i++) {
+    const j = 9 * i;
+    const m00 = m[j], m01 = m[j + 1], m02 = m[j + 2], m10 = m[j + 3], m11 = m[j + 4];
+    const m12 = m[j + 5], m20 = m[j + 6], m21 = m[j + 7], m22 = m[j + 8];
+    const tr = m00 + m11 + m22;
+    let x, y, z, w;
+    if (tr > 0) {
+      const s = 0.5 / Math.sqrt(tr + 1);
+      w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
+    } else if (m00 > m11 && m00 > m22) {
+      const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
+      w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
+    } else if (m11 > m22) {
+      const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
+      w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
+    } else {
+      const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
+      w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
+    }
+    o[4 * i] = x; o[4 * i + 1] = y; o[4 * i + 2] = z; o[4 * i + 3] = w;
+  }
+  return o;
+}
+function plainCompose(q, q2, o, n) {
+  for (let i = 0; i < n; i++) {
+    const j = 4 * i;
+    const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
+    const bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
+    o[j] = aw * bx + ax * bw + ay * bz - az * by;
+    o[j + 1] = aw * by - ax * bz + ay * bw + az * bx;
+    o[j + 2] = aw * bz + ax * by - ay * bx + az * bw;
+    o[j + 3] = aw * bw - ax * bx - ay * by - az * bz;
+  }
+  return o;
+}
+function plainRotate(q, v, o, n) {
+  for (let i = 0; i < n; i++) {
+    const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
+    const vx = v[3 * i], vy = v[3 * i + 1], vz = v[3 * i + 2];
+    const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
+    o[3 * i] = vx + w * tx + (y * tz - z * ty);
+    o[3 * i + 1] = vy + w * ty + (z * tx - x * tz);
+    o[3 * i + 2] = vz + w * tz + (x * ty - y * tx);
+  }
+  return o;
+}
+function plainSlerp(q, q2, o, n) {
+  for (let i = 0; i < n; i++) {
+    const j = 4 * i;
+    const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
+    let bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
+    let dot = ax * bx + ay * by + az * bz + aw * bw;
+    if (dot < 0) { dot = -dot; bx = -bx; by = -by; bz = -bz; bw = -bw; }
+    let s0, s1;
+    if (dot > 0.9995) {
+      s0 = 1 - T; s1 = T;
+    } else {
+      const omega = Math.acos(dot), sin = Math.sin(omega);
+      s0 = Math.sin((1 - T) * omega) / sin; s1 = Math.sin(T * omega) / sin;
+    }
+    let x = s0 * ax + s1 * bx, y = s0 * ay + s1 * by, z = s0 * az + s1 * bz, w = s0 * aw + s1 * bw;
+    const inv = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+    o[j] = x * inv; o[j + 1] = y * inv; o[j + 2] = z * inv; o[j + 3] = w * inv;
+  }
+  return o;
+}
+function plainEulerToQuaternions(e, o, n) {
+  for (let i = 0; i < n; i++) {
+    const a = 0.5 * e[3 * i], b = 0.5 * e[3 * i + 1], c = 0.5 * e[3 * i + 2];
+    const ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b);
+    const cc = Math.cos(c), sc = Math.sin(c);
+    // qz(a) qy(b) qx(c)
+    o[4 * i] = ca * cb * sc - sa * sb * cc;
+    o[4 * i + 1] = ca * sb * cc + sa * cb * sc;
+    o[4 * i + 2] = sa * cb * cc - ca * sb * sc;
+    o[4 * i + 3] = ca * cb * cc + sa * sb * sc;
+  }
+  return o;
+}
+function plainQuaternionsToEuler(q, o, n) {
+  for (let i = 0; i < n; i++) {
+    const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
+    const sinb = 2 * (w * y - x * z);
+    o[3 * i] = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+    o[3 * i + 1] = Math.asin(sinb > 1 ? 1 : sinb < -1 ? -1 : sinb);
+    o[3 * i + 2] = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+  }
+  return o;
+}
 function plainJs(op, d) {
   const { q, q2, m, v, e } = d.f64;
   const n = d.n;
   switch (op) {
-    case "q2m": { const o = d.out[9]; return () => {
-      for (let i = 0; i < n; i++) {
-        const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3], j = 9 * i;
-        const x2 = x + x, y2 = y + y, z2 = z + z;
-        const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
-        const wx = w * x2, wy = w * y2, wz = w * z2;
-        o[j] = 1 - (yy + zz); o[j + 1] = xy - wz; o[j + 2] = xz + wy;
-        o[j + 3] = xy + wz; o[j + 4] = 1 - (xx + zz); o[j + 5] = yz - wx;
-        o[j + 6] = xz - wy; o[j + 7] = yz + wx; o[j + 8] = 1 - (xx + yy);
-      }
-      return o;
-    }; }
-    case "m2q": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) {
-        const j = 9 * i;
-        const m00 = m[j], m01 = m[j + 1], m02 = m[j + 2], m10 = m[j + 3], m11 = m[j + 4];
-        const m12 = m[j + 5], m20 = m[j + 6], m21 = m[j + 7], m22 = m[j + 8];
-        const tr = m00 + m11 + m22;
-        let x, y, z, w;
-        if (tr > 0) {
-          const s = 0.5 / Math.sqrt(tr + 1);
-          w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
-        } else if (m00 > m11 && m00 > m22) {
-          const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
-          w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
-        } else if (m11 > m22) {
-          const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
-          w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
-        } else {
-          const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
-          w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
-        }
-        o[4 * i] = x; o[4 * i + 1] = y; o[4 * i + 2] = z; o[4 * i + 3] = w;
-      }
-      return o;
-    }; }
-    case "qmul": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) {
-        const j = 4 * i;
-        const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
-        const bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
-        o[j] = aw * bx + ax * bw + ay * bz - az * by;
-        o[j + 1] = aw * by - ax * bz + ay * bw + az * bx;
-        o[j + 2] = aw * bz + ax * by - ay * bx + az * bw;
-        o[j + 3] = aw * bw - ax * bx - ay * by - az * bz;
-      }
-      return o;
-    }; }
-    case "rotate": { const o = d.out[3]; return () => {
-      for (let i = 0; i < n; i++) {
-        const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
-        const vx = v[3 * i], vy = v[3 * i + 1], vz = v[3 * i + 2];
-        const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
-        o[3 * i] = vx + w * tx + (y * tz - z * ty);
-        o[3 * i + 1] = vy + w * ty + (z * tx - x * tz);
-        o[3 * i + 2] = vz + w * tz + (x * ty - y * tx);
-      }
-      return o;
-    }; }
-    case "slerp": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) {
-        const j = 4 * i;
-        const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
-        let bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
-        let dot = ax * bx + ay * by + az * bz + aw * bw;
-        if (dot < 0) { dot = -dot; bx = -bx; by = -by; bz = -bz; bw = -bw; }
-        let s0, s1;
-        if (dot > 0.9995) {
-          s0 = 1 - T; s1 = T;
-        } else {
-          const omega = Math.acos(dot), sin = Math.sin(omega);
-          s0 = Math.sin((1 - T) * omega) / sin; s1 = Math.sin(T * omega) / sin;
-        }
-        let x = s0 * ax + s1 * bx, y = s0 * ay + s1 * by, z = s0 * az + s1 * bz, w = s0 * aw + s1 * bw;
-        const inv = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-        o[j] = x * inv; o[j + 1] = y * inv; o[j + 2] = z * inv; o[j + 3] = w * inv;
-      }
-      return o;
-    }; }
-    case "e2q": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) {
-        const a = 0.5 * e[3 * i], b = 0.5 * e[3 * i + 1], c = 0.5 * e[3 * i + 2];
-        const ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b);
-        const cc = Math.cos(c), sc = Math.sin(c);
-        // qz(a) qy(b) qx(c)
-        o[4 * i] = ca * cb * sc - sa * sb * cc;
-        o[4 * i + 1] = ca * sb * cc + sa * cb * sc;
-        o[4 * i + 2] = sa * cb * cc - ca * sb * sc;
-        o[4 * i + 3] = ca * cb * cc + sa * sb * sc;
-      }
-      return o;
-    }; }
-    case "q2e": { const o = d.out[3]; return () => {
-      for (let i = 0; i < n; i++) {
-        const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
-        const sinb = 2 * (w * y - x * z);
-        o[3 * i] = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-        o[3 * i + 1] = Math.asin(sinb > 1 ? 1 : sinb < -1 ? -1 : sinb);
-        o[3 * i + 2] = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-      }
-      return o;
-    }; }
+    case "q2m": { const o = d.out[9]; return () => plainQuaternionsToMatrices(q, o, n); }
+    case "m2q": { const o = d.out[4]; return () => plainMatricesToQuaternions(m, o, n); }
+    case "qmul": { const o = d.out[4]; return () => plainCompose(q, q2, o, n); }
+    case "rotate": { const o = d.out[3]; return () => plainRotate(q, v, o, n); }
+    case "slerp": { const o = d.out[4]; return () => plainSlerp(q, q2, o, n); }
+    case "e2q": { const o = d.out[4]; return () => plainEulerToQuaternions(e, o, n); }
+    case "q2e": { const o = d.out[3]; return () => plainQuaternionsToEuler(q, o, n); }
   }
   return null;
 }
 
 // gl-matrix (float64 mode): scratch objects filled from the flat arrays, the
-// library call, the result copied out. It has no quaternion -> Euler.
+// library call, the result copied out. It has no quaternion -> Euler. Top-level
+// loops of their arrays, like the plain JS ones.
+const gl = {
+  qa: quat.create(), qb: quat.create(), qo: quat.create(), m3: mat3.create(),
+  va: vec3.create(), vo: vec3.create(),
+};
+function glLoad4(dst, src, j) { dst[0] = src[j]; dst[1] = src[j + 1]; dst[2] = src[j + 2]; dst[3] = src[j + 3]; }
+function glStore(o, src, j, k) { for (let c = 0; c < k; c++) o[j + c] = src[c]; }
+function glQuaternionsToMatrices(q, o, n) {
+  const { qa, m3 } = gl;
+  for (let i = 0; i < n; i++) { glLoad4(qa, q, 4 * i); mat3.fromQuat(m3, qa); glStore(o, m3, 9 * i, 9); }
+  return o;
+}
+function glMatricesToQuaternions(mc, o, n) {
+  const { qo, m3 } = gl;
+  for (let i = 0; i < n; i++) {
+    for (let c = 0; c < 9; c++) m3[c] = mc[9 * i + c];
+    quat.fromMat3(qo, m3); glStore(o, qo, 4 * i, 4);
+  }
+  return o;
+}
+function glCompose(q, q2, o, n) {
+  const { qa, qb, qo } = gl;
+  for (let i = 0; i < n; i++) { glLoad4(qa, q, 4 * i); glLoad4(qb, q2, 4 * i); quat.multiply(qo, qa, qb); glStore(o, qo, 4 * i, 4); }
+  return o;
+}
+function glRotate(q, v, o, n) {
+  const { qa, va, vo } = gl;
+  for (let i = 0; i < n; i++) {
+    glLoad4(qa, q, 4 * i); va[0] = v[3 * i]; va[1] = v[3 * i + 1]; va[2] = v[3 * i + 2];
+    vec3.transformQuat(vo, va, qa); glStore(o, vo, 3 * i, 3);
+  }
+  return o;
+}
+function glSlerp(q, q2, o, n) {
+  const { qa, qb, qo } = gl;
+  for (let i = 0; i < n; i++) { glLoad4(qa, q, 4 * i); glLoad4(qb, q2, 4 * i); quat.slerp(qo, qa, qb, T); glStore(o, qo, 4 * i, 4); }
+  return o;
+}
+function glEulerToQuaternions(deg, o, n) {
+  const { qo } = gl;
+  for (let i = 0; i < n; i++) { quat.fromEuler(qo, deg[3 * i], deg[3 * i + 1], deg[3 * i + 2], "zyx"); glStore(o, qo, 4 * i, 4); }
+  return o;
+}
 function glMatrixColumn(op, d) {
   const { q, q2, mc, v } = d.f64;
   const n = d.n;
-  const qa = quat.create(), qb = quat.create(), qo = quat.create(), m3 = mat3.create();
-  const va = vec3.create(), vo = vec3.create();
-  const load4 = (dst, src, j) => { dst[0] = src[j]; dst[1] = src[j + 1]; dst[2] = src[j + 2]; dst[3] = src[j + 3]; };
-  const store = (o, src, j, k) => { for (let c = 0; c < k; c++) o[j + c] = src[c]; };
   switch (op) {
-    case "q2m": { const o = d.out[9]; return () => {
-      for (let i = 0; i < n; i++) { load4(qa, q, 4 * i); mat3.fromQuat(m3, qa); store(o, m3, 9 * i, 9); }
-      return o;
-    }; }
-    case "m2q": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) {
-        for (let c = 0; c < 9; c++) m3[c] = mc[9 * i + c];
-        quat.fromMat3(qo, m3); store(o, qo, 4 * i, 4);
-      }
-      return o;
-    }; }
-    case "qmul": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) { load4(qa, q, 4 * i); load4(qb, q2, 4 * i); quat.multiply(qo, qa, qb); store(o, qo, 4 * i, 4); }
-      return o;
-    }; }
-    case "rotate": { const o = d.out[3]; return () => {
-      for (let i = 0; i < n; i++) {
-        load4(qa, q, 4 * i); va[0] = v[3 * i]; va[1] = v[3 * i + 1]; va[2] = v[3 * i + 2];
-        vec3.transformQuat(vo, va, qa); store(o, vo, 3 * i, 3);
-      }
-      return o;
-    }; }
-    case "slerp": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) { load4(qa, q, 4 * i); load4(qb, q2, 4 * i); quat.slerp(qo, qa, qb, T); store(o, qo, 4 * i, 4); }
-      return o;
-    }; }
-    case "e2q": { const o = d.out[4], deg = d.eDeg; return () => {
-      for (let i = 0; i < n; i++) { quat.fromEuler(qo, deg[3 * i], deg[3 * i + 1], deg[3 * i + 2], "zyx"); store(o, qo, 4 * i, 4); }
-      return o;
-    }; }
+    case "q2m": { const o = d.out[9]; return () => glQuaternionsToMatrices(q, o, n); }
+    case "m2q": { const o = d.out[4]; return () => glMatricesToQuaternions(mc, o, n); }
+    case "qmul": { const o = d.out[4]; return () => glCompose(q, q2, o, n); }
+    case "rotate": { const o = d.out[3]; return () => glRotate(q, v, o, n); }
+    case "slerp": { const o = d.out[4]; return () => glSlerp(q, q2, o, n); }
+    case "e2q": { const o = d.out[4], deg = d.eDeg; return () => glEulerToQuaternions(deg, o, n); }
   }
   return null;
 }
 
 // three.js: scratch objects with fromArray/toArray on the flat arrays (its own
 // idiom for buffers); matrices through Matrix4 and Matrix3 (column-major).
+const three = {
+  qa: new THREE.Quaternion(), qb: new THREE.Quaternion(), qo: new THREE.Quaternion(),
+  m4: new THREE.Matrix4(), m3: new THREE.Matrix3(), va: new THREE.Vector3(), eu: new THREE.Euler(),
+};
+function threeQuaternionsToMatrices(q, o, n) {
+  const { qa, m4, m3 } = three;
+  for (let i = 0; i < n; i++) m3.setFromMatrix4(m4.makeRotationFromQuaternion(qa.fromArray(q, 4 * i))).toArray(o, 9 * i);
+  return o;
+}
+function threeMatricesToQuaternions(mc, o, n) {
+  const { qo, m4, m3 } = three;
+  for (let i = 0; i < n; i++) qo.setFromRotationMatrix(m4.setFromMatrix3(m3.fromArray(mc, 9 * i))).toArray(o, 4 * i);
+  return o;
+}
+function threeCompose(q, q2, o, n) {
+  const { qa, qb, qo } = three;
+  for (let i = 0; i < n; i++) qo.multiplyQuaternions(qa.fromArray(q, 4 * i), qb.fromArray(q2, 4 * i)).toArray(o, 4 * i);
+  return o;
+}
+function threeRotate(q, v, o, n) {
+  const { qa, va } = three;
+  for (let i = 0; i < n; i++) va.fromArray(v, 3 * i).applyQuaternion(qa.fromArray(q, 4 * i)).toArray(o, 3 * i);
+  return o;
+}
+function threeSlerp(q, q2, o, n) {
+  const { qa, qb, qo } = three;
+  for (let i = 0; i < n; i++) qo.slerpQuaternions(qa.fromArray(q, 4 * i), qb.fromArray(q2, 4 * i), T).toArray(o, 4 * i);
+  return o;
+}
+function threeEulerToQuaternions(e, o, n) {
+  const { qo, eu } = three;
+  for (let i = 0; i < n; i++) {
+    eu.set(e[3 * i + 2], e[3 * i + 1], e[3 * i], "ZYX"); // three's Euler holds x, y, z
+    qo.setFromEuler(eu).toArray(o, 4 * i);
+  }
+  return o;
+}
+function threeQuaternionsToEuler(q, o, n) {
+  const { qa, eu } = three;
+  for (let i = 0; i < n; i++) {
+    eu.setFromQuaternion(qa.fromArray(q, 4 * i), "ZYX");
+    o[3 * i] = eu.z; o[3 * i + 1] = eu.y; o[3 * i + 2] = eu.x;
+  }
+  return o;
+}
 function threeColumn(op, d) {
   const { q, q2, mc, v, e } = d.f64;
   const n = d.n;
-  const qa = new THREE.Quaternion(), qb = new THREE.Quaternion(), qo = new THREE.Quaternion();
-  const m4 = new THREE.Matrix4(), m3 = new THREE.Matrix3(), va = new THREE.Vector3(), eu = new THREE.Euler();
   switch (op) {
-    case "q2m": { const o = d.out[9]; return () => {
-      for (let i = 0; i < n; i++) m3.setFromMatrix4(m4.makeRotationFromQuaternion(qa.fromArray(q, 4 * i))).toArray(o, 9 * i);
-      return o;
-    }; }
-    case "m2q": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) qo.setFromRotationMatrix(m4.setFromMatrix3(m3.fromArray(mc, 9 * i))).toArray(o, 4 * i);
-      return o;
-    }; }
-    case "qmul": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) qo.multiplyQuaternions(qa.fromArray(q, 4 * i), qb.fromArray(q2, 4 * i)).toArray(o, 4 * i);
-      return o;
-    }; }
-    case "rotate": { const o = d.out[3]; return () => {
-      for (let i = 0; i < n; i++) va.fromArray(v, 3 * i).applyQuaternion(qa.fromArray(q, 4 * i)).toArray(o, 3 * i);
-      return o;
-    }; }
-    case "slerp": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) qo.slerpQuaternions(qa.fromArray(q, 4 * i), qb.fromArray(q2, 4 * i), T).toArray(o, 4 * i);
-      return o;
-    }; }
-    case "e2q": { const o = d.out[4]; return () => {
-      for (let i = 0; i < n; i++) {
-        eu.set(e[3 * i + 2], e[3 * i + 1], e[3 * i], "ZYX"); // three's Euler holds x, y, z
-        qo.setFromEuler(eu).toArray(o, 4 * i);
-      }
-      return o;
-    }; }
-    case "q2e": { const o = d.out[3]; return () => {
-      for (let i = 0; i < n; i++) {
-        eu.setFromQuaternion(qa.fromArray(q, 4 * i), "ZYX");
-        o[3 * i] = eu.z; o[3 * i + 1] = eu.y; o[3 * i + 2] = eu.x;
-      }
-      return o;
-    }; }
+    case "q2m": { const o = d.out[9]; return () => threeQuaternionsToMatrices(q, o, n); }
+    case "m2q": { const o = d.out[4]; return () => threeMatricesToQuaternions(mc, o, n); }
+    case "qmul": { const o = d.out[4]; return () => threeCompose(q, q2, o, n); }
+    case "rotate": { const o = d.out[3]; return () => threeRotate(q, v, o, n); }
+    case "slerp": { const o = d.out[4]; return () => threeSlerp(q, q2, o, n); }
+    case "e2q": { const o = d.out[4]; return () => threeEulerToQuaternions(e, o, n); }
+    case "q2e": { const o = d.out[3]; return () => threeQuaternionsToEuler(q, o, n); }
   }
   return null;
 }
