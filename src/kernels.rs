@@ -307,7 +307,10 @@ fn raw_quaternion<T: Element>(values: &[T; 4]) -> DQuat {
 }
 
 /// `a[i] · b[i]`, either side broadcast when it holds one quaternion. The
-/// plain case multiplies the quaternions as given and normalises once.
+/// plain case multiplies the quaternions as given and normalises once: the
+/// product's squared norm in (1e-290, 1e290) is the only test (a zero,
+/// non-finite or extreme input makes the product fail it), so the loop body
+/// is the product, one normalisation and the sign.
 pub(crate) fn compose_loop<T: Element>(
     a: &[[T; 4]],
     na: usize,
@@ -320,18 +323,13 @@ pub(crate) fn compose_loop<T: Element>(
             raw_quaternion(&a[if na == 1 { 0 } else { i }]),
             raw_quaternion(&b[if nb == 1 { 0 } else { i }]),
         );
-        let product = if plain_norm(qa) && plain_norm(qb) {
-            Rotation::from_dquat(qa * qb).ok()
+        let product = qa * qb;
+        let r = if plain_norm(product) {
+            Rotation::from_dquat(product).map_err(|e| e.at_index(i))?
         } else {
-            None
-        };
-        let r = match product {
-            Some(r) => r,
-            None => {
-                let ra = Rotation::from_dquat(qa).map_err(|e| e.at_index(i))?;
-                let rb = Rotation::from_dquat(qb).map_err(|e| e.at_index(i))?;
-                ra.compose(&rb)
-            }
+            let ra = Rotation::from_dquat(qa).map_err(|e| e.at_index(i))?;
+            let rb = Rotation::from_dquat(qb).map_err(|e| e.at_index(i))?;
+            ra.compose(&rb)
         };
         store(target, r.to_quaternion_array(QuaternionOrder::Xyzw));
         Ok(())
@@ -339,22 +337,24 @@ pub(crate) fn compose_loop<T: Element>(
     let mut done = 0;
     if na == nb {
         // Two elements at a time, in lanes; the same operations as `single`.
+        let xyzw = QuaternionOrder::Xyzw;
+        let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
         let (pairs, _) = output.as_chunks_mut::<2>();
-        for (k, target) in pairs.iter_mut().enumerate() {
-            let (i, j) = (2 * k, 2 * k + 1);
-            let qa = quaternion_pair(&a[i], &a[j], QuaternionOrder::Xyzw);
-            let qb = quaternion_pair(&b[i], &b[j], QuaternionOrder::Xyzw);
+        for (k, ((sa, sb), target)) in a_pairs
+            .iter()
+            .zip(b_pairs)
+            .zip(pairs.iter_mut())
+            .enumerate()
+        {
+            let qa = quaternion_pair(&sa[0], &sa[1], xyzw);
+            let qb = quaternion_pair(&sb[0], &sb[1], xyzw);
             let (unit, plain) = normalize_lanes(qa.mul(qb));
-            let ok = plain_pair(qa)
-                && plain_pair(qb)
-                && f64x2::all(plain)
-                && f64x2::all(!unit.w.eq(f64x2::splat(0.0)));
-            if ok {
-                store_canonical_pair(target, unit, QuaternionOrder::Xyzw);
+            if f64x2::all(plain & !unit.w.eq(f64x2::splat(0.0))) {
+                store_canonical_pair(target, unit, xyzw);
             } else {
                 let [t0, t1] = target;
-                single(i, t0)?;
-                single(j, t1)?;
+                single(2 * k, t0)?;
+                single(2 * k + 1, t1)?;
             }
         }
         done = 2 * pairs.len();

@@ -138,6 +138,11 @@ impl Real for f64x2 {
         // f64::max semantics are not needed: inputs here are never NaN.
         Self::select(self.lt(other), other, self)
     }
+    /// The sign bit copied onto 1.0: two bitwise operations.
+    #[inline(always)]
+    fn sign(self) -> Self {
+        (self & f64x2::splat(-0.0)) | f64x2::splat(1.0)
+    }
 }
 
 /// Two lanes from two numbers.
