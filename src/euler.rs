@@ -216,24 +216,60 @@ pub(crate) fn euler_quaternion_lanes<R: Real>(
     sequence: EulerSequence,
     half_sin_cos: [(R, R); 3],
 ) -> Quat<R> {
-    let zero = R::splat(0.0);
-    let elementary = |axis: Axis, (s, c): (R, R)| Quat {
-        w: c,
-        x: if axis == Axis::X { s } else { zero },
-        y: if axis == Axis::Y { s } else { zero },
-        z: if axis == Axis::Z { s } else { zero },
-    };
     let [a, b, c] = sequence.axes;
-    let (qa, qb, qc) = (
-        elementary(a, half_sin_cos[0]),
-        elementary(b, half_sin_cos[1]),
-        elementary(c, half_sin_cos[2]),
-    );
+    let [first, second, third] = half_sin_cos;
     let q = match sequence.kind {
-        EulerKind::Intrinsic => qa.mul(qb).mul(qc),
-        EulerKind::Extrinsic => qc.mul(qb).mul(qa),
+        EulerKind::Intrinsic => {
+            times_elementary(times_elementary(elementary(a, first), b, second), c, third)
+        }
+        EulerKind::Extrinsic => {
+            times_elementary(times_elementary(elementary(c, third), b, second), a, first)
+        }
     };
     normalize_lanes(q).0
+}
+
+/// `cos + sin·e_axis`: the rotation by twice the angle about `axis`.
+#[inline(always)]
+fn elementary<R: Real>(axis: Axis, (s, c): (R, R)) -> Quat<R> {
+    let zero = R::splat(0.0);
+    let (x, y, z) = match axis {
+        Axis::X => (s, zero, zero),
+        Axis::Y => (zero, s, zero),
+        Axis::Z => (zero, zero, s),
+    };
+    Quat { w: c, x, y, z }
+}
+
+/// `p · (cos + sin·e_axis)` with only the products that are not zero: the
+/// Hamilton product's other terms vanish, and every component keeps at most
+/// two, so the result has the general product's bits at half its work.
+#[inline(always)]
+fn times_elementary<R: Real>(p: Quat<R>, axis: Axis, (s, c): (R, R)) -> Quat<R> {
+    // With (i, j, k) the axis and the two after it, cyclically:
+    // w' = w c − v_i s, v_i' = w s + v_i c, v_j' = v_j c + v_k s, v_k' = v_k c − v_j s.
+    let turn = |w: R, vi: R, vj: R, vk: R| {
+        (
+            w * c - vi * s,
+            w * s + vi * c,
+            vj * c + vk * s,
+            vk * c - vj * s,
+        )
+    };
+    match axis {
+        Axis::X => {
+            let (w, x, y, z) = turn(p.w, p.x, p.y, p.z);
+            Quat { w, x, y, z }
+        }
+        Axis::Y => {
+            let (w, y, z, x) = turn(p.w, p.y, p.z, p.x);
+            Quat { w, x, y, z }
+        }
+        Axis::Z => {
+            let (w, z, x, y) = turn(p.w, p.z, p.x, p.y);
+            Quat { w, x, y, z }
+        }
+    }
 }
 
 /// Which of the outer angles is set to zero at gimbal lock, in the order of
@@ -288,15 +324,12 @@ fn intrinsic_angles<R: Real>(q: Quat<R>, axes: [Axis; 3], zero: ZeroAtLock) -> (
     let outer = (a * a + b * b).sqrt();
     let inner = (c * c + d * d).sqrt();
     let two = R::splat(2.0);
-    let middle = two * fastmath::atan2_lanes(inner, outer); // in [0, π]
+    // The middle angle in [0, π] and its distance from the nearer lock.
+    let (half_middle, half_distance) = fastmath::first_quadrant_atan2_lanes(inner, outer);
+    let (middle, distance) = (two * half_middle, two * half_distance);
     let p = fastmath::atan2_lanes(b, a);
     let m = fastmath::atan2_lanes(d, c);
     let near_zero_middle = inner.le(outer); // β near 0 (proper) or −π/2 (Tait-Bryan)
-    let distance = two
-        * fastmath::atan2_lanes(
-            R::select(near_zero_middle, inner, outer),
-            R::select(near_zero_middle, outer, inner),
-        );
     let lock = distance.le(R::splat(GIMBAL_LOCK_TOLERANCE));
     // In σ/δ terms: first + third = 2σ, first − third = 2δ (proper);
     // first − g = 2p, first + g = 2m (Tait-Bryan).

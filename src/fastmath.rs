@@ -181,18 +181,27 @@ pub(crate) fn atan2(y: f64, x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn atan2_lanes<R: Real>(y: R, x: R) -> R {
     let k = R::splat;
-    let (ax, ay) = (x.abs(), y.abs());
-    let swap = ay.gt(ax);
-    let zeros = ax.eq(k(0.0)) & ay.eq(k(0.0));
+    let (a, _) = first_quadrant_atan2_lanes(y.abs(), x.abs());
+    let a = R::select(x.is_sign_negative(), (k(PI_HI) - a) + k(PI_LO), a);
+    R::select(y.is_sign_negative(), -a, a)
+}
+
+/// For finite `y, x >= 0`: `(atan2(y, x), atan2(min, max))`, the angle and
+/// its distance from the nearer axis, from one `atan` (what
+/// [`atan2_lanes`] computes on the way, with the same bits).
+#[inline(always)]
+pub(crate) fn first_quadrant_atan2_lanes<R: Real>(y: R, x: R) -> (R, R) {
+    let k = R::splat;
+    let swap = y.gt(x);
+    let zeros = x.eq(k(0.0)) & y.eq(k(0.0));
     let z = R::select(
         zeros,
         k(0.0),
-        R::select(swap, ax, ay) / R::select(zeros, k(1.0), R::select(swap, ay, ax)),
+        R::select(swap, x, y) / R::select(zeros, k(1.0), R::select(swap, y, x)),
     );
-    let a = atan_unit(z);
-    let a = R::select(swap, (k(FRAC_PI_2_HI) - a) + k(FRAC_PI_2_LO), a);
-    let a = R::select(x.is_sign_negative(), (k(PI_HI) - a) + k(PI_LO), a);
-    R::select(y.is_sign_negative(), -a, a)
+    let nearer = atan_unit(z);
+    let angle = R::select(swap, (k(FRAC_PI_2_HI) - nearer) + k(FRAC_PI_2_LO), nearer);
+    (angle, nearer)
 }
 
 #[cold]

@@ -9,6 +9,7 @@ use glam::{DQuat, DVec3};
 
 use wide::f64x2;
 
+use crate::angle::AngleUnit;
 use crate::batch::{ConvertOptions, Element, Format};
 use crate::error::Error;
 use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
@@ -226,8 +227,13 @@ fn eulers_to_quaternions<T: Element>(
         output,
         move |source, target| {
             let angles = [0, 1, 2].map(|k| {
-                let [a, b] = lanes(lanes_at(&source[0], &source[1], k));
-                pair(unit.to_radians(a), unit.to_radians(b))
+                let given = lanes_at(&source[0], &source[1], k);
+                if unit == AngleUnit::Radians {
+                    given
+                } else {
+                    let [a, b] = lanes(given);
+                    pair(unit.to_radians(a), unit.to_radians(b))
+                }
             });
             let halves = angles.map(|x| x * f64x2::splat(0.5));
             if !halves.iter().all(|h| f64x2::all(sin_cos_applies(*h))) {
