@@ -443,6 +443,12 @@ pub fn convert_into<T: Element>(
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
         return convert_f64(i, from, to, options, rounding, o);
     }
+    // The tight kernels read and write `T` themselves (widening to f64 in
+    // registers); their outputs (quaternions, matrices, angles) are bounded,
+    // so no result can overflow `T`.
+    if let Some(result) = crate::kernels::convert_fast(input, from, to, options, rounding, output) {
+        return result;
+    }
     chunked(
         (input, in_stride, n),
         (&[], 0, 0),
