@@ -371,10 +371,21 @@ pub(crate) fn compose_loop<T: Element>(
     Ok(())
 }
 
-/// The range of |q|² and |v| in which vectors are rotated straight from the
-/// quaternion as given.
+/// The range of |q|² and |v|² in which vectors are rotated straight from
+/// the quaternion as given.
 const ROTATE_MIN: f64 = 1e-100;
 const ROTATE_MAX: f64 = 1e100;
+
+/// Per lane: |q|² and |v|² moderate (or v = 0), so the products |q|²·|v| of
+/// the formula from the quaternion as given neither overflow nor underflow.
+/// A NaN or infinite component fails the comparisons.
+#[inline(always)]
+fn rotates_plainly<R: Real>(norm_squared: R, v: [R; 3]) -> R::Mask {
+    let (low, high, zero) = (R::splat(ROTATE_MIN), R::splat(ROTATE_MAX), R::splat(0.0));
+    let vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    let is_zero = v[0].eq(zero) & v[1].eq(zero) & v[2].eq(zero);
+    norm_squared.gt(low) & norm_squared.lt(high) & ((vv.gt(low) & vv.lt(high)) | is_zero)
+}
 
 /// `q[i] v[i]`, either side broadcast when it holds one element. The plain
 /// case rotates by the quaternion as given (the formula divides by |q|²).
@@ -388,16 +399,7 @@ pub(crate) fn rotate_loop<T: Element>(
     let single = |i: usize, target: &mut [T; 3]| -> Result<(), Error> {
         let raw = raw_quaternion(&q[if nq == 1 { 0 } else { i }]);
         let vector = load(&v[if nv == 1 { 0 } else { i }]);
-        let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
-        // Plain: |q|² and |v| moderate, so the products |q|²·|v| of the
-        // formula from the quaternion as given neither overflow nor underflow.
-        let n2 = raw.length_squared();
-        let rotated = if n2 > ROTATE_MIN
-            && n2 < ROTATE_MAX
-            && largest < ROTATE_MAX
-            && (largest > ROTATE_MIN || largest == 0.0)
-            && vector.iter().all(|x| x.is_finite())
-        {
+        let rotated = if rotates_plainly(raw.length_squared(), vector) {
             rotate_by_quaternion(raw, DVec3::from_array(vector))
                 .to_array()
                 .map(|x| x + 0.0)
@@ -410,32 +412,27 @@ pub(crate) fn rotate_loop<T: Element>(
     };
     let mut done = 0;
     if nq == nv {
+        let xyzw = QuaternionOrder::Xyzw;
+        let (q_pairs, v_pairs) = (q.as_chunks::<2>().0, v.as_chunks::<2>().0);
         let (pairs, _) = output.as_chunks_mut::<2>();
-        for (k, target) in pairs.iter_mut().enumerate() {
-            let (i, j) = (2 * k, 2 * k + 1);
-            let quaternion = quaternion_pair(&q[i], &q[j], QuaternionOrder::Xyzw);
-            let vector = [0, 1, 2].map(|c| lanes_at(&v[i], &v[j], c));
-            // Plain: finite (x − x = 0), far from overflow and underflow.
-            let largest = vector[0].abs().max(vector[1].abs()).max(vector[2].abs());
-            let zero = f64x2::splat(0.0);
-            let finite = (vector[0] - vector[0]).eq(zero)
-                & (vector[1] - vector[1]).eq(zero)
-                & (vector[2] - vector[2]).eq(zero);
-            let in_range = largest.lt(f64x2::splat(ROTATE_MAX))
-                & (largest.gt(f64x2::splat(ROTATE_MIN)) | largest.eq(zero));
-            let n2 = quaternion.norm_squared();
-            let moderate = n2.gt(f64x2::splat(ROTATE_MIN)) & n2.lt(f64x2::splat(ROTATE_MAX));
-            if f64x2::all(moderate & finite & in_range) {
-                let [t0, t1] = target;
+        for (k, ((sq, sv), target)) in q_pairs
+            .iter()
+            .zip(v_pairs)
+            .zip(pairs.iter_mut())
+            .enumerate()
+        {
+            let quaternion = quaternion_pair(&sq[0], &sq[1], xyzw);
+            let vector = [0, 1, 2].map(|c| lanes_at(&sv[0], &sv[1], c));
+            let [t0, t1] = target;
+            if f64x2::all(rotates_plainly(quaternion.norm_squared(), vector)) {
                 store_lanes(
                     t0,
                     t1,
                     rotate_lanes(quaternion, vector).map(|x| x.positive_zero()),
                 );
             } else {
-                let [t0, t1] = target;
-                single(i, t0)?;
-                single(j, t1)?;
+                single(2 * k, t0)?;
+                single(2 * k + 1, t1)?;
             }
         }
         done = 2 * pairs.len();
