@@ -226,20 +226,31 @@ fn eulers_to_quaternions<T: Element>(
         input,
         output,
         move |source, target| {
-            let angles = [0, 1, 2].map(|k| {
+            // Written out rather than with array `map`, which LLVM stopped
+            // inlining here once the kernel had an f32 instance as well.
+            let half_angle = |k: usize| {
                 let given = lanes_at(&source[0], &source[1], k);
-                if unit == AngleUnit::Radians {
+                let radians = if unit == AngleUnit::Radians {
                     given
                 } else {
                     let [a, b] = lanes(given);
                     pair(unit.to_radians(a), unit.to_radians(b))
-                }
-            });
-            let halves = angles.map(|x| x * f64x2::splat(0.5));
-            if !halves.iter().all(|h| f64x2::all(sin_cos_applies(*h))) {
+                };
+                radians * f64x2::splat(0.5)
+            };
+            let halves = [half_angle(0), half_angle(1), half_angle(2)];
+            let applies = sin_cos_applies(halves[0])
+                & sin_cos_applies(halves[1])
+                & sin_cos_applies(halves[2]);
+            if !f64x2::all(applies) {
                 return false; // non-finite or huge: the scalar path names or reduces them
             }
-            let q = euler_quaternion_lanes(sequence, halves.map(sin_cos_lanes));
+            let sin_cos = [
+                sin_cos_lanes(halves[0]),
+                sin_cos_lanes(halves[1]),
+                sin_cos_lanes(halves[2]),
+            ];
+            let q = euler_quaternion_lanes(sequence, sin_cos);
             if !f64x2::all(!q.w.eq(f64x2::splat(0.0))) {
                 return false;
             }
