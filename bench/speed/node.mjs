@@ -1,8 +1,11 @@
-// Speed in Node: ns per element for each operation and column, all columns in one
-// process, interleaved (every rep runs every column, in a rotating order), the
-// median of the reps after a warm-up. Nothing here asserts a time.
+// Speed in Node: ns per element for each operation and column, the median of the
+// reps after a warm-up, columns interleaved (every rep runs every column, in a
+// rotating order). Two processes: this package's columns, and the JS peers' in a
+// child process that never loads the package (see `rotations` below). Nothing
+// here asserts a time.
 //
 //   node bench/speed/node.mjs OUT.json [--reps-small 11] [--reps-large 7] [--sizes 10000,1000000]
+//   (--group peer or --group rotations measures one side only)
 //
 // Adding a column is one adapter: a function (op, data) -> a closure that
 // processes all N elements of `data` once (or null: "n/a"), pushed onto COLUMNS.
@@ -11,13 +14,20 @@
 // A future zero-copy buffer API of this package, for instance, is an adapter that
 // allocates its buffers once here and whose closure only runs the kernel.
 
-import { writeFileSync } from "node:fs";
-import { loadavg } from "node:os";
-import * as rotations from "../../pkg/node/index.js";
+import { spawnSync } from "node:child_process";
+import { readFileSync, rmSync, writeFileSync } from "node:fs";
+import { loadavg, tmpdir } from "node:os";
+import { join } from "node:path";
 import * as THREE from "three";
 import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
 
 glMatrix.setMatrixArrayType(Array); // float64
+
+// This package, loaded only in the process that measures it (see main): a
+// process that has grown wasm memory has detached an ArrayBuffer, and V8 then
+// checks every typed-array access of optimised JS for detachment, which made
+// the plain JS loops up to 2x slower (quaternion -> matrix 3.6 -> 7.0 ns).
+let rotations = null;
 
 export const OPS = [
   { key: "q2m", label: "quaternion → matrix", out: 9 },
@@ -514,11 +524,11 @@ const median = (xs) => {
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
 
-function measure(n, reps, log) {
+function measure(n, reps, log, columns) {
   const d = makeData(n);
   const ops = {};
   for (const op of OPS) {
-    const runs = COLUMNS.map((c) => {
+    const runs = columns.map((c) => {
       try {
         return c.make(op.key, d);
       } catch (e) {
@@ -551,12 +561,12 @@ function measure(n, reps, log) {
       }
     }
     const ns = {};
-    COLUMNS.forEach((c, k) => {
+    columns.forEach((c, k) => {
       ns[c.name] = errors[k] ? { error: errors[k] } : typeof runs[k] === "function" ? median(times[k]) : null;
     });
-    const samples = Object.fromEntries(COLUMNS.map((c, k) => [c.name, times[k]]));
+    const samples = Object.fromEntries(columns.map((c, k) => [c.name, times[k]]));
     ops[op.key] = { label: op.label, ns, samples };
-    log(`node N=${n} ${op.label}: ` + COLUMNS.map((c) => {
+    log(`node N=${n} ${op.label}: ` + columns.map((c) => {
       const x = ns[c.name];
       return `${c.name} ${x === null ? "n/a" : typeof x === "number" ? x.toFixed(1) : "error"}`;
     }).join(", "));
@@ -564,7 +574,10 @@ function measure(n, reps, log) {
   return { n, reps, ops };
 }
 
-function main() {
+// `main` measures this package's columns (after the agreement check) and runs
+// the JS peers' columns in a child process that never loads it; the two
+// results are merged into one document.
+async function main() {
   const args = process.argv.slice(2);
   const outPath = args[0];
   if (!outPath) throw new Error("usage: node bench/speed/node.mjs OUT.json [--reps-small R] [--reps-large R] [--sizes N,N]");
@@ -575,10 +588,38 @@ function main() {
   const repsSmall = Number(opt("--reps-small", "11"));
   const repsLarge = Number(opt("--reps-large", "7"));
   const sizes = opt("--sizes", "10000,1000000").split(",").map(Number);
+  const group = opt("--group", "all"); // all, rotations or peer
+  const log = (s) => console.error(s);
+  const measureAll = (columns) =>
+    sizes.map((n) => measure(n, n <= 100000 ? repsSmall : repsLarge, log, columns));
+  if (group === "peer") {
+    const results = measureAll(COLUMNS.filter((c) => c.group === "peer"));
+    writeFileSync(outPath, JSON.stringify({ loadavg: loadavg(), sizes: results }) + "\n");
+    return;
+  }
   const loadBefore = loadavg();
-  const results = [];
-  const agreement = check((s) => console.error(s));
-  for (const n of sizes) results.push(measure(n, n <= 100000 ? repsSmall : repsLarge, (s) => console.error(s)));
+  let peers = null;
+  if (group === "all") {
+    const peerPath = join(tmpdir(), `rotations-bench-peers-${process.pid}.json`);
+    const child = spawnSync(process.execPath, [process.argv[1], peerPath, ...args.slice(1), "--group", "peer"], {
+      stdio: ["ignore", "inherit", "inherit"],
+    });
+    if (child.status !== 0) throw new Error(`the JS peers' process failed (${child.status ?? child.signal})`);
+    peers = JSON.parse(readFileSync(peerPath, "utf8"));
+    rmSync(peerPath);
+  }
+  rotations = await import("../../pkg/node/index.js");
+  const agreement = check(log);
+  const results = measureAll(COLUMNS.filter((c) => c.group === "rotations"));
+  if (peers) {
+    results.forEach((size, k) => {
+      for (const [key, op] of Object.entries(size.ops)) {
+        const other = peers.sizes[k].ops[key];
+        Object.assign(op.ns, other.ns);
+        Object.assign(op.samples, other.samples);
+      }
+    });
+  }
   const doc = {
     node: process.version,
     loadavg: { before: loadBefore, after: loadavg() }, // 1, 5, 15 minutes: other work on the machine
@@ -590,4 +631,4 @@ function main() {
   writeFileSync(outPath, JSON.stringify(doc, null, 1) + "\n");
 }
 
-if (import.meta.url === `file://${process.argv[1]}`) main();
+if (import.meta.url === `file://${process.argv[1]}`) await main();
