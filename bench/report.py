@@ -337,7 +337,8 @@ def node_section(speed_node, speed_native):
                  "allocating the result, copying it back. The object API creates a `Rotation` per "
                  "element, calls it and frees it. Plain JS, gl-matrix (float64: `setMatrixArrayType(Array)`) "
                  "and three.js loop over the same Float64Array inputs with scratch objects "
-                 "(`fromArray`/`toArray` for three.js) into a preallocated Float64Array.")
+                 "(`fromArray`/`toArray` for three.js) into a preallocated Float64Array, each loop a top-level "
+                 "function of its arrays, as a user would write it.")
     return "\n".join(lines)
 
 
@@ -539,7 +540,10 @@ def main(argv=None):
                 accuracy_section(acc), ""]
     if speed_node:
         doc += ["## Speed in Node", "",
-                f"One Node {speed_node['node']} process (bench/speed/node.mjs); every rep runs every column, in a "
+                f"Node {speed_node['node']} (bench/speed/node.mjs), two processes: this package's columns, and "
+                "the JS peers' in a child process that never loads it (a process that has grown wasm memory has "
+                "detached an ArrayBuffer, and V8 then checks every typed-array access of optimised JS, which made "
+                "the plain JS loops up to 2× slower). In each, every rep runs every column, in a "
                 "rotating order, each long enough (≥ 30 ms) for the clock, after a warm-up of ≥ 50 ms per column; "
                 "the table gives the median. Random unit quaternions, vectors in [−1, 1]³, ZYX angles "
                 f"away from lock; slerp at t = 0.3. Before timing, every column's output on {speed_node['check']['n']:,} "
