@@ -98,7 +98,7 @@ pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (
     // last-ulp norms); sin((1 − t)Ω) = sin Ω cos tΩ − cos Ω sin tΩ leaves one
     // sin_cos for the weights.
     let (d, e) = (difference.sqrt(), sum.sqrt());
-    let omega = R::splat(2.0) * fastmath::atan2_lanes(d, e);
+    let omega = R::splat(2.0) * fastmath::first_quadrant_atan2_lanes(d, e).0;
     let total = difference + sum;
     let sin_omega = R::splat(2.0) * d * e / total;
     let cos_omega = (sum - difference) / total;
