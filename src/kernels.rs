@@ -61,6 +61,41 @@ fn paired<I, O>(
     Ok(())
 }
 
+/// The two-input form of [`paired`], for kernels whose inputs may be one
+/// element broadcast against many: with `zip` (inputs of the same length)
+/// `pair` runs on two elements of each at a time and `single(i, target)` on
+/// the remainder and on pairs it declines; otherwise `single` runs on all.
+#[inline(always)]
+fn paired_two<A, B, O>(
+    (a, b, zip): (&[A], &[B], bool),
+    output: &mut [O],
+    mut pair: impl FnMut(&[A; 2], &[B; 2], &mut [O; 2]) -> bool,
+    single: impl Fn(usize, &mut O) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let mut done = 0;
+    if zip {
+        let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        for (k, ((sa, sb), target)) in a_pairs
+            .iter()
+            .zip(b_pairs)
+            .zip(pairs.iter_mut())
+            .enumerate()
+        {
+            if !pair(sa, sb, target) {
+                let [t0, t1] = target;
+                single(2 * k, t0)?;
+                single(2 * k + 1, t1)?;
+            }
+        }
+        done = 2 * pairs.len();
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
+    }
+    Ok(())
+}
+
 /// Number `k` of elements `a` and `b` as lanes, read where they are: copying
 /// the elements into arrays first made LLVM spill them to the stack and read
 /// them back as vectors, which stalls store-to-load forwarding (about 40% of
@@ -351,35 +386,23 @@ pub(crate) fn compose_loop<T: Element>(
         store(target, r.to_quaternion_array(QuaternionOrder::Xyzw));
         Ok(())
     };
-    let mut done = 0;
-    if na == nb {
-        // Two elements at a time, in lanes; the same operations as `single`.
-        let xyzw = QuaternionOrder::Xyzw;
-        let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
-        let (pairs, _) = output.as_chunks_mut::<2>();
-        for (k, ((sa, sb), target)) in a_pairs
-            .iter()
-            .zip(b_pairs)
-            .zip(pairs.iter_mut())
-            .enumerate()
-        {
+    // Two elements at a time, in lanes; the same operations as `single`.
+    let xyzw = QuaternionOrder::Xyzw;
+    paired_two(
+        (a, b, na == nb),
+        output,
+        |sa, sb, target| {
             let qa = quaternion_pair(&sa[0], &sa[1], xyzw);
             let qb = quaternion_pair(&sb[0], &sb[1], xyzw);
             let (unit, plain) = normalize_lanes(qa.mul(qb));
-            if f64x2::all(plain & !unit.w.eq(f64x2::splat(0.0))) {
+            let ok = f64x2::all(plain & !unit.w.eq(f64x2::splat(0.0)));
+            if ok {
                 store_canonical_pair(target, unit, xyzw);
-            } else {
-                let [t0, t1] = target;
-                single(2 * k, t0)?;
-                single(2 * k + 1, t1)?;
             }
-        }
-        done = 2 * pairs.len();
-    }
-    for (i, target) in output.iter_mut().enumerate().skip(done) {
-        single(i, target)?;
-    }
-    Ok(())
+            ok
+        },
+        single,
+    )
 }
 
 /// The range of |q|² and |v|² in which vectors are rotated straight from
@@ -421,37 +444,23 @@ pub(crate) fn rotate_loop<T: Element>(
         store(target, rotated);
         Ok(())
     };
-    let mut done = 0;
-    if nq == nv {
-        let xyzw = QuaternionOrder::Xyzw;
-        let (q_pairs, v_pairs) = (q.as_chunks::<2>().0, v.as_chunks::<2>().0);
-        let (pairs, _) = output.as_chunks_mut::<2>();
-        for (k, ((sq, sv), target)) in q_pairs
-            .iter()
-            .zip(v_pairs)
-            .zip(pairs.iter_mut())
-            .enumerate()
-        {
+    let xyzw = QuaternionOrder::Xyzw;
+    paired_two(
+        (q, v, nq == nv),
+        output,
+        |sq, sv, target| {
             let quaternion = quaternion_pair(&sq[0], &sq[1], xyzw);
             let vector = [0, 1, 2].map(|c| lanes_at(&sv[0], &sv[1], c));
-            let [t0, t1] = target;
-            if f64x2::all(rotates_plainly(quaternion.norm_squared(), vector)) {
-                store_lanes(
-                    t0,
-                    t1,
-                    rotate_lanes(quaternion, vector).map(|x| x.positive_zero()),
-                );
-            } else {
-                single(2 * k, t0)?;
-                single(2 * k + 1, t1)?;
+            let ok = f64x2::all(rotates_plainly(quaternion.norm_squared(), vector));
+            if ok {
+                let [t0, t1] = target;
+                let rotated = rotate_lanes(quaternion, vector).map(|x| x.positive_zero());
+                store_lanes(t0, t1, rotated);
             }
-        }
-        done = 2 * pairs.len();
-    }
-    for (i, target) in output.iter_mut().enumerate().skip(done) {
-        single(i, target)?;
-    }
-    Ok(())
+            ok
+        },
+        single,
+    )
 }
 
 /// Shortest-path slerp of `a[i]` towards `b[i]` by `t` (finite).
@@ -474,29 +483,22 @@ pub(crate) fn slerp_loop<T: Element>(
         );
         Ok(())
     };
-    let mut done = 0;
-    if na == nb && (0.0..=1.0).contains(&t) {
-        let (pairs, _) = output.as_chunks_mut::<2>();
-        for (k, target) in pairs.iter_mut().enumerate() {
-            let (i, j) = (2 * k, 2 * k + 1);
-            let xyzw = QuaternionOrder::Xyzw;
-            let (qa, plain_a) = normalize_lanes(quaternion_pair(&a[i], &a[j], xyzw));
-            let (qb, plain_b) = normalize_lanes(quaternion_pair(&b[i], &b[j], xyzw));
+    let xyzw = QuaternionOrder::Xyzw;
+    paired_two(
+        (a, b, na == nb && (0.0..=1.0).contains(&t)),
+        output,
+        |sa, sb, target| {
+            let (qa, plain_a) = normalize_lanes(quaternion_pair(&sa[0], &sa[1], xyzw));
+            let (qb, plain_b) = normalize_lanes(quaternion_pair(&sb[0], &sb[1], xyzw));
             let (q, plain) = shortest_slerp_lanes(qa, qb, t);
-            if f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0))) {
-                store_canonical_pair(target, q, QuaternionOrder::Xyzw);
-            } else {
-                let [t0, t1] = target;
-                single(i, t0)?;
-                single(j, t1)?;
+            let ok = f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0)));
+            if ok {
+                store_canonical_pair(target, q, xyzw);
             }
-        }
-        done = 2 * pairs.len();
-    }
-    for (i, target) in output.iter_mut().enumerate().skip(done) {
-        single(i, target)?;
-    }
-    Ok(())
+            ok
+        },
+        single,
+    )
 }
 
 /// Runs the tight loop for `from → to` if there is one. Lengths must have
