@@ -17,7 +17,7 @@ use crate::lanes::Real;
 const P1: f64 = 1.5707963267341256;
 const P2: f64 = 6.077100506303966e-11;
 const P3: f64 = 2.0222662487959506e-21;
-const FRAC_2_PI: f64 = 0.6366197723675814;
+const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
 /// 1.5·2⁵²: adding and subtracting it rounds to an integer.
 const ROUNDING_MAGIC: f64 = 6755399441055744.0;
 /// Below this |x| the reduction is exact enough (|k| < 2¹⁹).
@@ -123,7 +123,7 @@ const ATAN_HI: [f64; 4] = [
     0.0,
     0.2617993877991494,
     0.5235987755982988,
-    0.7853981633974483,
+    std::f64::consts::FRAC_PI_4,
 ];
 const ATAN_LO: [f64; 4] = [
     0.0,
@@ -133,9 +133,9 @@ const ATAN_LO: [f64; 4] = [
 ];
 /// Switch points tan((2j+1)π/24).
 const ATAN_SWITCH: [f64; 3] = [0.13165249758739586, 0.41421356237309503, 0.7673269879789604];
-const FRAC_PI_2_HI: f64 = 1.5707963267948966;
+const FRAC_PI_2_HI: f64 = std::f64::consts::FRAC_PI_2;
 const FRAC_PI_2_LO: f64 = 6.123233995736766e-17;
-const PI_HI: f64 = 3.141592653589793;
+const PI_HI: f64 = std::f64::consts::PI;
 const PI_LO: f64 = 1.2246467991473532e-16;
 
 /// atan(z) for z in [0, 1], per lane.

@@ -256,6 +256,7 @@ pub(crate) fn plain_matrix_lanes<R: Real>(
         .max(dot(r1, r2).abs());
     // max ignores NaN: test every entry's finiteness through the sum.
     let sum = r0[0] + r0[1] + r0[2] + r1[0] + r1[1] + r1[2] + r2[0] + r2[1] + r2[2];
+    #[allow(clippy::eq_op)] // x − x is 0 exactly when x is finite
     let finite = (sum - sum).eq(R::splat(0.0));
     finite
         & error.le(R::splat(rounding))

@@ -2,6 +2,9 @@
 //! property, one test each, asserting the documented behaviour. Each was a
 //! bug until the commit that fixed it; these keep it fixed.
 
+// The inputs are the fuzzers' numbers as found, ±π/2 to the last bit included.
+#![allow(clippy::approx_constant)]
+
 use rotations::batch::rotate_vectors;
 use rotations::sequence::{make_quaternions_continuous, unwrap_euler_angles};
 use rotations::{AngleUnit, Quaternion, Rotation, RotationSpline};
