@@ -31,11 +31,12 @@ fn exception_message(exception: &JsValue) -> String {
 /// The `length` of an array or typed array (no user code runs for a real
 /// array; a Proxy's trap is caught).
 pub(crate) fn length_of(argument: &str, value: &JsValue) -> Result<usize, Error> {
-    let length = get(
-        || format!("{argument}.length"),
-        value,
-        &JsValue::from_str("length"),
-    )?;
+    thread_local! {
+        // Made once: building the key from Rust each time cost a string copy
+        // across the boundary on every call.
+        static LENGTH: JsValue = JsValue::from_str("length");
+    }
+    let length = LENGTH.with(|key| get(|| format!("{argument}.length"), value, key))?;
     Ok(length
         .as_f64()
         .filter(|n| n.is_finite() && *n >= 0.0)
@@ -44,11 +45,11 @@ pub(crate) fn length_of(argument: &str, value: &JsValue) -> Result<usize, Error>
 
 /// Element `index` of an array, read with the same care.
 pub(crate) fn element(argument: &str, value: &JsValue, index: usize) -> Result<JsValue, Error> {
-    get(
-        || format!("{argument}[{index}]"),
-        value,
-        &JsValue::from_f64(index as f64),
-    )
+    // A number key (no key object to make and free).
+    Reflect::get_f64(value, index as f64).map_err(|e| Error::Unreadable {
+        argument: format!("{argument}[{index}]"),
+        message: exception_message(&e),
+    })
 }
 
 /// How a JS value reads in a message: "a string", "undefined", "an array of 2", …
@@ -228,20 +229,7 @@ pub(crate) fn numbers(
     value: &JsValue,
 ) -> Result<Vec<f64>, Error> {
     if Array::is_array(value) {
-        let length = length_of(argument, value)?;
-        let mut out = Vec::new();
-        for i in 0..length {
-            let item = element(argument, value, i)?;
-            // The first element that is not a number ends the read (a huge
-            // sparse array fails at once, without being copied).
-            let n = item
-                .as_f64()
-                .ok_or_else(|| wrong_type(format!("{argument}[{i}]"), "a number", &item))?;
-            out.try_reserve(1)
-                .map_err(|_| Error::OutOfMemory { bytes: (i + 1) * 8 })?;
-            out.push(n);
-        }
-        return Ok(out);
+        return array_numbers(argument, value, length_of(argument, value)?);
     }
     if is_number_array(value) {
         return typed_array_numbers(value);
@@ -267,12 +255,33 @@ pub(crate) fn fixed_numbers<const N: usize>(
             actual: length,
         });
     }
-    let values = numbers(argument, expected, value)?;
+    let values = if Array::is_array(value) {
+        array_numbers(argument, value, length)?
+    } else {
+        typed_array_numbers(value)?
+    };
     values.try_into().map_err(|v: Vec<f64>| Error::WrongLength {
         argument,
         expected: N,
         actual: v.len(),
     })
+}
+
+/// The first `length` elements of an array, each a number.
+fn array_numbers(argument: &str, value: &JsValue, length: usize) -> Result<Vec<f64>, Error> {
+    let mut out = Vec::new();
+    for i in 0..length {
+        let item = element(argument, value, i)?;
+        // The first element that is not a number ends the read (a huge
+        // sparse array fails at once, without being copied).
+        let n = item
+            .as_f64()
+            .ok_or_else(|| wrong_type(format!("{argument}[{i}]"), "a number", &item))?;
+        out.try_reserve(1)
+            .map_err(|_| Error::OutOfMemory { bytes: (i + 1) * 8 })?;
+        out.push(n);
+    }
+    Ok(out)
 }
 
 /// True when `value` is an array or typed array (the flat forms).
