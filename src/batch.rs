@@ -328,12 +328,19 @@ const CHUNK: usize = 256;
 /// instead of an abort when memory cannot hold them.
 pub(crate) fn buffer<T: Copy + Default>(count: usize, stride: usize) -> Result<Vec<T>, Error> {
     let length = count.saturating_mul(stride);
+    let mut v = reserved(length)?;
+    v.resize(length, T::default());
+    Ok(v)
+}
+
+/// An empty vector with room for `length` values, or an
+/// [`Error::OutOfMemory`] instead of an abort.
+pub(crate) fn reserved<T>(length: usize) -> Result<Vec<T>, Error> {
     let mut v = Vec::new();
     v.try_reserve_exact(length)
         .map_err(|_| Error::OutOfMemory {
             bytes: length.saturating_mul(std::mem::size_of::<T>()),
         })?;
-    v.resize(length, T::default());
     Ok(v)
 }
 

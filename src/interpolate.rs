@@ -292,11 +292,7 @@ pub(crate) fn at_each<T>(
     times: &[f64],
     f: impl Fn(f64) -> Result<T, Error>,
 ) -> Result<Vec<T>, Error> {
-    let mut out = Vec::new();
-    out.try_reserve_exact(times.len())
-        .map_err(|_| Error::OutOfMemory {
-            bytes: times.len().saturating_mul(std::mem::size_of::<T>()),
-        })?;
+    let mut out = crate::batch::reserved(times.len())?;
     for (i, &t) in times.iter().enumerate() {
         out.push(f(t).map_err(|e| e.at_index(i))?);
     }

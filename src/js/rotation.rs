@@ -588,8 +588,7 @@ const ROTATIONS_EXPECTED: &str =
 pub(crate) fn quaternions_xyzw(
     rotations: impl Iterator<Item = Rotation>,
 ) -> Result<js_sys::Float64Array, Error> {
-    let mut flat = crate::batch::buffer::<f64>(rotations.size_hint().0, 4)?;
-    flat.clear();
+    let mut flat = crate::batch::reserved::<f64>(rotations.size_hint().0.saturating_mul(4))?;
     for r in rotations {
         flat.extend_from_slice(&r.to_quaternion_array(QuaternionOrder::Xyzw));
     }

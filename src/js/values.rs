@@ -13,7 +13,12 @@ fn get(
     value: &JsValue,
     key: &JsValue,
 ) -> Result<JsValue, Error> {
-    Reflect::get(value, key).map_err(|e| Error::Unreadable {
+    caught(argument, Reflect::get(value, key))
+}
+
+/// A caught JS exception as the error of `argument`.
+fn caught<T>(argument: impl FnOnce() -> String, result: Result<T, JsValue>) -> Result<T, Error> {
+    result.map_err(|e| Error::Unreadable {
         argument: argument(),
         message: exception_message(&e),
     })
@@ -46,10 +51,10 @@ pub(crate) fn length_of(argument: &str, value: &JsValue) -> Result<usize, Error>
 /// Element `index` of an array, read with the same care.
 pub(crate) fn element(argument: &str, value: &JsValue, index: usize) -> Result<JsValue, Error> {
     // A number key (no key object to make and free).
-    Reflect::get_f64(value, index as f64).map_err(|e| Error::Unreadable {
-        argument: format!("{argument}[{index}]"),
-        message: exception_message(&e),
-    })
+    caught(
+        || format!("{argument}[{index}]"),
+        Reflect::get_f64(value, index as f64),
+    )
 }
 
 /// How a JS value reads in a message: "a string", "undefined", "an array of 2", …
@@ -186,29 +191,32 @@ fn detached_from_wasm(view: &JsValue) -> JsValue {
     }
 }
 
-/// The numbers of a Float64Array as `f64`. An empty view, including one
-/// over a detached buffer, reads as no numbers.
-pub(crate) fn float64_numbers(view: &JsValue) -> Result<Vec<f64>, Error> {
+/// The numbers of a typed array of type `A`, copied by `copy`. An empty
+/// view, including one over a detached buffer, reads as no numbers.
+fn typed_numbers<A: JsCast, T: Copy + Default>(
+    view: &JsValue,
+    copy: impl FnOnce(&A, &mut [T]),
+) -> Result<Vec<T>, Error> {
     let length = length_of("array", view)?;
     if length == 0 {
         return Ok(Vec::new());
     }
-    let source: Float64Array = detached_from_wasm(view).unchecked_into();
+    // The JS-owned copy first: the allocation below can grow wasm memory,
+    // which empties a view into it.
+    let source: A = detached_from_wasm(view).unchecked_into();
     let mut out = zeros(length)?;
-    source.copy_to(&mut out);
+    copy(&source, &mut out);
     Ok(out)
+}
+
+/// The numbers of a Float64Array.
+pub(crate) fn float64_numbers(view: &JsValue) -> Result<Vec<f64>, Error> {
+    typed_numbers(view, Float64Array::copy_to)
 }
 
 /// The numbers of a Float32Array.
 pub(crate) fn float32_numbers(view: &JsValue) -> Result<Vec<f32>, Error> {
-    let length = length_of("array", view)?;
-    if length == 0 {
-        return Ok(Vec::new());
-    }
-    let source: Float32Array = detached_from_wasm(view).unchecked_into();
-    let mut out = zeros(length)?;
-    source.copy_to(&mut out);
-    Ok(out)
+    typed_numbers(view, Float32Array::copy_to)
 }
 
 /// The numbers of any numeric typed array as `f64` (widened exactly).
@@ -228,13 +236,19 @@ pub(crate) fn numbers(
     expected: &'static str,
     value: &JsValue,
 ) -> Result<Vec<f64>, Error> {
+    if !is_number_array(value) {
+        return Err(wrong_type(argument, expected, value));
+    }
+    numbers_of_length(argument, value, length_of(argument, value)?)
+}
+
+/// The numbers of an array or typed array whose `length` has been read.
+fn numbers_of_length(argument: &str, value: &JsValue, length: usize) -> Result<Vec<f64>, Error> {
     if Array::is_array(value) {
-        return array_numbers(argument, value, length_of(argument, value)?);
+        array_numbers(argument, value, length)
+    } else {
+        typed_array_numbers(value)
     }
-    if is_number_array(value) {
-        return typed_array_numbers(value);
-    }
-    Err(wrong_type(argument, expected, value))
 }
 
 /// Exactly `N` numbers from an array or typed array (the length is checked
@@ -255,16 +269,13 @@ pub(crate) fn fixed_numbers<const N: usize>(
             actual: length,
         });
     }
-    let values = if Array::is_array(value) {
-        array_numbers(argument, value, length)?
-    } else {
-        typed_array_numbers(value)?
-    };
-    values.try_into().map_err(|v: Vec<f64>| Error::WrongLength {
-        argument,
-        expected: N,
-        actual: v.len(),
-    })
+    numbers_of_length(argument, value, length)?
+        .try_into()
+        .map_err(|v: Vec<f64>| Error::WrongLength {
+            argument,
+            expected: N,
+            actual: v.len(),
+        })
 }
 
 /// The first `length` elements of an array, each a number.
@@ -343,7 +354,7 @@ pub(crate) fn nested_matrix(
                 actual: describe(&row_value),
             });
         }
-        out.copy_from_slice(&numbers(&name, "an array of 3 numbers", &row_value)?);
+        out.copy_from_slice(&numbers_of_length(&name, &row_value, 3)?);
     }
     Ok(m)
 }
@@ -373,10 +384,7 @@ impl Options {
             ));
         }
         let object: Object = value.unchecked_into();
-        let keys = Reflect::own_keys(&object).map_err(|e| Error::Unreadable {
-            argument: "options".to_owned(),
-            message: exception_message(&e),
-        })?;
+        let keys = caught(|| "options".to_owned(), Reflect::own_keys(&object))?;
         for key in keys.iter() {
             // Symbol keys are not options; skip them.
             let Some(name) = key.as_string() else {
