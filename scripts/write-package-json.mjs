@@ -5,7 +5,6 @@ if (!version) {
   console.error("usage: node scripts/write-package-json.mjs <version>");
   process.exit(2);
 }
-const browser = { types: "./web/rotations.d.ts", default: "./web/rotations.js" };
 const pkg = {
   name: "rotations",
   version,
@@ -13,23 +12,27 @@ const pkg = {
     "3D rotations done exactly (WebAssembly): SO(3) matrices, all 24 Euler sequences, axis-angle, rotation vectors, quaternions, slerp, gimbal lock",
   license: "MIT",
   type: "module",
-  main: "./node/index.js",
-  module: "./web/rotations.js",
-  browser: "./web/rotations.js",
-  types: "./web/rotations.d.ts",
+  main: "./dist/node.js",
+  module: "./dist/index.js",
+  types: "./dist/index.d.ts",
   exports: {
     ".": {
-      node: { types: "./node/index.d.ts", default: "./node/index.js" },
-      browser,
-      default: browser,
+      types: "./dist/index.d.ts",
+      node: "./dist/node.js",
+      default: "./dist/index.js",
     },
-    "./rotations_bg.wasm": "./web/rotations_bg.wasm",
-    "./rotations_nosimd_bg.wasm": "./web/rotations_nosimd_bg.wasm",
+    "./inline": {
+      types: "./dist/inline.d.ts",
+      default: "./dist/inline.js",
+    },
+    "./rotations_bg.wasm": "./dist/rotations_bg.wasm",
+    "./rotations_nosimd_bg.wasm": "./dist/rotations_nosimd_bg.wasm",
     "./package.json": "./package.json",
   },
-  files: ["web/", "node/", "README.md", "LICENSE"],
-  sideEffects: false,
-  keywords: ["rotation", "quaternion", "euler", "euler-angles", "so3", "slerp", "gimbal-lock", "wasm", "3d"],
-  engines: { node: ">=18" },
+  files: ["dist/", "README.md", "LICENSE"],
+  sideEffects: ["./dist/index.js", "./dist/node.js", "./dist/inline.js"],
+  keywords: ["rotation", "quaternion", "euler", "euler-angles", "so3", "slerp", "gimbal-lock", "wasm", "3d", "three"],
+  // require() of an ES module: Node 20.19 and 22.12 on.
+  engines: { node: "^20.19.0 || >=22.12.0" },
 };
 console.log(JSON.stringify(pkg, null, 2));

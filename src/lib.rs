@@ -64,4 +64,4 @@ pub use rotation::{Quaternion, QuaternionOrder, Rotation, DEFAULT_EQUALS_TOLERAN
 pub use spline::RotationSpline;
 
 #[cfg(target_arch = "wasm32")]
-pub mod js;
+pub mod ffi;

@@ -1,0 +1,36 @@
+// The public API, the same from every entry point.
+export { Rotation } from "./rotation.js";
+export { Slerp, RotationSpline } from "./keyframes.js";
+export {
+  convert,
+  composeQuaternions,
+  rotateVectors,
+  slerpQuaternions,
+  continuousQuaternions,
+  unwrapEulerAngles,
+} from "./batch.js";
+export { WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto } from "./wasm-array.js";
+export type { ArrayOf } from "./wasm-array.js";
+export { alignVectors, randomQuaternions } from "./fitting.js";
+export type { RotationsErrorFields } from "./errors.js";
+export type {
+  Vec3,
+  Vec3Like,
+  Quaternion,
+  QuaternionLike,
+  Matrix3,
+  AxisAngle,
+  Euler,
+  Sequence,
+  IntrinsicSequence,
+  ExtrinsicSequence,
+  Format,
+  QuaternionOrder,
+  MatrixLayout,
+  ElementType,
+  FloatArray,
+  AngleOptions,
+  MatrixOptions,
+  ConvertOptions,
+} from "./types.js";
+export { init, initSync } from "./init.js";

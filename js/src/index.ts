@@ -1,0 +1,17 @@
+// The entry point for browsers and bundlers: the wasm is a separate file,
+// found through literal `new URL("…", import.meta.url)` expressions (so Vite,
+// webpack and Rollup plugins emit it), and loaded before the import finishes.
+import initialize from "./rotations.js";
+import { hasSimd, loadError, loaded } from "./load.js";
+
+const url = hasSimd()
+  ? new URL("./rotations_bg.wasm", import.meta.url)
+  : new URL("./rotations_nosimd_bg.wasm", import.meta.url);
+try {
+  loaded(await initialize({ module_or_path: url }));
+} catch (cause) {
+  throw loadError(String(url), cause);
+}
+
+export * from "./api.js";
+export { init as default } from "./init.js";

@@ -1,0 +1,18 @@
+// The entry point for Node: the wasm is read and instantiated synchronously,
+// so the module graph has no top-level await and `require("rotations")`
+// works (Node ≥ 20.19 and ≥ 22.12 load ES modules from require).
+import { readFileSync } from "node:fs";
+import { initSync as initializeSync } from "./rotations.js";
+import { hasSimd, loadError, loaded } from "./load.js";
+
+const url = hasSimd()
+  ? new URL("./rotations_bg.wasm", import.meta.url)
+  : new URL("./rotations_nosimd_bg.wasm", import.meta.url);
+try {
+  loaded(initializeSync({ module: readFileSync(url) }));
+} catch (cause) {
+  throw loadError(String(url), cause);
+}
+
+export * from "./api.js";
+export { init as default } from "./init.js";

@@ -1,0 +1,723 @@
+// The `Rotation` class: an immutable JS value holding its canonical unit
+// quaternion. Every operation is one call into the core with plain numbers;
+// the result is read back from the scratch area.
+import { glue, failure, scratch } from "./wasm.js";
+import { describeInstance, makeError, wrongType } from "./errors.js";
+import {
+  booleanOption,
+  degreesFlag,
+  isArrayOfObjects,
+  isNumberArray,
+  isPlainObject,
+  lengthOf,
+  numberOption,
+  property,
+  read,
+  readFixed,
+  readNumber,
+  readNumbers,
+  readOptions,
+  readVector,
+  stringOption,
+} from "./read.js";
+import { layoutCode, orderCode, sequenceCode } from "./names.js";
+import type {
+  AngleOptions,
+  AxisAngle,
+  Euler,
+  MatrixLayout,
+  MatrixOptions,
+  Matrix3,
+  Quaternion,
+  QuaternionLike,
+  QuaternionOrder,
+  Sequence,
+  Vec3,
+  Vec3Like,
+} from "./types.js";
+
+const QUATERNION_EXPECTED = "an object {w, x, y, z} or an array of 4 numbers";
+const MATRIX_EXPECTED = "three rows of 3 numbers or an array of 9 numbers";
+const ROTATIONS_EXPECTED = "an array of Rotation objects or of numbers (x,y,z,w per rotation)";
+const ORDER = ["order"] as const;
+const MATRIX_OPTIONS = ["layout", "orthonormalize", "tolerance"] as const;
+
+/** Only this module may call the constructor. */
+const KEY: unique symbol = Symbol("Rotation");
+
+let make: (x: number, y: number, z: number, w: number) => Rotation;
+let brand: (value: unknown) => value is Rotation;
+let parts: (r: Rotation, at: number) => void;
+
+/** The rotation the core just wrote to the scratch area. */
+export function fromScratch(): Rotation {
+  const s = scratch();
+  return make(s[0]!, s[1]!, s[2]!, s[3]!);
+}
+
+/** A rotation from the canonical x, y, z, w numbers the core wrote (crate use only). */
+export function rotationOf(x: number, y: number, z: number, w: number): Rotation {
+  return make(x, y, z, w);
+}
+
+/** True for a `Rotation` made by this library. */
+export function isRotation(value: unknown): value is Rotation {
+  return brand(value);
+}
+
+/** `value` as a `Rotation` argument, or the library's TypeError. */
+function rotationArgument(fn: string, argument: string, value: unknown): Rotation {
+  if (brand(value)) return value;
+  throw makeError(false, `${fn}: ${argument} must be a Rotation, got ${describeInstance(value)}`, "wrong-type");
+}
+
+function receiver(fn: string, value: unknown): Rotation {
+  if (brand(value)) return value;
+  throw makeError(false, `${fn}: called on ${describeInstance(value)}, not on a Rotation`, "wrong-type");
+}
+
+/** The x, y, z, w numbers of rotations given as `Rotation`s or flat numbers (4 each). */
+export function quaternionsOf(fn: string, argument: string, value: unknown): Float64Array {
+  if (isArrayOfObjects(fn, argument, value)) {
+    const count = lengthOf(fn, argument, value);
+    const flat = new Float64Array(4 * count);
+    for (let i = 0; i < count; i++) {
+      const item = property(fn, `${argument}[${i}]`, value, i);
+      if (brand(item)) {
+        parts(item, 0);
+      } else {
+        readRotationLike(fn, `${argument}[${i}]`, item);
+      }
+      flat.set(read.subarray(0, 4), 4 * i);
+    }
+    return flat;
+  }
+  return readNumbers(fn, argument, ROTATIONS_EXPECTED, value);
+}
+
+/** An object that is not a `Rotation` but has a `toQuaternionArray()`, read through it. */
+function readRotationLike(fn: string, argument: string, item: unknown): void {
+  const method = typeof item === "object" && item !== null ? property(fn, argument, item, "toQuaternionArray") : undefined;
+  if (typeof method !== "function") {
+    throw makeError(false, `${fn}: ${argument} must be a Rotation, got ${describeInstance(item)}`, "wrong-type");
+  }
+  let q: unknown;
+  try {
+    q = (method as () => unknown).call(item);
+  } catch (exception) {
+    const message = exception instanceof Error ? exception.message : "";
+    throw makeError(false, `${fn}: ${argument} must be a Rotation, got one that cannot be read (${message})`, "wrong-type");
+  }
+  readFixed(fn, "quaternion", QUATERNION_EXPECTED, q, 4);
+  if (glue.rotation_from_quaternion(read[0]!, read[1]!, read[2]!, read[3]!) !== 0) throw failure(fn);
+  const s = scratch();
+  read.set(s.subarray(0, 4));
+}
+
+/**
+ * A 3D rotation: active, right-handed, acting on column vectors (`v' = R v`). An
+ * immutable value holding its canonical unit quaternion (Hamilton, `w ≥ 0`); nothing
+ * to free. Make one with a static `from…` method; every conversion is exact to a few
+ * ulp, including near 0°, 180° and gimbal lock. Its `x`, `y`, `z`, `w` getters let it
+ * stand in for a three.js `Quaternion` (`object.quaternion.copy(rotation)`).
+ *
+ * @example
+ * const r = Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true });
+ * r.apply([1, 0, 0]); // [0, 1, 0] (to rounding)
+ */
+export class Rotation {
+  readonly #x: number;
+  readonly #y: number;
+  readonly #z: number;
+  readonly #w: number;
+
+  static {
+    make = (x, y, z, w) => new Rotation(KEY, x, y, z, w);
+    brand = (value): value is Rotation => typeof value === "object" && value !== null && #x in value;
+    parts = (r, at) => {
+      read[at] = r.#x;
+      read[at + 1] = r.#y;
+      read[at + 2] = r.#z;
+      read[at + 3] = r.#w;
+    };
+  }
+
+  /** There is no public constructor: use `Rotation.identity()` or a `Rotation.from…` function. */
+  private constructor(key: symbol, x: number, y: number, z: number, w: number) {
+    if (key !== KEY) {
+      throw makeError(
+        false,
+        "Rotation: there is no constructor; make one with Rotation.identity() or a Rotation.from… function",
+        "wrong-type",
+      );
+    }
+    this.#x = x;
+    this.#y = y;
+    this.#z = z;
+    this.#w = w;
+  }
+
+  /**
+   * The x component of the canonical unit quaternion.
+   *
+   * @example
+   * Rotation.fromAxisAngle([1, 0, 0], Math.PI).x; // 1
+   */
+  get x(): number {
+    return receiver("x", this).#x;
+  }
+
+  /**
+   * The y component of the canonical unit quaternion.
+   *
+   * @example
+   * Rotation.fromAxisAngle([0, 1, 0], Math.PI).y; // 1
+   */
+  get y(): number {
+    return receiver("y", this).#y;
+  }
+
+  /**
+   * The z component of the canonical unit quaternion.
+   *
+   * @example
+   * Rotation.fromAxisAngle([0, 0, 1], Math.PI).z; // 1
+   */
+  get z(): number {
+    return receiver("z", this).#z;
+  }
+
+  /**
+   * The scalar part w of the canonical unit quaternion (`w ≥ 0`).
+   *
+   * @example
+   * Rotation.identity().w; // 1
+   */
+  get w(): number {
+    return receiver("w", this).#w;
+  }
+
+  /**
+   * The identity rotation (no rotation at all).
+   *
+   * @example
+   * Rotation.identity().toQuaternion(); // { w: 1, x: 0, y: 0, z: 0 }
+   */
+  static identity(): Rotation {
+    return make(0, 0, 0, 1);
+  }
+
+  /**
+   * From a quaternion (Hamilton, `ij = k`): an object `{w, x, y, z}` (a three.js
+   * `Quaternion` too), or 4 numbers in `order` (default `"xyzw"` as in three.js and
+   * gl-matrix; `"wxyz"` is the lecture's `(q0, q)`). Any non-zero quaternion is
+   * normalised; `q` and `-q` are the same rotation.
+   *
+   * @example
+   * Rotation.fromQuaternion([0, 0, Math.SQRT1_2, Math.SQRT1_2]); // 90° about z
+   * Rotation.fromQuaternion({ w: 1, x: 0, y: 0, z: 0 }, undefined); // the identity
+   */
+  static fromQuaternion(quaternion: QuaternionLike | ArrayLike<number>, options?: { order?: QuaternionOrder }): Rotation {
+    const F = "fromQuaternion";
+    let order = -1;
+    if (options !== undefined) {
+      const o = readOptions(F, options, ORDER, "order");
+      const name = stringOption(F, o, "order");
+      if (name !== undefined) order = orderCode(F, "options.order", name);
+    }
+    let x: number, y: number, z: number, w: number;
+    if (isNumberArray(quaternion)) {
+      readFixed(F, "quaternion", QUATERNION_EXPECTED, quaternion, 4);
+      if (order === 1) (w = read[0]!), (x = read[1]!), (y = read[2]!), (z = read[3]!);
+      else (x = read[0]!), (y = read[1]!), (z = read[2]!), (w = read[3]!);
+    } else if (isPlainObject(quaternion)) {
+      if (order >= 0) {
+        throw makeError(
+          false,
+          `${F}: option "order" does not apply here: an object {w, x, y, z} names its components; order is for arrays`,
+          "inapplicable-option",
+        );
+      }
+      const component = (name: string): number => {
+        const value = property(F, `quaternion.${name}`, quaternion, name);
+        if (typeof value !== "number") throw wrongType(F, `quaternion.${name}`, "a number", value);
+        return value;
+      };
+      w = component("w");
+      x = component("x");
+      y = component("y");
+      z = component("z");
+    } else {
+      throw wrongType(F, "quaternion", QUATERNION_EXPECTED, quaternion);
+    }
+    if (glue.rotation_from_quaternion(x, y, z, w) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * From a rotation matrix (acts on column vectors, `v' = R v`): three rows, or 9
+   * numbers in `layout` (`"row-major"` default; `"column-major"` for WebGL, three.js
+   * `Matrix3.elements` and gl-matrix). Refused when det ≤ 0 or when `max |RRᵀ − I|`
+   * exceeds `tolerance` (default 1e-6), unless `orthonormalize: true` asks for the
+   * nearest rotation.
+   *
+   * @example
+   * Rotation.fromMatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]); // 90° about z
+   */
+  static fromMatrix(matrix: Matrix3 | ArrayLike<number> | readonly (readonly number[])[], options?: MatrixOptions): Rotation {
+    const F = "fromMatrix";
+    const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
+    const orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
+    const tolerance = numberOption(F, o, "tolerance");
+    const layoutName = stringOption(F, o, "layout");
+    const layout = layoutName === undefined ? -1 : layoutCode(F, "options.layout", layoutName);
+    if (isArrayOfObjects(F, "matrix", matrix)) {
+      if (layout >= 0) {
+        throw makeError(
+          false,
+          `${F}: option "layout" does not apply here: a nested matrix is always three rows; layout is for 9 flat numbers`,
+          "inapplicable-option",
+        );
+      }
+      readRows(F, "matrix", matrix);
+    } else {
+      readFixed(F, "matrix", MATRIX_EXPECTED, matrix, 9);
+      if (layout === 1) transposeRead();
+    }
+    const status = glue.rotation_from_matrix(
+      read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, read[8]!,
+      orthonormalize,
+      tolerance,
+    );
+    if (status !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * From an axis (any non-zero length; normalised) and an angle about it (right-hand
+   * rule), radians unless `{ degrees: true }`.
+   *
+   * @example
+   * Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true });
+   */
+  static fromAxisAngle(axis: Vec3Like, angle: number, options?: AngleOptions): Rotation {
+    const F = "fromAxisAngle";
+    const degrees = degreesFlag(F, options);
+    readVector(F, "axis", axis);
+    const a = readNumber(F, "angle", angle);
+    if (glue.rotation_from_axis_angle(read[0]!, read[1]!, read[2]!, a, degrees) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * From a rotation vector `θ·axis` (the exponential map): direction = axis, length =
+   * angle, radians unless `{ degrees: true }`.
+   *
+   * @example
+   * Rotation.fromRotationVector([Math.PI / 2, 0, 0]);
+   */
+  static fromRotationVector(vector: Vec3Like, options?: AngleOptions): Rotation {
+    const F = "fromRotationVector";
+    const degrees = degreesFlag(F, options);
+    readVector(F, "vector", vector);
+    if (glue.rotation_from_rotation_vector(read[0]!, read[1]!, read[2]!, degrees) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * From Euler angles in any of the 24 sequences (scipy's convention): upper case
+   * intrinsic (`"ZYX"`: `Rz(a)·Ry(b)·Rx(c)`, yaw-pitch-roll), lower case extrinsic
+   * (`"xyz"`: about fixed x, then y, then z). Angles in the sequence's order, radians
+   * unless `{ degrees: true }`. three.js `new Euler(x, y, z, "ZYX")` is
+   * `Rotation.fromEuler("ZYX", [z, y, x])`: three.js lists the angles by axis, this
+   * library in the order the sequence names them.
+   *
+   * @example
+   * Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true });
+   */
+  static fromEuler(sequence: Sequence, angles: Vec3Like, options?: AngleOptions): Rotation {
+    const F = "fromEuler";
+    const degrees = degreesFlag(F, options);
+    const code = sequenceCode(F, "sequence", sequence);
+    readVector(F, "angles", angles);
+    if (glue.rotation_from_euler(code, read[0]!, read[1]!, read[2]!, degrees) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * The shortest-arc rotation turning the direction of `from` onto the direction of
+   * `to`. Exact even for nearly opposite vectors; for exactly opposite ones it turns
+   * 180° about `from × eₖ` (`eₖ` the coordinate axis least aligned with `from`).
+   *
+   * @example
+   * Rotation.between([1, 0, 0], [0, 1, 0]).apply([1, 0, 0]); // [0, 1, 0]
+   */
+  static between(from: Vec3Like, to: Vec3Like): Rotation {
+    const F = "between";
+    readVector(F, "from", from, 0);
+    readVector(F, "to", to, 3);
+    if (glue.rotation_between(read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * The weighted mean rotation (Markley's method: the unit quaternion maximising
+   * `Σ wᵢ (q·qᵢ)²`); signs of the quaternions do not matter. `rotations`: an array of
+   * `Rotation`s or flat x,y,z,w numbers; `weights` (default all 1) finite, ≥ 0, not all zero.
+   *
+   * @example
+   * Rotation.mean([Rotation.identity(), Rotation.fromRotationVector([0, 0, 0.2])]); // 0.1 rad about z
+   * Rotation.mean(new Float64Array([0, 0, 0, 1, 0, 0, 0.1, 0.995]), [2, 1]);
+   */
+  static mean(rotations: readonly Rotation[] | ArrayLike<number>, weights?: ArrayLike<number>): Rotation {
+    const F = "mean";
+    const flat = quaternionsOf(F, "rotations", rotations);
+    const w = weights === undefined || weights === null ? undefined : readNumbers(F, "weights", "an array of numbers", weights);
+    if (glue.rotation_mean(flat, w ?? new Float64Array(0), w === undefined ? 0 : 1) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * A rotation uniformly distributed over SO(3). With a `seed` (a whole number in
+   * [0, 2⁵³)) the result is the same on every platform; without one the seed comes
+   * from `Math.random()`.
+   *
+   * @example
+   * Rotation.random(42); // always the same rotation
+   */
+  static random(seed?: number): Rotation {
+    const F = "random";
+    const s = seed === undefined ? Math.floor(Math.random() * 9007199254740992) : readNumber(F, "seed", seed);
+    if (glue.rotation_random(s) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * The canonical unit quaternion `{w, x, y, z}`: `w ≥ 0` (for `w = 0` the first
+   * non-zero of x, y, z is positive).
+   *
+   * @example
+   * Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true }).toQuaternion(); // { w: 0.7071…, x: 0, y: 0, z: 0.7071… }
+   */
+  toQuaternion(): Quaternion {
+    const r = receiver("toQuaternion", this);
+    return { w: r.#w, x: r.#x, y: r.#y, z: r.#z };
+  }
+
+  /**
+   * The canonical unit quaternion as 4 numbers in `order` (`"xyzw"` default, for
+   * three.js `Quaternion.fromArray` and gl-matrix; `"wxyz"` for the lecture's `(q0, q)`).
+   *
+   * @example
+   * Rotation.identity().toQuaternionArray("wxyz"); // [1, 0, 0, 0]
+   */
+  toQuaternionArray(order?: QuaternionOrder): [number, number, number, number] {
+    const F = "toQuaternionArray";
+    const r = receiver(F, this);
+    const code = order === undefined ? 0 : orderCode(F, "order", order);
+    return code === 1 ? [r.#w, r.#x, r.#y, r.#z] : [r.#x, r.#y, r.#z, r.#w];
+  }
+
+  /**
+   * The rotation matrix as three rows (`v' = R v`).
+   *
+   * @example
+   * Rotation.identity().toMatrix(); // [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+   */
+  toMatrix(): Matrix3 {
+    const r = receiver("toMatrix", this);
+    glue.rotation_to_matrix(r.#x, r.#y, r.#z, r.#w, 0);
+    const s = scratch();
+    return [
+      [s[0]!, s[1]!, s[2]!],
+      [s[3]!, s[4]!, s[5]!],
+      [s[6]!, s[7]!, s[8]!],
+    ];
+  }
+
+  /**
+   * The rotation matrix as 9 numbers in `layout` (`"row-major"` default;
+   * `"column-major"` for three.js `Matrix3.fromArray`, WebGL and gl-matrix).
+   *
+   * @example
+   * Rotation.identity().toMatrixArray("column-major"); // Float64Array [1, 0, 0, 0, 1, 0, 0, 0, 1]
+   */
+  toMatrixArray(layout?: MatrixLayout): Float64Array<ArrayBuffer> {
+    const F = "toMatrixArray";
+    const r = receiver(F, this);
+    const code = layout === undefined ? 0 : layoutCode(F, "layout", layout);
+    glue.rotation_to_matrix(r.#x, r.#y, r.#z, r.#w, code);
+    return scratch().slice(0, 9);
+  }
+
+  /**
+   * Axis and angle: the angle in [0, π] (or [0, 180] with `{ degrees: true }`); at
+   * exactly π the axis has its first non-zero component positive; at 0 the axis is [1, 0, 0].
+   *
+   * @example
+   * Rotation.fromRotationVector([0, 0, 1]).toAxisAngle(); // { axis: [0, 0, 1], angle: 1 }
+   */
+  toAxisAngle(options?: AngleOptions): AxisAngle {
+    const F = "toAxisAngle";
+    const r = receiver(F, this);
+    glue.rotation_to_axis_angle(r.#x, r.#y, r.#z, r.#w, degreesFlag(F, options));
+    const s = scratch();
+    return { axis: [s[0]!, s[1]!, s[2]!], angle: s[3]! };
+  }
+
+  /**
+   * The rotation vector `θ·axis` (the logarithm map), θ in [0, π]; radians unless
+   * `{ degrees: true }`.
+   *
+   * @example
+   * Rotation.fromAxisAngle([0, 1, 0], 0.5).toRotationVector(); // [0, 0.5, 0]
+   */
+  toRotationVector(options?: AngleOptions): Vec3 {
+    const F = "toRotationVector";
+    const r = receiver(F, this);
+    glue.rotation_to_rotation_vector(r.#x, r.#y, r.#z, r.#w, degreesFlag(F, options));
+    const s = scratch();
+    return [s[0]!, s[1]!, s[2]!];
+  }
+
+  /**
+   * Euler angles in a sequence (`"ZYX"`, `"zyz"`, any of 24), in the sequence's order.
+   * First and third angle in [−π, π], the middle in [−π/2, π/2] (Tait-Bryan) or [0, π]
+   * (proper). `gimbalLock` is true within 4ε of the singular middle angle; the third
+   * angle is then exactly 0 and the first carries the rotation. `lockDistance` is how
+   * far the middle angle is from the nearest singular value (0 to π/2, or degrees).
+   * For three.js: `toEuler("ZYX")` gives `[z, y, x]` of `new Euler(x, y, z, "ZYX")`.
+   *
+   * @example
+   * Rotation.fromEuler("ZYX", [0, 90, 0], { degrees: true }).toEuler("ZYX").gimbalLock; // true
+   */
+  toEuler(sequence: Sequence, options?: AngleOptions): Euler {
+    const F = "toEuler";
+    const r = receiver(F, this);
+    const degrees = degreesFlag(F, options);
+    const code = sequenceCode(F, "sequence", sequence);
+    glue.rotation_to_euler(r.#x, r.#y, r.#z, r.#w, code, degrees);
+    const s = scratch();
+    return { sequence, angles: [s[0]!, s[1]!, s[2]!], gimbalLock: s[3] === 1, lockDistance: s[4]! };
+  }
+
+  /**
+   * `this · other`: `other` acts first, then `this` (like `R1 R2`).
+   *
+   * @example
+   * const a = Rotation.fromRotationVector([0.3, 0, 0]), b = Rotation.fromRotationVector([0, 0.2, 0]);
+   * a.compose(b).apply([1, 2, 3]); // a.apply(b.apply([1, 2, 3]))
+   */
+  compose(other: Rotation): Rotation {
+    const F = "compose";
+    const a = receiver(F, this), b = rotationArgument(F, "other", other);
+    glue.rotation_compose(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
+    return fromScratch();
+  }
+
+  /**
+   * The inverse rotation (transposed matrix, conjugate quaternion).
+   *
+   * @example
+   * const r = Rotation.random(1);
+   * r.compose(r.inverse()).equals(Rotation.identity()); // true
+   */
+  inverse(): Rotation {
+    const r = receiver("inverse", this);
+    glue.rotation_inverse(r.#x, r.#y, r.#z, r.#w);
+    return fromScratch();
+  }
+
+  /**
+   * Rotates a vector: `R v`. The vector is 3 numbers or an object `{x, y, z}` (a
+   * three.js `Vector3`); the result is an array `[x, y, z]`.
+   *
+   * @example
+   * Rotation.fromQuaternion({ w: Math.SQRT1_2, x: 0, y: Math.SQRT1_2, z: 0 }).apply([1, 0, 0]); // [0, 0, -1]
+   */
+  apply(vector: Vec3Like): Vec3 {
+    const F = "apply";
+    const r = receiver(F, this);
+    readVector(F, "vector", vector);
+    if (glue.rotation_apply(r.#x, r.#y, r.#z, r.#w, read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
+    const s = scratch();
+    return [s[0]!, s[1]!, s[2]!];
+  }
+
+  /**
+   * `this⁻¹ · other`: the rotation from `this` to `other` in `this`'s frame (the
+   * lecture's `¹R₂ = ᴮR₁ᵀ ᴮR₂`).
+   *
+   * @example
+   * const r1 = Rotation.fromRotationVector([Math.PI / 2, 0, 0]), r2 = Rotation.fromRotationVector([0, Math.PI / 2, 0]);
+   * r1.difference(r2).toAxisAngle({ degrees: true }).angle; // 120
+   */
+  difference(other: Rotation): Rotation {
+    const F = "difference";
+    const a = receiver(F, this), b = rotationArgument(F, "other", other);
+    glue.rotation_difference(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
+    return fromScratch();
+  }
+
+  /**
+   * The geodesic angle between two rotations, in [0, π] (or degrees), exact near 0 and π.
+   *
+   * @example
+   * Rotation.fromRotationVector([0, 0, 179], { degrees: true })
+   *   .angleTo(Rotation.fromRotationVector([0, 0, -179], { degrees: true }), { degrees: true }); // 2
+   */
+  angleTo(other: Rotation, options?: AngleOptions): number {
+    const F = "angleTo";
+    const a = receiver(F, this), b = rotationArgument(F, "other", other);
+    const degrees = degreesFlag(F, options);
+    return glue.rotation_angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, degrees);
+  }
+
+  /**
+   * Spherical linear interpolation along the shortest path: `t = 0` gives `this`,
+   * `t = 1` gives `other`, constant angular speed; `t` outside [0, 1] extrapolates.
+   *
+   * @example
+   * Rotation.identity().slerp(Rotation.fromRotationVector([0, 0, 1]), 0.5).toRotationVector(); // [0, 0, 0.5]
+   */
+  slerp(other: Rotation, t: number): Rotation {
+    return interpolate("slerp", this, other, t, 0);
+  }
+
+  /**
+   * Slerp along the longer arc (the other way round). For rotations exactly 180° apart
+   * it takes the arc `slerp` does not; between equal rotations it throws a
+   * `RangeError` (the long way has no direction).
+   *
+   * @example
+   * Rotation.identity().slerpLong(Rotation.fromRotationVector([0, 0, 0.5]), 0.5); // 180° − 0.25 rad about −z
+   */
+  slerpLong(other: Rotation, t: number): Rotation {
+    return interpolate("slerpLong", this, other, t, 1);
+  }
+
+  /**
+   * Normalised linear interpolation of the quaternions (shortest path): on the same
+   * arc as `slerp` and cheaper, but not constant-speed.
+   *
+   * @example
+   * const a = Rotation.identity(), b = Rotation.fromRotationVector([0, 0, 1]);
+   * a.nlerp(b, 0.5); // the same midpoint as a.slerp(b, 0.5)
+   */
+  nlerp(other: Rotation, t: number): Rotation {
+    return interpolate("nlerp", this, other, t, 2);
+  }
+
+  /**
+   * The fractional power `Rᵗ`: the same axis, `exponent` times the angle (the angle
+   * taken in [0, π]); `pow(-1)` is the inverse.
+   *
+   * @example
+   * Rotation.fromRotationVector([0, 0.6, 0]).pow(0.5).toRotationVector(); // [0, 0.3, 0]
+   */
+  pow(exponent: number): Rotation {
+    const F = "pow";
+    const r = receiver(F, this);
+    const e = readNumber(F, "exponent", exponent);
+    if (glue.rotation_pow(r.#x, r.#y, r.#z, r.#w, e) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * True when the geodesic angle between the two is at most `tolerance` radians
+   * (default 1e-12); `q` and `-q` are equal.
+   *
+   * @example
+   * Rotation.fromQuaternion([0, 0, 0, 1]).equals(Rotation.fromQuaternion([0, 0, 0, -1])); // true
+   */
+  equals(other: Rotation, tolerance?: number): boolean {
+    const F = "equals";
+    const a = receiver(F, this), b = rotationArgument(F, "other", other);
+    const t = tolerance === undefined ? undefined : readNumber(F, "tolerance", tolerance);
+    const result = glue.rotation_equals(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, t);
+    if (result === 2) throw failure(F);
+    return result === 1;
+  }
+
+  /**
+   * The canonical quaternion `{w, x, y, z}`, so `JSON.stringify(rotation)` works.
+   *
+   * @example
+   * JSON.stringify(Rotation.identity()); // '{"w":1,"x":0,"y":0,"z":0}'
+   */
+  toJSON(): Quaternion {
+    const r = receiver("toJSON", this);
+    return { w: r.#w, x: r.#x, y: r.#y, z: r.#z };
+  }
+
+  /**
+   * A readable form of the canonical quaternion.
+   *
+   * @example
+   * String(Rotation.identity()); // "Rotation(w=1, x=0, y=0, z=0)"
+   */
+  toString(): string {
+    const r = receiver("toString", this);
+    return `Rotation(w=${String(r.#w)}, x=${String(r.#x)}, y=${String(r.#y)}, z=${String(r.#z)})`;
+  }
+
+  /**
+   * Does nothing: a `Rotation` is a plain JS value that owns no wasm memory. Kept so
+   * that code written for earlier versions, which had to free rotations, still runs.
+   *
+   * @example
+   * Rotation.identity().free(); // no effect
+   */
+  free(): void {
+    receiver("free", this);
+  }
+
+  /**
+   * Does nothing, like `free()`: `using r = Rotation.identity()` is allowed and needless.
+   *
+   * @example
+   * Rotation.identity()[Symbol.dispose](); // no effect
+   */
+  [Symbol.dispose](): void {
+    receiver("free", this);
+  }
+}
+
+/** Slerp, slerpLong and nlerp: one core call, `path` 0, 1 or 2. */
+function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path: number): Rotation {
+  const a = receiver(fn, self), b = rotationArgument(fn, "other", other);
+  const time = readNumber(fn, "t", t);
+  parts(a, 0);
+  parts(b, 4);
+  const status = glue.rotation_interpolate(read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, time, path);
+  if (status !== 0) throw failure(fn);
+  return fromScratch();
+}
+
+/** Three rows of three numbers into `read[0…9]`. */
+function readRows(fn: string, argument: string, value: unknown[]): void {
+  const rows = lengthOf(fn, argument, value);
+  if (rows !== 3) {
+    throw makeError(false, `${fn}: ${argument} needs 3 numbers, got ${rows}`, "wrong-length");
+  }
+  for (let r = 0; r < 3; r++) {
+    const row = property(fn, `${argument}[${r}]`, value, r);
+    const name = `${argument}[${r}]`;
+    if (!isNumberArray(row)) throw wrongType(fn, name, "an array of 3 numbers", row);
+    if (lengthOf(fn, name, row) !== 3) throw wrongType(fn, name, "a row of 3 numbers", row);
+    readFixed(fn, name, "an array of 3 numbers", row, 3, 3 * r);
+  }
+}
+
+/** `read[0…9]` from column-major to row-major order. */
+function transposeRead(): void {
+  let t = read[1]!;
+  read[1] = read[3]!;
+  read[3] = t;
+  t = read[2]!;
+  read[2] = read[6]!;
+  read[6] = t;
+  t = read[5]!;
+  read[5] = read[7]!;
+  read[7] = t;
+}

@@ -1,0 +1,175 @@
+// The public value types of the API, as literal types where a name is
+// expected, so that a misspelt sequence or format does not compile.
+
+/**
+ * Three numbers x, y, z.
+ *
+ * @example
+ * const v: Vec3 = [1, 0, 0];
+ */
+export type Vec3 = [number, number, number];
+
+/**
+ * A vector as input: 3 numbers (an array or typed array), or an object `{x, y, z}`
+ * such as a three.js `Vector3`.
+ *
+ * @example
+ * Rotation.fromRotationVector({ x: 0, y: 0, z: Math.PI / 2 });
+ */
+export type Vec3Like = Vec3 | ArrayLike<number> | { readonly x: number; readonly y: number; readonly z: number };
+
+/**
+ * A quaternion, Hamilton convention (`ij = k`), `w` the scalar part.
+ *
+ * @example
+ * const q: Quaternion = Rotation.identity().toQuaternion(); // { w: 1, x: 0, y: 0, z: 0 }
+ */
+export type Quaternion = {
+  /** The scalar part, `cos(θ/2)`. @example Rotation.identity().toQuaternion().w; // 1 */
+  w: number;
+  /** The x part of the vector part, `axis.x · sin(θ/2)`. @example Rotation.identity().toQuaternion().x; // 0 */
+  x: number;
+  /** The y part of the vector part, `axis.y · sin(θ/2)`. @example Rotation.identity().toQuaternion().y; // 0 */
+  y: number;
+  /** The z part of the vector part, `axis.z · sin(θ/2)`. @example Rotation.identity().toQuaternion().z; // 0 */
+  z: number;
+};
+
+/**
+ * A quaternion as input: any object with numeric `w`, `x`, `y`, `z` (a three.js
+ * `Quaternion`, a `Rotation`).
+ *
+ * @example
+ * Rotation.fromQuaternion({ w: 1, x: 0, y: 0, z: 0 });
+ */
+export type QuaternionLike = { readonly w: number; readonly x: number; readonly y: number; readonly z: number };
+
+/**
+ * A 3×3 matrix as three rows; it acts on column vectors (`v' = R v`).
+ *
+ * @example
+ * const m: Matrix3 = Rotation.identity().toMatrix(); // [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+ */
+export type Matrix3 = [Vec3, Vec3, Vec3];
+
+/**
+ * A unit axis and an angle about it (right-hand rule).
+ *
+ * @example
+ * const a: AxisAngle = Rotation.fromRotationVector([0, 0, 1]).toAxisAngle(); // { axis: [0, 0, 1], angle: 1 }
+ */
+export type AxisAngle = {
+  /** The unit axis; at angle 0 it is `[1, 0, 0]`. @example Rotation.identity().toAxisAngle().axis; // [1, 0, 0] */
+  axis: Vec3;
+  /** The angle in [0, π] (or [0, 180] in degrees). @example Rotation.identity().toAxisAngle().angle; // 0 */
+  angle: number;
+};
+
+/** The 12 intrinsic sequences (rotations about the moving axes), upper case. */
+export type IntrinsicSequence =
+  | "XYZ" | "XZY" | "YXZ" | "YZX" | "ZXY" | "ZYX"
+  | "XYX" | "XZX" | "YXY" | "YZY" | "ZXZ" | "ZYZ";
+
+/** The 12 extrinsic sequences (rotations about the fixed axes), lower case. */
+export type ExtrinsicSequence =
+  | "xyz" | "xzy" | "yxz" | "yzx" | "zxy" | "zyx"
+  | "xyx" | "xzx" | "yxy" | "yzy" | "zxz" | "zyz";
+
+/**
+ * One of the 24 Euler sequences (scipy's names): upper case intrinsic (`"ZYX"` is
+ * `Rz(a)·Ry(b)·Rx(c)`), lower case extrinsic (`"xyz"`: about fixed x, then y, then z).
+ *
+ * @example
+ * const s: Sequence = "ZYX";
+ */
+export type Sequence = IntrinsicSequence | ExtrinsicSequence;
+
+/**
+ * Euler angles in a sequence, with the gimbal-lock flag and the distance of the middle
+ * angle from the nearest singular value (same unit as the angles).
+ *
+ * @example
+ * const e: Euler = Rotation.fromEuler("ZYX", [0, 90, 0], { degrees: true }).toEuler("ZYX"); // e.gimbalLock === true
+ */
+export type Euler = {
+  /** The sequence the angles are for. @example Rotation.identity().toEuler("zyz").sequence; // "zyz" */
+  sequence: Sequence;
+  /** The three angles in the sequence's order. @example Rotation.identity().toEuler("ZYX").angles; // [0, 0, 0] */
+  angles: Vec3;
+  /**
+   * True within 4ε of the singular middle angle; the third angle is then exactly 0.
+   * @example Rotation.fromEuler("ZYX", [0, Math.PI / 2, 0]).toEuler("ZYX").gimbalLock; // true
+   */
+  gimbalLock: boolean;
+  /**
+   * How far the middle angle is from the nearest singular value (0 to π/2, or 90 in degrees).
+   * @example Rotation.identity().toEuler("ZYX").lockDistance; // π/2
+   */
+  lockDistance: number;
+};
+
+/** Quaternion component orders of flat arrays: `"xyzw"` (three.js, gl-matrix, glam) or `"wxyz"`. */
+export type QuaternionOrder = "xyzw" | "wxyz";
+
+/** Flat matrix layouts: `"row-major"` (the default) or `"column-major"` (WebGL, three.js, gl-matrix). */
+export type MatrixLayout = "row-major" | "column-major";
+
+/**
+ * The layout of one rotation in a flat batch array: `"quaternion"` (x,y,z,w; also
+ * `"quaternion-xyzw"`), `"quaternion-wxyz"`, `"matrix"` (row-major 9; also
+ * `"matrix-row-major"`), `"matrix-column-major"`, `"rotation-vector"` (3),
+ * `"axis-angle"` (x,y,z,angle), or `"euler-"` with any of the 24 sequences.
+ *
+ * @example
+ * const f: Format = "euler-ZYX";
+ */
+export type Format =
+  | "quaternion" | "quaternion-xyzw" | "quaternion-wxyz"
+  | "matrix" | "matrix-row-major" | "matrix-column-major"
+  | "rotation-vector" | "axis-angle"
+  | `euler-${Sequence}`;
+
+/** The element types of `WasmArray`. */
+export type ElementType = "float64" | "float32";
+
+/** A Float64Array or a Float32Array: the typed arrays batch functions take. */
+export type FloatArray = Float64Array | Float32Array;
+
+/**
+ * The `{ degrees }` option of functions that take or give angles.
+ *
+ * @example
+ * Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true });
+ */
+export type AngleOptions = {
+  /** Angles in degrees instead of radians, on input and output alike. @example ({ degrees: true }) */
+  degrees?: boolean;
+};
+
+/**
+ * How a matrix is read: its flat layout, and how far from orthogonal it may be.
+ *
+ * @example
+ * Rotation.fromMatrix(m, { layout: "column-major", orthonormalize: true });
+ */
+export type MatrixOptions = {
+  /** The order of 9 flat numbers: `"row-major"` (default) or `"column-major"`. @example ({ layout: "column-major" }) */
+  layout?: MatrixLayout;
+  /** Take the nearest rotation of a matrix that is not quite orthogonal. @example ({ orthonormalize: true }) */
+  orthonormalize?: boolean;
+  /** How far `max |RRᵀ − I|` may be from 0 (default 1e-6). @example ({ tolerance: 1e-9 }) */
+  tolerance?: number;
+};
+
+/**
+ * The options of `convert`: angles in degrees, and how matrix input is checked.
+ *
+ * @example
+ * convert(new Float64Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true });
+ */
+export type ConvertOptions = AngleOptions & {
+  /** Take the nearest rotation of matrices that are not quite orthogonal. @example ({ orthonormalize: true }) */
+  orthonormalize?: boolean;
+  /** How far `max |RRᵀ − I|` of a matrix may be from 0 (default 1e-6). @example ({ tolerance: 1e-9 }) */
+  tolerance?: number;
+};

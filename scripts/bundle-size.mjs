@@ -1,0 +1,33 @@
+// Prints what a browser downloads from pkg/: the JS of the main entry bundled
+// and minified as a bundler would (esbuild, every export kept), and the SIMD
+// wasm; raw and gzip -9 bytes. Used by build-pkg.sh and make bench.
+import { build } from "esbuild";
+import { readFileSync } from "node:fs";
+import { gzipSync } from "node:zlib";
+import { fileURLToPath } from "node:url";
+
+const root = fileURLToPath(new URL("..", import.meta.url));
+const result = await build({
+  entryPoints: [`${root}pkg/dist/index.js`],
+  bundle: true,
+  minify: true,
+  format: "esm",
+  platform: "browser",
+  target: "es2022",
+  write: false,
+  logLevel: "silent",
+});
+const js = result.outputFiles[0].contents;
+const wasm = readFileSync(`${root}pkg/dist/rotations_bg.wasm`);
+const gz = (bytes) => gzipSync(bytes, { level: 9 }).length;
+export const sizes = {
+  js: { raw: js.length, gzip: gz(js) },
+  wasm: { raw: wasm.length, gzip: gz(wasm) },
+};
+sizes.total = { raw: sizes.js.raw + sizes.wasm.raw, gzip: sizes.js.gzip + sizes.wasm.gzip };
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  console.log(
+    `pkg/ built; a browser downloads ${sizes.total.raw} B (${sizes.total.gzip} B gzipped): ` +
+      `JS minified ${sizes.js.raw} B (${sizes.js.gzip} B gz), SIMD wasm ${sizes.wasm.raw} B (${sizes.wasm.gzip} B gz)`,
+  );
+}

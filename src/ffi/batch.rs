@@ -1,0 +1,175 @@
+//! Batch exports over numbers in wasm memory: `WasmArray` blocks, or the
+//! workspace that JS copies typed arrays into. Addresses and lengths (in
+//! numbers) come from the TypeScript layer, which got them from
+//! [`workspace`](super::memory::workspace) or
+//! [`allocate`](super::memory::allocate) and never passes an output block
+//! that overlaps an input.
+
+use wasm_bindgen::prelude::*;
+
+use super::codes::{format, unit};
+use super::memory::{numbers, numbers_mut};
+use super::status::status;
+use crate::batch::{self, ConvertOptions, Element};
+use crate::sequence::{make_quaternions_continuous, unwrap_euler_angles};
+use crate::{AngleUnit, Error, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
+
+/// The blocks of a one-input kernel.
+///
+/// # Safety
+/// As [`numbers`] and [`numbers_mut`]: JS passes valid, disjoint blocks.
+unsafe fn one<'a, T>(input: (usize, usize), output: (usize, usize)) -> (&'a [T], &'a mut [T]) {
+    (
+        numbers(input.0, input.1),
+        numbers_mut(output.0, output.1),
+    )
+}
+
+macro_rules! typed_exports {
+    ($t:ty, $convert:ident, $compose:ident, $rotate:ident, $slerp:ident, $continuous:ident, $unwrap:ident) => {
+        /// `convert` from format code `from` to `to` over the block at
+        /// `input` into the block at `output` (no tolerance: the default).
+        #[wasm_bindgen]
+        #[allow(clippy::too_many_arguments)]
+        pub fn $convert(
+            input: usize,
+            input_length: usize,
+            output: usize,
+            output_length: usize,
+            from: u32,
+            to: u32,
+            degrees: u32,
+            orthonormalize: u32,
+            tolerance: Option<f64>,
+        ) -> u32 {
+            let options = ConvertOptions {
+                unit: unit(degrees),
+                matrix: MatrixOptions {
+                    orthonormalize: orthonormalize != 0,
+                    tolerance: tolerance.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
+                },
+            };
+            // SAFETY: see the module documentation.
+            let (i, o) = unsafe { one::<$t>((input, input_length), (output, output_length)) };
+            status(batch::convert_into(i, format(from), format(to), &options, o))
+        }
+
+        /// `composeQuaternions`: `a[i] · b[i]` into `output`.
+        #[wasm_bindgen]
+        pub fn $compose(
+            a: usize,
+            a_length: usize,
+            b: usize,
+            b_length: usize,
+            output: usize,
+            output_length: usize,
+        ) -> u32 {
+            // SAFETY: see the module documentation.
+            let (a, b, o) = unsafe {
+                (
+                    numbers::<$t>(a, a_length),
+                    numbers::<$t>(b, b_length),
+                    numbers_mut::<$t>(output, output_length),
+                )
+            };
+            status(batch::compose_quaternions_into(a, b, o))
+        }
+
+        /// `rotateVectors`: `q[i] v[i]` into `output`.
+        #[wasm_bindgen]
+        pub fn $rotate(
+            quaternions: usize,
+            quaternions_length: usize,
+            vectors: usize,
+            vectors_length: usize,
+            output: usize,
+            output_length: usize,
+        ) -> u32 {
+            // SAFETY: see the module documentation.
+            let (q, v, o) = unsafe {
+                (
+                    numbers::<$t>(quaternions, quaternions_length),
+                    numbers::<$t>(vectors, vectors_length),
+                    numbers_mut::<$t>(output, output_length),
+                )
+            };
+            status(batch::rotate_vectors_into(q, v, o))
+        }
+
+        /// `slerpQuaternions`: `a[i]` towards `b[i]` by `t` into `output`.
+        #[wasm_bindgen]
+        #[allow(clippy::too_many_arguments)]
+        pub fn $slerp(
+            a: usize,
+            a_length: usize,
+            b: usize,
+            b_length: usize,
+            t: f64,
+            output: usize,
+            output_length: usize,
+        ) -> u32 {
+            // SAFETY: see the module documentation.
+            let (a, b, o) = unsafe {
+                (
+                    numbers::<$t>(a, a_length),
+                    numbers::<$t>(b, b_length),
+                    numbers_mut::<$t>(output, output_length),
+                )
+            };
+            status(batch::slerp_quaternions_into(a, b, t, o))
+        }
+
+        /// `continuousQuaternions`, in place.
+        #[wasm_bindgen]
+        pub fn $continuous(address: usize, length: usize) -> u32 {
+            // SAFETY: see the module documentation.
+            let values = unsafe { numbers_mut::<$t>(address, length) };
+            status(in_place(values, make_quaternions_continuous))
+        }
+
+        /// `unwrapEulerAngles`, in place.
+        #[wasm_bindgen]
+        pub fn $unwrap(address: usize, length: usize, degrees: u32) -> u32 {
+            let unit: AngleUnit = unit(degrees);
+            // SAFETY: see the module documentation.
+            let values = unsafe { numbers_mut::<$t>(address, length) };
+            status(in_place(values, |v| unwrap_euler_angles(v, unit)))
+        }
+    };
+}
+
+/// Runs an in-place `f64` kernel on numbers of either type (`f32` widened
+/// and rounded back; written back only when the kernel succeeds).
+fn in_place<T: Element>(
+    values: &mut [T],
+    kernel: impl FnOnce(&mut [f64]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let mut wide = batch::buffer::<f64>(values.len(), 1)?;
+    for (w, v) in wide.iter_mut().zip(values.iter()) {
+        *w = v.to_f64();
+    }
+    kernel(&mut wide)?;
+    for (v, w) in values.iter_mut().zip(wide) {
+        *v = T::from_f64(w);
+    }
+    Ok(())
+}
+
+typed_exports!(
+    f64,
+    convert_f64,
+    compose_quaternions_f64,
+    rotate_vectors_f64,
+    slerp_quaternions_f64,
+    continuous_quaternions_f64,
+    unwrap_euler_angles_f64
+);
+typed_exports!(
+    f32,
+    convert_f32,
+    compose_quaternions_f32,
+    rotate_vectors_f32,
+    slerp_quaternions_f32,
+    continuous_quaternions_f32,
+    unwrap_euler_angles_f32
+);

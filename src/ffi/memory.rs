@@ -1,0 +1,132 @@
+//! Wasm memory that JS reads and writes: the workspace that typed-array
+//! arguments are copied into (grown when needed, never shrunk, so steady use
+//! allocates nothing), blocks owned by `WasmArray`s, and the result buffer
+//! for outputs whose size only the core knows.
+
+use std::alloc::{alloc_zeroed, dealloc, Layout};
+use std::cell::RefCell;
+
+use wasm_bindgen::prelude::*;
+
+use super::scratch::write;
+use super::status::{fail, DONE};
+use crate::Error;
+
+/// Every block here is aligned for `f64`.
+const ALIGN: usize = 8;
+
+thread_local! {
+    static WORKSPACE: RefCell<Vec<u64>> = const { RefCell::new(Vec::new()) };
+    static RESULT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+}
+
+fn out_of_memory(bytes: usize) -> Error {
+    Error::OutOfMemory { bytes }
+}
+
+/// The address of a workspace of at least `bytes` bytes (its old contents
+/// are not kept), or 0 when memory cannot hold it (error kept). The
+/// address stays valid until the next call of `workspace`.
+#[wasm_bindgen]
+pub fn workspace(bytes: usize) -> usize {
+    WORKSPACE.with(|w| {
+        let mut w = w.borrow_mut();
+        let words = bytes.div_ceil(ALIGN).max(1);
+        if w.len() < words {
+            w.clear();
+            if w.try_reserve_exact(words).is_err() {
+                fail(out_of_memory(bytes));
+                return 0;
+            }
+            w.resize(words, 0);
+        }
+        w.as_mut_ptr() as usize
+    })
+}
+
+/// A zeroed block of `bytes` bytes for a `WasmArray`, or 0 when memory
+/// cannot hold it (error kept). An empty block has a non-zero address and
+/// owns nothing.
+#[wasm_bindgen]
+pub fn allocate(bytes: usize) -> usize {
+    if bytes == 0 {
+        return ALIGN;
+    }
+    let Ok(layout) = Layout::from_size_align(bytes, ALIGN) else {
+        fail(out_of_memory(bytes));
+        return 0;
+    };
+    // SAFETY: the layout has a non-zero size.
+    let address = unsafe { alloc_zeroed(layout) } as usize;
+    if address == 0 {
+        fail(out_of_memory(bytes));
+    }
+    address
+}
+
+/// Frees a block from [`allocate`] (of the same size). JS calls it once per
+/// block.
+#[wasm_bindgen]
+pub fn release(address: usize, bytes: usize) {
+    if bytes == 0 || address == 0 {
+        return;
+    }
+    if let Ok(layout) = Layout::from_size_align(bytes, ALIGN) {
+        // SAFETY: `address` came from `allocate(bytes)` and is freed once.
+        unsafe { dealloc(address as *mut u8, layout) };
+    }
+}
+
+/// Numbers of a block JS filled, read-only.
+///
+/// # Safety
+/// `address` must be an 8-aligned block (or the empty block) of at least
+/// `length` values of `T`, written by JS, not written while the slice lives.
+pub unsafe fn numbers<'a, T>(address: usize, length: usize) -> &'a [T] {
+    std::slice::from_raw_parts(address as *const T, length)
+}
+
+/// Numbers of a block for the core to write.
+///
+/// # Safety
+/// As [`numbers`], and no other slice of the block may live meanwhile.
+pub unsafe fn numbers_mut<'a, T>(address: usize, length: usize) -> &'a mut [T] {
+    std::slice::from_raw_parts_mut(address as *mut T, length)
+}
+
+/// Keeps the `length` numbers of `values` in the result buffer and writes
+/// its address and length to the scratch area (JS copies them out before
+/// its next call).
+pub fn put_numbers(length: usize, values: impl IntoIterator<Item = f64>) -> u32 {
+    RESULT.with(|r| {
+        let mut r = r.borrow_mut();
+        r.clear();
+        if r.try_reserve(length).is_err() {
+            return fail(out_of_memory(length.saturating_mul(8)));
+        }
+        r.extend(values.into_iter().take(length));
+        write(&[r.as_ptr() as usize as f64, r.len() as f64]);
+        DONE
+    })
+}
+
+/// Keeps the error of an allocation of `bytes` that cannot be made (more
+/// than wasm32's 4 GiB, found by JS before any call) and returns 0.
+#[wasm_bindgen]
+pub fn out_of_memory_error(bytes: f64) -> usize {
+    fail(out_of_memory(bytes as usize));
+    0
+}
+
+/// A zeroed block for a `WasmArray` of `length` numbers (a whole number in
+/// [0, 2²⁸]) of 8 bytes (`single` 0) or 4 bytes (`single` 1), or 0 (error kept).
+#[wasm_bindgen]
+pub fn wasm_array_allocate(length: f64, single: u32) -> usize {
+    match super::fitting::whole_number("length", length, 268435456.0) {
+        Ok(n) => allocate(n as usize * if single != 0 { 4 } else { 8 }),
+        Err(e) => {
+            fail(e);
+            0
+        }
+    }
+}
