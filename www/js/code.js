@@ -16,7 +16,7 @@ function show(x) {
  * rotation: the current Rotation (for the answers).
  */
 export function codeFor({ source, ctx, ab, rotation }) {
-  const lines = ['import init, { Rotation } from "rotations";', "await init(); // browser build; a no-op in Node", ""];
+  const lines = ['import { Rotation } from "rotations";', ""];
   if (source.kind === "slerp" || source.kind === "difference") {
     lines.push(`const a = ${FORMATS[ab.a.format].code(ab.a.values, ctx)};`);
     lines.push(`const b = ${FORMATS[ab.b.format].code(ab.b.values, ctx)};`);

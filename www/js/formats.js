@@ -1,7 +1,7 @@
 // The five representations: field labels, how to build a Rotation from the
 // field values, how to read the values back, and the JS call that does it.
 // Every conversion is a call into the rotations package.
-import { Rotation } from "../pkg/rotations.js";
+import { Rotation } from "../pkg/index.js";
 import { angleLabels } from "./sequences.js";
 import { exactNumber } from "./numbers.js";
 

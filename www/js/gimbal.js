@@ -3,7 +3,7 @@
 // the frames are built by the library (fromAxisAngle and compose). At gimbal
 // lock the middle ring lies in the outer ring's plane, and the inner ring's
 // axis lines up with the outer ring's.
-import { Rotation } from "../pkg/rotations.js";
+import { Rotation } from "../pkg/index.js";
 import { mul, viewMatrix, projector, trackSize, begin, line, AXIS_COLORS } from "./projection.js";
 import { axisVector, isIntrinsic } from "./sequences.js";
 
@@ -38,14 +38,9 @@ export class GimbalView {
     const frames = [];
     let frame = Rotation.identity();
     for (let k = 0; k < 3; k++) {
-      const step = Rotation.fromAxisAngle(axisVector(letters[k]), angles[k]);
-      const next = frame.compose(step);
-      step.free();
-      frame.free();
-      frame = next;
+      frame = frame.compose(Rotation.fromAxisAngle(axisVector(letters[k]), angles[k]));
       frames.push(viewMatrix(frame));
     }
-    frame.free();
     const items = [];
     for (let k = 0; k < 3; k++) {
       const m = frames[k];

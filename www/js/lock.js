@@ -1,6 +1,6 @@
 // Gimbal lock made visible: the indicator for the chosen sequence and the
 // lecture's demonstration (computed by the library when the page loads).
-import { Rotation } from "../pkg/rotations.js";
+import { Rotation } from "../pkg/index.js";
 import { isProper } from "./sequences.js";
 import { formatNumber } from "./numbers.js";
 import { byId } from "./dom.js";
@@ -34,7 +34,5 @@ export function showLockDemo() {
     const p = Rotation.fromEuler(seq, [0, 90, 0], { degrees: true });
     const q = Rotation.fromEuler(seq, [90, 89, 90], { degrees: true });
     byId(`demo-${seq.toLowerCase()}`).textContent = formatNumber(p.angleTo(q, { degrees: true })) + "°";
-    p.free();
-    q.free();
   }
 }

@@ -1,6 +1,8 @@
 // The playground: wires the panels, views, SLERP panel, presets, link and code
-// together. All rotation math is done by the rotations package.
-import init, { Rotation } from "../pkg/rotations.js";
+// together. All rotation math is done by the rotations package, which is
+// ready when its import finishes (startup.js reports a failure to load it).
+import { started } from "./startup.js";
+import { Rotation } from "../pkg/index.js";
 import { FORMATS } from "./formats.js";
 import { RotationInput } from "./rotation-input.js";
 import { INTRINSIC, EXTRINSIC } from "./sequences.js";
@@ -28,14 +30,8 @@ function defaults(units) {
   };
 }
 
-async function start() {
-  try {
-    await init();
-  } catch (err) {
-    say(byId("fatal"), `The rotations library could not be loaded: ${err && err.message}`);
-    return;
-  }
-  byId("loading").hidden = true;
+function start() {
+  started();
 
   const ctx = { units: "deg", order: "xyzw", seq: "ZYX" };
   const app = { current: Rotation.identity(), source: { kind: "quat", values: [0, 0, 0, 1] }, loading: false };
@@ -52,9 +48,8 @@ async function start() {
     panels[kind] = panel;
   }
 
-  /** Make `rotation` (owned from now on) the current one; every panel but `except` shows it. */
+  /** Make `rotation` the current one; every panel but `except` shows it. */
   function setCurrent(rotation, source, except = null) {
-    if (app.current !== rotation) app.current.free();
     app.current = rotation;
     app.source = source;
     if (source.kind !== "slerp") slerp.stop();

@@ -1,7 +1,7 @@
 // Drawing helpers shared by the 3D and gimbal views: the fixed camera (a
 // Rotation from the library), matrix-times-vector for projecting points, and
 // a canvas that tracks its CSS size, and a line.
-import { Rotation } from "../pkg/rotations.js";
+import { Rotation } from "../pkg/index.js";
 
 let cameraRotation = null;
 
@@ -14,8 +14,6 @@ export function camera() {
     const tilt = Rotation.fromAxisAngle([1, 0, 0], -70, { degrees: true });
     const turn = Rotation.fromAxisAngle([0, 0, 1], -145, { degrees: true });
     cameraRotation = tilt.compose(turn);
-    tilt.free();
-    turn.free();
   }
   return cameraRotation;
 }
@@ -27,10 +25,7 @@ export function mul(m, v) {
 
 /** The view matrix of a rotation: camera · rotation, as rows. */
 export function viewMatrix(rotation) {
-  const cr = camera().compose(rotation);
-  const m = cr.toMatrix();
-  cr.free();
-  return m;
+  return camera().compose(rotation).toMatrix();
 }
 
 /** Perspective projection of view coordinates onto the canvas (CSS pixels). */

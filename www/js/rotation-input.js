@@ -32,8 +32,8 @@ export class RotationInput {
   /**
    * root holds .fields, .error, .note and optional buttons
    * [data-action=revert] and [data-action=nearest].
-   * onChange(rotation, values, options) is called with each good edit; the
-   * callee owns the rotation. onRevert() asks for the current value.
+   * onChange(rotation, values, options) is called with each good edit (a
+   * Rotation: an immutable value). onRevert() asks for the current value.
    */
   constructor(root, { format, getCtx, onChange, onRevert, idPrefix }) {
     this.root = root;
@@ -142,7 +142,6 @@ export class RotationInput {
     }
     if (bad.length) {
       // The library took it anyway (it should not): still refuse the text.
-      rotation.free();
       this.showError(new TypeError(`"${values[bad[0]]}" is not a number`), bad, values);
       return false;
     }

@@ -1,6 +1,6 @@
 // The SLERP panel: rotations A and B (each in a chosen format), the angle
 // between them, their difference A⁻¹·B, and t with a slider and a play button.
-import { Rotation } from "../pkg/rotations.js";
+import { Rotation } from "../pkg/index.js";
 import { RotationInput } from "./rotation-input.js";
 import { FORMATS } from "./formats.js";
 import { formatNumber, formatTuple } from "./numbers.js";
@@ -20,7 +20,6 @@ export class SlerpPanel {
       const input = new RotationInput(byId(`rot-${which}`), {
         format: select.value, idPrefix: which, getCtx: hooks.getCtx,
         onChange: (rotation, values) => {
-          this.rot[which].free();
           this.rot[which] = rotation;
           this.values[which] = values;
           this.update();
@@ -76,7 +75,6 @@ export class SlerpPanel {
     for (const [which, spec] of [["a", a], ["b", b]]) {
       byId(`${which}-format`).value = spec.format;
       this.inputs[which].setFormat(spec.format);
-      this.rot[which].free();
       this.rot[which] = Rotation.identity();
       if (!this.inputs[which].fill(spec.values) && !problem) {
         problem = `${which.toUpperCase()}: ${this.inputs[which].errorEl.textContent}`;
@@ -140,7 +138,6 @@ export class SlerpPanel {
     byId("ab-difference").textContent = `${formatNumber(angle)}${unit} about ${formatTuple(axis)}`;
     const rows = d.toMatrix().map((row) => el("tr", {}, ...row.map((x) => el("td", {}, formatNumber(x)))));
     byId("ab-matrix").replaceChildren(...rows);
-    d.free();
     const bothVectors = this.inputs.a.format === "rotvec" && this.inputs.b.format === "rotvec";
     if (bothVectors) {
       const [ka, kb] = [this.values.a, this.values.b];

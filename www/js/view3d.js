@@ -2,7 +2,7 @@
 // axes, drawn with canvas 2D, and an arcball. The page's only own geometry is
 // turning two mouse positions into an axis and an angle; the rotation itself
 // is composed by the library.
-import { Rotation } from "../pkg/rotations.js";
+import { Rotation } from "../pkg/index.js";
 import { camera, mul, viewMatrix, projector, trackSize, begin, line, AXIS_COLORS } from "./projection.js";
 
 const N = [1.1, 0, 0], E = [-1.0, 0, 0.06];
@@ -24,7 +24,7 @@ const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
 export class View3D {
-  /** getRotation() → the Rotation to show; onRotate(rotation) takes ownership of a new one. */
+  /** getRotation() → the Rotation to show; onRotate(rotation) is given each new one. */
   constructor(canvas, { getRotation, onRotate }) {
     this.canvas = canvas;
     this.getRotation = getRotation;
@@ -99,7 +99,7 @@ export class View3D {
     if (e.button !== 0 || !this.getRotation()) return;
     this.canvas.setPointerCapture(e.pointerId);
     this.canvas.focus();
-    this.drag = { p0: this.spherePoint(e), q0: Array.from(this.getRotation().toQuaternionArray("xyzw")) };
+    this.drag = { p0: this.spherePoint(e), r0: this.getRotation() };
   }
 
   move(e) {
@@ -108,18 +108,13 @@ export class View3D {
     const axis = cross(this.drag.p0, p1);
     const s = Math.hypot(...axis);
     if (s < 1e-9) return;
-    const start = Rotation.fromQuaternion(this.drag.q0);
-    this.turn(axis, Math.atan2(s, dot(this.drag.p0, p1)), start);
-    start.free();
+    this.turn(axis, Math.atan2(s, dot(this.drag.p0, p1)), this.drag.r0);
   }
 
   /** Rotate `start` by angle (radians) about an axis given in view coordinates. */
   turn(viewAxis, angle, start) {
-    const toWorld = camera().inverse();
-    const step = Rotation.fromAxisAngle(toWorld.apply(viewAxis), angle);
+    const step = Rotation.fromAxisAngle(camera().inverse().apply(viewAxis), angle);
     this.onRotate(step.compose(start));
-    step.free();
-    toWorld.free();
   }
 
   key(e) {

@@ -1,13 +1,13 @@
 // End-to-end tests of the playground in headless Chromium.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdir, readFile, writeFile, mkdtemp, rm } from "node:fs/promises";
+import { mkdir, readdir, readFile, writeFile, mkdtemp, rm, symlink } from "node:fs/promises";
 import { execFile } from "node:child_process";
 import { promisify } from "node:util";
 import { join } from "node:path";
 import { tmpdir } from "node:os";
 import { launch, open, fields, texts, type, typeAll, close, ROOT } from "./browser.mjs";
-import { Rotation } from "../../pkg/node/index.js";
+import { Rotation } from "../../pkg/dist/node.js";
 
 const H = Math.SQRT1_2;
 const OUT = join(ROOT, "test-output");
@@ -37,6 +37,35 @@ test("the page loads its wasm with no console errors and shows every panel", asy
   close(await fields(page, "panel-matrix"), r.toMatrix().flat(), 1e-8);
   assert.equal(await page.locator("#seq option").count(), 24);
   assert.equal(await page.locator("[style]").count(), 0, "no style attributes (CSP)");
+  await page.close();
+});
+
+test("without WebAssembly SIMD the page loads the baseline wasm, under the same CSP", async () => {
+  const page = await env.context.newPage();
+  // The package picks its wasm with WebAssembly.validate(a SIMD probe).
+  await page.addInitScript(() => { WebAssembly.validate = () => false; });
+  const problems = [];
+  page.on("console", (m) => { if (["error", "warning"].includes(m.type())) problems.push(m.text()); });
+  page.on("pageerror", (e) => problems.push(e.message));
+  const wasm = [];
+  page.on("response", (r) => { if (r.url().endsWith(".wasm")) wasm.push([r.url().split("/").pop(), r.headers()["content-type"]]); });
+  await page.goto(env.url + "#units=deg&seq=ZYX&from=euler&r=90,0,0");
+  await page.waitForSelector("html[data-ready=true]");
+  assert.deepEqual(wasm, [["rotations_nosimd_bg.wasm", "application/wasm"]]);
+  close(await fields(page, "panel-axis"), [0, 0, 1, 90]);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test("a wasm that cannot be loaded shows the package's message on the page", async () => {
+  const page = await env.context.newPage();
+  await page.route(/rotations_bg\.wasm$/, (route) => route.fulfill({ status: 404, contentType: "text/plain", body: "gone" }));
+  await page.goto(env.url);
+  await page.waitForSelector("#fatal:not([hidden])");
+  assert.match(await text(page, "#fatal"),
+    /^The rotations library could not be loaded: rotations: could not load the WebAssembly module from http:\/\/127\.0\.0\.1:\d+\/pkg\/rotations_bg\.wasm \(.*404/);
+  assert.equal(await shown(page, "#loading"), false);
+  assert.equal(await page.evaluate(() => document.documentElement.dataset.ready), undefined, "the page did not start");
   await page.close();
 });
 
@@ -357,27 +386,48 @@ test("dragging the view (arcball) and the arrow keys rotate the body through the
   await page.close();
 });
 
+/**
+ * Run copied code as a user would: a module in a folder whose node_modules/rotations is
+ * the built package (pkg/, resolved through its exports to dist/node.js), each `r.…;`
+ * line printed as JSON. Returns the printed values.
+ */
+async function runCopiedCode(code) {
+  const dir = await mkdtemp(join(tmpdir(), "rotations-code-"));
+  try {
+    await mkdir(join(dir, "node_modules"));
+    await symlink(join(ROOT, "pkg"), join(dir, "node_modules", "rotations"), "dir");
+    const file = join(dir, "code.mjs");
+    const runnable = code.split("\n").map((l) => (l.startsWith("r.") ? `console.log(JSON.stringify(${l.split(";")[0]}));` : l)).join("\n");
+    await writeFile(file, runnable);
+    const { stdout } = await promisify(execFile)(process.execPath, [file], { cwd: dir });
+    return stdout.trim().split("\n").map((l) => JSON.parse(l));
+  } finally {
+    await rm(dir, { recursive: true, force: true });
+  }
+}
+
 test("copy as code shows JS that reproduces the conversion", async () => {
   const page = await open(env, "#units=deg&seq=ZYX&from=euler&r=90,0,0");
   await page.locator("#copy-code").click();
   const code = await text(page, "#code");
+  assert.match(code, /^import \{ Rotation \} from "rotations";\n/);
   assert.match(code, /const r = Rotation\.fromEuler\("ZYX", \[90, 0, 0\], \{ degrees: true \}\);/);
-  // Run it in Node against the built package.
-  const dir = await mkdtemp(join(tmpdir(), "rotations-code-"));
-  const file = join(dir, "code.mjs");
-  const runnable = code.replace('from "rotations"', `from ${JSON.stringify(join(ROOT, "pkg/node/index.js"))}`)
-    .split("\n").map((l) => (l.startsWith("r.") ? `console.log(JSON.stringify(${l.split(";")[0]}));` : l)).join("\n");
-  await writeFile(file, runnable);
-  const { stdout } = await promisify(execFile)(process.execPath, [file]);
-  await rm(dir, { recursive: true, force: true });
-  const [quaternion, matrix, axisAngle, , euler] = stdout.trim().split("\n").map((l) => JSON.parse(l));
+  // The package is ready on import and its rotations own no memory: no init(), no free().
+  assert.doesNotMatch(code, /\binit\b|free\(|initSync/);
+  // Run it, unchanged, in Node against the built package.
+  const [quaternion, matrix, axisAngle, , euler] = await runCopiedCode(code);
   close([quaternion.w, quaternion.z], [H, H], 1e-15);
   close(matrix.flat(), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-15);
   close([axisAngle.angle], [90], 1e-12);
   close(euler.angles, [90, 0, 0], 1e-12);
-  // The code follows the slerp source too.
+  // The code follows the slerp source too, and its answers are the page's.
   await page.locator("#t").fill("0.5");
-  assert.match(await text(page, "#code"), /const r = a\.slerp\(b, 0\.5\);/);
+  const slerpCode = await text(page, "#code");
+  assert.match(slerpCode, /const r = a\.slerp\(b, 0\.5\);/);
+  assert.doesNotMatch(slerpCode, /\binit\b|free\(/);
+  const [q] = await runCopiedCode(slerpCode);
+  const [x, y, z, w] = await fields(page, "panel-quat");
+  close([q.x, q.y, q.z, q.w], [x, y, z, w], 1e-8);
   noProblems(page);
   await page.close();
 });
@@ -415,6 +465,22 @@ test("no inline script or style; the CSP allows only wasm-unsafe-eval", async ()
     readFile(join(ROOT, `www/js/${f}.js`), "utf8")));
   const code = (source) => source.replace(/\/\*[\s\S]*?\*\/|\/\/.*$/gm, "");
   for (const source of js) assert.doesNotMatch(code(source), /innerHTML|outerHTML|insertAdjacentHTML|document\.write|eval\(|new Function/);
+});
+
+test("the page imports the package's browser entry only, and neither inits nor frees", async () => {
+  const dir = join(ROOT, "www/js");
+  const files = (await readdir(dir)).filter((f) => f.endsWith(".js"));
+  const strip = (source) => source.replace(/\/\*[\s\S]*?\*\//g, "").replace(/\/\/.*$/gm, "");
+  let importers = 0;
+  for (const file of files) {
+    const code = strip(await readFile(join(dir, file), "utf8"));
+    for (const [, from] of code.matchAll(/\bfrom\s+"([^"]+)"/g)) {
+      assert.ok(from.startsWith("./") || from === "../pkg/index.js", `${file} imports ${from}`);
+      if (from === "../pkg/index.js") importers++;
+    }
+    assert.doesNotMatch(code, /\.free\(\)|\binit(Sync)?\(|Symbol\.dispose/, `${file}: init() or free()`);
+  }
+  assert.ok(importers >= 5, `${importers} modules import the package`);
 });
 
 test("readable at phone width; screenshots saved under test-output/", async () => {
