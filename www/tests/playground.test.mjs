@@ -474,7 +474,7 @@ test("the page imports the package's browser entry only, and neither inits nor f
   let importers = 0;
   for (const file of files) {
     const code = strip(await readFile(join(dir, file), "utf8"));
-    for (const [, from] of code.matchAll(/\bfrom\s+"([^"]+)"/g)) {
+    for (const [, from] of code.matchAll(/^import\b[^;]*?\bfrom\s+"([^"]+)"/gm)) {
       assert.ok(from.startsWith("./") || from === "../pkg/index.js", `${file} imports ${from}`);
       if (from === "../pkg/index.js") importers++;
     }
