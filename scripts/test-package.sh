@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # The packed-package test: `npm pack` the built pkg/, install the tarball into
-# a fresh temporary folder, run tests/package/check.mjs there with Node (ESM,
-# `import ... from "rotations"`), and type-check tests/package/usage.ts against
-# the shipped .d.ts with tsc (Node and bundler module resolution).
+# a fresh temporary folder, and there
+#   - run tests/package/check.mjs with Node: `import ... from "rotations"` (ESM),
+#     `require("rotations")` through createRequire, `import "rotations/inline"`,
+#     `using` blocks (using.ts, compiled by the pinned tsc for Node 20);
+#   - run tests/package/require.test.cjs: `require("rotations")` from a .cjs file;
+#   - run tests/package/types.test.mjs: tsc --strict (the workspace's pinned
+#     typescript) on usage.ts with Node and bundler resolution (must compile),
+#     on mistakes.ts (must fail with exactly the errors its markers name), and
+#     the public .d.ts graph (no `any`, no raw wasm exports reachable).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -16,8 +22,8 @@ echo "packed $tarball ($(stat -c %s "$work/$tarball") bytes)"
 cd "$work"
 printf '{ "name": "rotations-package-test", "private": true, "type": "module" }\n' > package.json
 npm install --no-audit --no-fund --silent "./$tarball"
-cp "$root"/tests/package/check.mjs "$root"/tests/package/usage.ts "$root"/tests/package/tsconfig.*.json .
-node --test check.mjs
-"$root/node_modules/.bin/tsc" -p tsconfig.node.json
-"$root/node_modules/.bin/tsc" -p tsconfig.bundler.json
-echo "package test: node ESM import and tsc (node, bundler) passed"
+cp "$root"/tests/package/*.mjs "$root"/tests/package/*.cjs "$root"/tests/package/*.ts "$root"/tests/package/tsconfig.*.json .
+"$root/node_modules/.bin/tsc" -p tsconfig.using.json
+echo "node $(node --version), $("$root/node_modules/.bin/tsc" --version)"
+ROTATIONS_TSC="$root/node_modules/.bin/tsc" node --test check.mjs require.test.cjs types.test.mjs
+echo "package test: ESM import, require, rotations/inline, using, tsc --strict (usage, mistakes; node and bundler resolution), public types passed"

@@ -5,7 +5,7 @@ import { glue, failure, heap32, heap64 } from "./wasm.js";
 import { makeError } from "./errors.js";
 import { booleanOption, degreesFlag, detached, numberOption, readNumber, readOptions, readTyped } from "./read.js";
 import { formatCode, strideOf } from "./names.js";
-import type { ConvertOptions, Format } from "./types.js";
+import type { AngleOptions, ArrayOf, ConvertOptions, FloatArray, Format } from "./types.js";
 
 const CONVERT_OPTIONS = ["degrees", "orthonormalize", "tolerance"] as const;
 const WASM32_BYTES = 4294967295;
@@ -88,9 +88,7 @@ export function pairedCount(a: number, b: number): number {
  * @example
  * convert(new Float64Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true }); // Float64Array [0, 0, 0.7071…, 0.7071…]
  */
-export function convert(input: Float64Array, from: Format, to: Format, options?: ConvertOptions): Float64Array<ArrayBuffer>;
-export function convert(input: Float32Array, from: Format, to: Format, options?: ConvertOptions): Float32Array<ArrayBuffer>;
-export function convert(input: Float64Array | Float32Array, from: Format, to: Format, options?: ConvertOptions): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
+export function convert<T extends FloatArray>(input: T, from: Format, to: Format, options?: ConvertOptions): ArrayOf<T> {
   const F = "convert";
   const fromCode = formatCode(F, "from", from);
   const toCode = formatCode(F, "to", to);
@@ -102,7 +100,7 @@ export function convert(input: Float64Array | Float32Array, from: Format, to: Fo
   if (run(addresses[0]!, values.length, addresses[1]!, outLength, fromCode, toCode, degrees, orthonormalize, tolerance) !== 0) {
     throw failure(F);
   }
-  return output(values, 1, outLength) as Float64Array<ArrayBuffer>;
+  return output(values, 1, outLength) as ArrayOf<T>;
 }
 
 /**
@@ -113,16 +111,14 @@ export function convert(input: Float64Array | Float32Array, from: Format, to: Fo
  * const q = new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2]);
  * composeQuaternions(q, q); // Float64Array [0, 0, 1, 0]: 90° + 90° about z
  */
-export function composeQuaternions(a: Float64Array, b: Float64Array): Float64Array<ArrayBuffer>;
-export function composeQuaternions(a: Float32Array, b: Float32Array): Float32Array<ArrayBuffer>;
-export function composeQuaternions(a: Float64Array | Float32Array, b: Float64Array | Float32Array): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
+export function composeQuaternions<T extends FloatArray>(a: T, b: T): ArrayOf<T> {
   const F = "composeQuaternions";
   const single = sameType(F, "a", a, "b", b);
   const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
   stage(F, [a, b], outLength);
   const run = single ? glue.compose_quaternions_f32 : glue.compose_quaternions_f64;
   if (run(addresses[0]!, a.length, addresses[1]!, b.length, addresses[2]!, outLength) !== 0) throw failure(F);
-  return output(a, 2, outLength) as Float64Array<ArrayBuffer>;
+  return output(a, 2, outLength) as ArrayOf<T>;
 }
 
 /**
@@ -132,9 +128,7 @@ export function composeQuaternions(a: Float64Array | Float32Array, b: Float64Arr
  * @example
  * rotateVectors(new Float64Array([0, 0, Math.SQRT1_2, Math.SQRT1_2]), new Float64Array([1, 0, 0])); // [0, 1, 0]
  */
-export function rotateVectors(quaternions: Float64Array, vectors: Float64Array): Float64Array<ArrayBuffer>;
-export function rotateVectors(quaternions: Float32Array, vectors: Float32Array): Float32Array<ArrayBuffer>;
-export function rotateVectors(quaternions: Float64Array | Float32Array, vectors: Float64Array | Float32Array): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
+export function rotateVectors<T extends FloatArray>(quaternions: T, vectors: T): ArrayOf<T> {
   const F = "rotateVectors";
   const single = sameType(F, "quaternions", quaternions, "vectors", vectors);
   const outLength = 3 * pairedCount(Math.floor(quaternions.length / 4), Math.floor(vectors.length / 3));
@@ -143,7 +137,7 @@ export function rotateVectors(quaternions: Float64Array | Float32Array, vectors:
   if (run(addresses[0]!, quaternions.length, addresses[1]!, vectors.length, addresses[2]!, outLength) !== 0) {
     throw failure(F);
   }
-  return output(quaternions, 2, outLength) as Float64Array<ArrayBuffer>;
+  return output(quaternions, 2, outLength) as ArrayOf<T>;
 }
 
 /**
@@ -153,9 +147,7 @@ export function rotateVectors(quaternions: Float64Array | Float32Array, vectors:
  * @example
  * slerpQuaternions(new Float64Array([0, 0, 0, 1]), new Float64Array([0, 0, 1, 0]), 0.5); // 90° about z
  */
-export function slerpQuaternions(a: Float64Array, b: Float64Array, t: number): Float64Array<ArrayBuffer>;
-export function slerpQuaternions(a: Float32Array, b: Float32Array, t: number): Float32Array<ArrayBuffer>;
-export function slerpQuaternions(a: Float64Array | Float32Array, b: Float64Array | Float32Array, t: number): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
+export function slerpQuaternions<T extends FloatArray>(a: T, b: T, t: number): ArrayOf<T> {
   const F = "slerpQuaternions";
   const time = readNumber(F, "t", t);
   const single = sameType(F, "a", a, "b", b);
@@ -163,7 +155,7 @@ export function slerpQuaternions(a: Float64Array | Float32Array, b: Float64Array
   stage(F, [a, b], outLength);
   const run = single ? glue.slerp_quaternions_f32 : glue.slerp_quaternions_f64;
   if (run(addresses[0]!, a.length, addresses[1]!, b.length, time, addresses[2]!, outLength) !== 0) throw failure(F);
-  return output(a, 2, outLength) as Float64Array<ArrayBuffer>;
+  return output(a, 2, outLength) as ArrayOf<T>;
 }
 
 /**
@@ -174,15 +166,13 @@ export function slerpQuaternions(a: Float64Array | Float32Array, b: Float64Array
  * @example
  * continuousQuaternions(new Float64Array([0, 0, 0, 1, 0, 0, -0.1, -0.99])); // [0, 0, 0, 1, 0, 0, 0.1, 0.99]
  */
-export function continuousQuaternions(quaternions: Float64Array): Float64Array<ArrayBuffer>;
-export function continuousQuaternions(quaternions: Float32Array): Float32Array<ArrayBuffer>;
-export function continuousQuaternions(quaternions: Float64Array | Float32Array): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
+export function continuousQuaternions<T extends FloatArray>(quaternions: T): ArrayOf<T> {
   const F = "continuousQuaternions";
   const values = readTyped(F, "quaternions", quaternions);
   stage(F, [values], 0);
   const run = values instanceof Float32Array ? glue.continuous_quaternions_f32 : glue.continuous_quaternions_f64;
   if (run(addresses[0]!, values.length) !== 0) throw failure(F);
-  return output(values, 0, values.length) as Float64Array<ArrayBuffer>;
+  return output(values, 0, values.length) as ArrayOf<T>;
 }
 
 /**
@@ -193,14 +183,12 @@ export function continuousQuaternions(quaternions: Float64Array | Float32Array):
  * @example
  * unwrapEulerAngles(new Float64Array([179, 0, 0, -179, 0, 0]), { degrees: true }); // [179, 0, 0, 181, 0, 0]
  */
-export function unwrapEulerAngles(angles: Float64Array, options?: { degrees?: boolean }): Float64Array<ArrayBuffer>;
-export function unwrapEulerAngles(angles: Float32Array, options?: { degrees?: boolean }): Float32Array<ArrayBuffer>;
-export function unwrapEulerAngles(angles: Float64Array | Float32Array, options?: { degrees?: boolean }): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
+export function unwrapEulerAngles<T extends FloatArray>(angles: T, options?: AngleOptions): ArrayOf<T> {
   const F = "unwrapEulerAngles";
   const degrees = degreesFlag(F, options);
   const values = readTyped(F, "angles", angles);
   stage(F, [values], 0);
   const run = values instanceof Float32Array ? glue.unwrap_euler_angles_f32 : glue.unwrap_euler_angles_f64;
   if (run(addresses[0]!, values.length, degrees) !== 0) throw failure(F);
-  return output(values, 0, values.length) as Float64Array<ArrayBuffer>;
+  return output(values, 0, values.length) as ArrayOf<T>;
 }

@@ -4,7 +4,16 @@
 // the Rust core (fetched by wasm.ts when a call fails); the messages here are
 // about the shape of JS values, which only this layer sees.
 
-/** The extra fields of every error the library throws (a `TypeError` or `RangeError`). */
+/**
+ * The extra fields of every error the library throws (a `TypeError` or `RangeError`).
+ *
+ * @example
+ * try {
+ *   Rotation.fromMatrix([[2, 0, 0], [0, 1, 0], [0, 0, 1]]);
+ * } catch (e) {
+ *   const { code, index } = e as RangeError & RotationsErrorFields; // "not-orthogonal", undefined
+ * }
+ */
 export interface RotationsErrorFields {
   /**
    * A stable name of the kind of error, e.g. `"not-orthogonal"`, `"not-a-rotation"`,

@@ -45,7 +45,18 @@ export function alignVectors(
   a: readonly Vec3Like[] | ArrayLike<number>,
   b: readonly Vec3Like[] | ArrayLike<number>,
   weights?: ArrayLike<number>,
-): { rotation: Rotation; rms: number } {
+): {
+  /**
+   * The best rotation `R` (always proper, det = +1).
+   * @example alignVectors([[1, 0, 0]], [[0, 1, 0]]).rotation.apply([1, 0, 0]); // [0, 1, 0]
+   */
+  rotation: Rotation;
+  /**
+   * The weighted RMS residual `√(Σ wᵢ |bᵢ − R aᵢ|² / Σ wᵢ)`, 0 for an exact fit.
+   * @example alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]).rms; // 0 (to rounding)
+   */
+  rms: number;
+} {
   const F = "alignVectors";
   const va = vectorsOf(F, "a", a);
   const vb = vectorsOf(F, "b", b);

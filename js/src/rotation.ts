@@ -217,7 +217,16 @@ export class Rotation {
    * Rotation.fromQuaternion([0, 0, Math.SQRT1_2, Math.SQRT1_2]); // 90° about z
    * Rotation.fromQuaternion({ w: 1, x: 0, y: 0, z: 0 }, undefined); // the identity
    */
-  static fromQuaternion(quaternion: QuaternionLike | ArrayLike<number>, options?: { order?: QuaternionOrder }): Rotation {
+  static fromQuaternion(
+    quaternion: QuaternionLike | ArrayLike<number>,
+    options?: {
+      /**
+       * The order of 4 flat numbers: `"xyzw"` (the default) or `"wxyz"`; objects `{w, x, y, z}` need none.
+       * @example Rotation.fromQuaternion([1, 0, 0, 0], { order: "wxyz" }); // the identity
+       */
+      order?: QuaternionOrder;
+    },
+  ): Rotation {
     const F = "fromQuaternion";
     let order = -1;
     if (options !== undefined) {

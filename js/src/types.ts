@@ -1,5 +1,11 @@
 // The public value types of the API, as literal types where a name is
 // expected, so that a misspelt sequence or format does not compile.
+//
+// `Rotation`, `Slerp`, `RotationSpline` and `WasmArray` declare
+// `[Symbol.dispose]`, which the standard lib declares in esnext.disposable: the
+// reference (kept in types.d.ts, which every public .d.ts imports) brings it
+// into a user's program whatever its `lib`, so the types check with ES2022.
+/// <reference lib="esnext.disposable" preserve="true" />
 
 /**
  * Three numbers x, y, z.
@@ -16,7 +22,17 @@ export type Vec3 = [number, number, number];
  * @example
  * Rotation.fromRotationVector({ x: 0, y: 0, z: Math.PI / 2 });
  */
-export type Vec3Like = Vec3 | ArrayLike<number> | { readonly x: number; readonly y: number; readonly z: number };
+export type Vec3Like =
+  | Vec3
+  | ArrayLike<number>
+  | {
+      /** The x component. @example Rotation.identity().apply({ x: 1, y: 0, z: 0 }); // [1, 0, 0] */
+      readonly x: number;
+      /** The y component. @example Rotation.identity().apply({ x: 0, y: 1, z: 0 }); // [0, 1, 0] */
+      readonly y: number;
+      /** The z component. @example Rotation.identity().apply({ x: 0, y: 0, z: 1 }); // [0, 0, 1] */
+      readonly z: number;
+    };
 
 /**
  * A quaternion, Hamilton convention (`ij = k`), `w` the scalar part.
@@ -42,7 +58,16 @@ export type Quaternion = {
  * @example
  * Rotation.fromQuaternion({ w: 1, x: 0, y: 0, z: 0 });
  */
-export type QuaternionLike = { readonly w: number; readonly x: number; readonly y: number; readonly z: number };
+export type QuaternionLike = {
+  /** The scalar part. @example Rotation.fromQuaternion({ w: 1, x: 0, y: 0, z: 0 }).w; // 1 */
+  readonly w: number;
+  /** The x part of the vector part. @example Rotation.fromQuaternion({ w: 0, x: 1, y: 0, z: 0 }).x; // 1 */
+  readonly x: number;
+  /** The y part of the vector part. @example Rotation.fromQuaternion({ w: 0, x: 0, y: 1, z: 0 }).y; // 1 */
+  readonly y: number;
+  /** The z part of the vector part. @example Rotation.fromQuaternion({ w: 0, x: 0, y: 0, z: 1 }).z; // 1 */
+  readonly z: number;
+};
 
 /**
  * A 3×3 matrix as three rows; it acts on column vectors (`v' = R v`).
@@ -65,12 +90,22 @@ export type AxisAngle = {
   angle: number;
 };
 
-/** The 12 intrinsic sequences (rotations about the moving axes), upper case. */
+/**
+ * The 12 intrinsic sequences (rotations about the moving axes), upper case.
+ *
+ * @example
+ * const yawPitchRoll: IntrinsicSequence = "ZYX";
+ */
 export type IntrinsicSequence =
   | "XYZ" | "XZY" | "YXZ" | "YZX" | "ZXY" | "ZYX"
   | "XYX" | "XZX" | "YXY" | "YZY" | "ZXZ" | "ZYZ";
 
-/** The 12 extrinsic sequences (rotations about the fixed axes), lower case. */
+/**
+ * The 12 extrinsic sequences (rotations about the fixed axes), lower case.
+ *
+ * @example
+ * const fixedAxes: ExtrinsicSequence = "xyz"; // about fixed x, then y, then z
+ */
 export type ExtrinsicSequence =
   | "xyz" | "xzy" | "yxz" | "yzx" | "zxy" | "zyx"
   | "xyx" | "xzx" | "yxy" | "yzy" | "zxz" | "zyz";
@@ -108,10 +143,20 @@ export type Euler = {
   lockDistance: number;
 };
 
-/** Quaternion component orders of flat arrays: `"xyzw"` (three.js, gl-matrix, glam) or `"wxyz"`. */
+/**
+ * Quaternion component orders of flat arrays: `"xyzw"` (three.js, gl-matrix, glam) or `"wxyz"`.
+ *
+ * @example
+ * Rotation.identity().toQuaternionArray("wxyz"); // [1, 0, 0, 0]
+ */
 export type QuaternionOrder = "xyzw" | "wxyz";
 
-/** Flat matrix layouts: `"row-major"` (the default) or `"column-major"` (WebGL, three.js, gl-matrix). */
+/**
+ * Flat matrix layouts: `"row-major"` (the default) or `"column-major"` (WebGL, three.js, gl-matrix).
+ *
+ * @example
+ * Rotation.identity().toMatrixArray("column-major"); // Float64Array [1, 0, 0, 0, 1, 0, 0, 0, 1]
+ */
 export type MatrixLayout = "row-major" | "column-major";
 
 /**
@@ -129,11 +174,35 @@ export type Format =
   | "rotation-vector" | "axis-angle"
   | `euler-${Sequence}`;
 
-/** The element types of `WasmArray`. */
+/**
+ * The element types of `WasmArray`: `"float64"` (the default) or `"float32"`.
+ *
+ * @example
+ * new WasmArray(4000, "float32"); // a WasmArray<"float32">, whose array is a Float32Array
+ */
 export type ElementType = "float64" | "float32";
 
-/** A Float64Array or a Float32Array: the typed arrays batch functions take. */
+/**
+ * A Float64Array or a Float32Array: the typed arrays batch functions take.
+ *
+ * @example
+ * const input: FloatArray = new Float32Array([0, 0, 0, 1]);
+ * convert(input, "quaternion", "matrix"); // FloatArray: a Float32Array at run time
+ */
 export type FloatArray = Float64Array | Float32Array;
+
+/**
+ * The typed array of an element type, or the one a batch function returns for an
+ * input array: `Float32Array` for `"float32"` and `Float32Array`, `Float64Array` for
+ * `"float64"` and `Float64Array`. A union gives the union.
+ *
+ * @example
+ * const matrices: ArrayOf<Float32Array> = convert(new Float32Array(4), "quaternion", "matrix"); // a Float32Array
+ * const view: ArrayOf<"float32"> = new WasmArray(4, "float32").array; // a Float32Array
+ */
+export type ArrayOf<T extends ElementType | FloatArray> = T extends "float32" | Float32Array
+  ? Float32Array<ArrayBuffer>
+  : Float64Array<ArrayBuffer>;
 
 /**
  * The `{ degrees }` option of functions that take or give angles.

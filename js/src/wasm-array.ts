@@ -5,10 +5,9 @@ import { clip, describeInstance, makeError, wrongType } from "./errors.js";
 import { detached, readNumber } from "./read.js";
 import { convertOptions } from "./batch.js";
 import { formatCode } from "./names.js";
-import type { ConvertOptions, ElementType, Format } from "./types.js";
+import type { ArrayOf, ConvertOptions, ElementType, FloatArray, Format } from "./types.js";
 
-/** The typed array of an element type. */
-export type ArrayOf<T extends ElementType> = T extends "float32" ? Float32Array<ArrayBuffer> : Float64Array<ArrayBuffer>;
+export type { ArrayOf };
 
 /** Blocks of collected WasmArrays that were never freed go back to the core. */
 const blocks = new FinalizationRegistry<[number, number]>(([address, bytes]) => glue.release(address, bytes));
@@ -59,11 +58,15 @@ export class WasmArray<T extends ElementType = "float64"> {
   }
 
   /**
-   * `length` zeros of element type `"float64"` (the default) or `"float32"`.
+   * `length` zeros of element type `"float64"` (the default) or `"float32"`. The type
+   * may be left out only for `"float64"`, so that a `WasmArray<"float32">` is never
+   * made of float64 numbers.
    *
    * @example
-   * new WasmArray(4000, "float32");
+   * new WasmArray(4000, "float32"); // WasmArray<"float32">
+   * new WasmArray(4000); // WasmArray<"float64">
    */
+  constructor(length: number, ...type: [T] extends ["float64"] ? [type?: T] : [type: T]);
   constructor(length: number, type?: T) {
     const F = "WasmArray";
     const n = readNumber(F, "length", length);
@@ -89,9 +92,7 @@ export class WasmArray<T extends ElementType = "float64"> {
    * @example
    * const q = WasmArray.from(new Float64Array([0, 0, 0, 1]));
    */
-  static from(values: Float64Array): WasmArray<"float64">;
-  static from(values: Float32Array): WasmArray<"float32">;
-  static from(values: Float64Array | Float32Array): WasmArray<"float64"> | WasmArray<"float32"> {
+  static from<A extends FloatArray>(values: A): WasmArray<A extends Float32Array ? "float32" : "float64"> {
     const F = "WasmArray.from";
     if (!(values instanceof Float64Array || values instanceof Float32Array)) {
       throw wrongType(F, "values", "a Float64Array or a Float32Array", values);
@@ -105,7 +106,7 @@ export class WasmArray<T extends ElementType = "float64"> {
       throw makeError(error instanceof RangeError, String((error as Error).message).replace(/^WasmArray:/, `${F}:`), (error as { code: string }).code);
     }
     array.array.set(source);
-    return array;
+    return array as WasmArray<A extends Float32Array ? "float32" : "float64">;
   }
 
   /**
@@ -199,7 +200,7 @@ function checkedBlocks(fn: string, inputs: [string, unknown][], output: unknown)
  * const quaternions = WasmArray.from(new Float64Array([0, 0, 0, 1])), matrices = new WasmArray(9);
  * convertInto(quaternions, "quaternion", matrices, "matrix-column-major");
  */
-export function convertInto<T extends ElementType>(input: WasmArray<T>, from: Format, output: WasmArray<T>, to: Format, options?: ConvertOptions): void {
+export function convertInto<T extends ElementType>(input: WasmArray<T>, from: Format, output: WasmArray<NoInfer<T>>, to: Format, options?: ConvertOptions): void {
   const F = "convertInto";
   blockOf(input, F, "input");
   blockOf(output, F, "output");
@@ -218,7 +219,7 @@ export function convertInto<T extends ElementType>(input: WasmArray<T>, from: Fo
  * const a = WasmArray.from(new Float64Array([0, 0, 0, 1])), product = new WasmArray(4);
  * composeQuaternionsInto(a, a, product);
  */
-export function composeQuaternionsInto<T extends ElementType>(a: WasmArray<T>, b: WasmArray<T>, output: WasmArray<T>): void {
+export function composeQuaternionsInto<T extends ElementType>(a: WasmArray<T>, b: WasmArray<NoInfer<T>>, output: WasmArray<NoInfer<T>>): void {
   const F = "composeQuaternionsInto";
   const [[pa, na, single], [pb, nb], [o, no]] = checkedBlocks(F, [["a", a], ["b", b]], output) as [number, number, boolean][] as [[number, number, boolean], [number, number, boolean], [number, number, boolean]];
   const run = single ? glue.compose_quaternions_f32 : glue.compose_quaternions_f64;
@@ -233,7 +234,7 @@ export function composeQuaternionsInto<T extends ElementType>(a: WasmArray<T>, b
  * const rotated = new WasmArray(3);
  * rotateVectorsInto(q, v, rotated);
  */
-export function rotateVectorsInto<T extends ElementType>(quaternions: WasmArray<T>, vectors: WasmArray<T>, output: WasmArray<T>): void {
+export function rotateVectorsInto<T extends ElementType>(quaternions: WasmArray<T>, vectors: WasmArray<NoInfer<T>>, output: WasmArray<NoInfer<T>>): void {
   const F = "rotateVectorsInto";
   const [[pq, nq, single], [pv, nv], [o, no]] = checkedBlocks(F, [["quaternions", quaternions], ["vectors", vectors]], output) as [[number, number, boolean], [number, number, boolean], [number, number, boolean]];
   const run = single ? glue.rotate_vectors_f32 : glue.rotate_vectors_f64;
@@ -248,7 +249,7 @@ export function rotateVectorsInto<T extends ElementType>(quaternions: WasmArray<
  * const halfway = new WasmArray(4);
  * slerpQuaternionsInto(from, to, 0.5, halfway);
  */
-export function slerpQuaternionsInto<T extends ElementType>(a: WasmArray<T>, b: WasmArray<T>, t: number, output: WasmArray<T>): void {
+export function slerpQuaternionsInto<T extends ElementType>(a: WasmArray<T>, b: WasmArray<NoInfer<T>>, t: number, output: WasmArray<NoInfer<T>>): void {
   const F = "slerpQuaternionsInto";
   blockOf(a, F, "a");
   blockOf(b, F, "b");

@@ -1,13 +1,19 @@
 // The packed-package test: run from a fresh folder where the `npm pack`
-// tarball of pkg/ is installed, importing "rotations" exactly as a user would.
-// Covers what only the real JS glue shows: class checks, freed objects,
-// Symbol.dispose, the no-op init of the Node build, and the conversions.
+// tarball of pkg/ is installed, importing "rotations" exactly as a user would
+// (Node picks the package's "node" entry, dist/node.js), and
+// "rotations/inline". Covers what only the shipped package shows: class
+// checks, free() (a no-op on Rotation, a release on WasmArray, Slerp and
+// RotationSpline), Symbol.dispose, the no-op init/initSync, require() of the
+// same module, the SIMD and baseline builds, and the conversions.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
+import { cpSync, readFileSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import * as rotations from "rotations";
 import init, {
+  initSync,
   Rotation,
   Slerp,
   RotationSpline,
@@ -31,8 +37,40 @@ const close = (a, b, tolerance = 1e-15) => {
   a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= tolerance, `${a} vs ${b}`));
 };
 
-test("init is a no-op in Node", async () => {
-  await init();
+test("init() and initSync() are idempotent no-ops: the module is ready on import", async () => {
+  // Ready before any init call (this is the first test to run).
+  assert.deepEqual(Rotation.fromRotationVector([0, 0, 1]).toRotationVector(), [0, 0, 1]);
+  assert.equal(await init(), undefined);
+  assert.equal(await init(), undefined);
+  // Whatever code written for the old API passes, nothing is loaded again.
+  assert.equal(await init({ module_or_path: "nowhere.wasm" }), undefined);
+  assert.equal(initSync(), undefined);
+  assert.equal(initSync({ module: new Uint8Array(8) }), undefined);
+  assert.equal(init, rotations.init);
+  assert.equal(initSync, rotations.initSync);
+  close(Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true }).apply([1, 0, 0]), [0, 1, 0]);
+});
+
+test("require(\"rotations\") gives the same module as import", () => {
+  const required = createRequire(import.meta.url)("rotations");
+  assert.equal(required.Rotation, Rotation);
+  assert.equal(required.convert, convert);
+  assert.equal(required.default, init);
+  assert.deepEqual(Object.keys(required).filter((key) => key !== "__esModule").sort(), Object.keys(rotations).sort());
+});
+
+test("rotations/inline: the same API, ready on import, its rotations work with the main entry's", async () => {
+  const inline = await import("rotations/inline");
+  assert.deepEqual(Object.keys(inline).sort(), Object.keys(rotations).sort());
+  await inline.default();
+  const a = inline.Rotation.fromEuler("ZYX", [90, 0, 0], { degrees: true });
+  const b = Rotation.fromEuler("ZYX", [0, 0, 90], { degrees: true });
+  assert.ok(a.compose(b).equals(Rotation.fromEuler("ZYX", [90, 0, 90], { degrees: true }), 1e-15));
+  close(b.compose(a).apply([1, 2, 3]), b.apply(a.apply([1, 2, 3])), 1e-15);
+  assert.ok(new Slerp([0, 1], [a, b]).at(1).equals(b, 1e-15));
+  assert.ok(a.equals(Rotation.fromQuaternion(a.toQuaternion()), 0));
+  const q = randomQuaternions(100, 5);
+  assert.deepEqual(Array.from(inline.convert(q, "quaternion", "euler-ZYX")), Array.from(convert(q, "quaternion", "euler-ZYX")));
 });
 
 test("the lecture's worked examples", () => {
@@ -109,21 +147,66 @@ test("a non-Rotation where a Rotation is expected is a TypeError", () => {
   assert.throws(() => r.angleTo(42), { name: "TypeError", message: "angleTo: other must be a Rotation, got the number 42" });
 });
 
-test("freed objects throw TypeError, free() twice is harmless, using works", () => {
+test("Rotation.free() and [Symbol.dispose]() are no-ops: the rotation stays usable", () => {
   const r = Rotation.fromEuler("XYZ", [1, 2, 3]);
+  const before = r.toQuaternion();
   const other = Rotation.identity();
+  assert.equal(r.free(), undefined);
   r.free();
-  r.free();
-  assert.throws(() => r.toQuaternion(), { name: "TypeError", message: "toQuaternion: this Rotation was freed; use it only before calling free()" });
-  assert.throws(() => other.compose(r), { name: "TypeError", message: "compose: other was freed; use a Rotation only before calling free()" });
+  assert.deepEqual(r.toQuaternion(), before);
+  assert.ok(other.compose(r).equals(r, 1e-15));
+  assert.equal(typeof Symbol.dispose, "symbol");
+  const scoped = Rotation.identity();
+  assert.equal(typeof scoped[Symbol.dispose], "function");
+  scoped[Symbol.dispose]();
+  scoped[Symbol.dispose]();
+  assert.ok(scoped.inverse().equals(Rotation.identity(), 0));
+});
+
+test("WasmArray, Slerp and RotationSpline free() releases; later use is a TypeError named after the call", () => {
   const s = new Slerp([0, 1], [0, 0, 0, 1, 0, 0, 0, 1]);
   s.free();
-  assert.throws(() => s.at(0), { name: "TypeError", message: "Slerp.at: this Slerp was freed; use it only before calling free()" });
-  if (Symbol.dispose) {
-    const scoped = Rotation.identity();
-    scoped[Symbol.dispose]();
-    assert.throws(() => scoped.inverse(), { name: "TypeError" });
-  }
+  s.free(); // twice is harmless
+  assert.throws(() => s.at(0), { name: "TypeError", code: "freed", message: "Slerp.at: this Slerp was freed; use it only before calling free()" });
+  assert.throws(() => s.sample([0]), { name: "TypeError", message: "Slerp.sample: this Slerp was freed; use it only before calling free()" });
+  const disposed = new Slerp([0, 1], [0, 0, 0, 1, 0, 0, 0, 1]);
+  disposed[Symbol.dispose]();
+  assert.throws(() => disposed.at(0), { name: "TypeError", code: "freed" });
+
+  const spline = new RotationSpline([0, 1], [0, 0, 0, 1, 0, 0, 1, 0]);
+  spline.free();
+  spline.free();
+  assert.throws(() => spline.at(0.5), { name: "TypeError", code: "freed", message: "RotationSpline.at: this RotationSpline was freed; use it only before calling free()" });
+  assert.throws(() => spline.angularVelocity(0.5), { name: "TypeError", message: /^RotationSpline\.angularVelocity: this RotationSpline was freed/ });
+  const disposedSpline = new RotationSpline([0, 1], [0, 0, 0, 1, 0, 0, 1, 0]);
+  disposedSpline[Symbol.dispose]();
+  assert.throws(() => disposedSpline.sample([0]), { name: "TypeError", code: "freed" });
+
+  const array = WasmArray.from(new Float64Array([0, 0, 0, 1]));
+  const matrices = new WasmArray(9);
+  array.free();
+  array.free();
+  assert.throws(() => array.array, { name: "TypeError", code: "freed", message: "WasmArray.array: this WasmArray was freed; use it only before calling free()" });
+  assert.throws(() => array.length, { name: "TypeError", message: /^WasmArray\.length: this WasmArray was freed/ });
+  assert.throws(() => convertInto(array, "quaternion", matrices, "matrix"), {
+    name: "TypeError",
+    code: "freed",
+    message: "convertInto: input was freed; use a WasmArray only before calling free()",
+  });
+  matrices[Symbol.dispose]();
+  assert.throws(() => matrices.type, { name: "TypeError", code: "freed" });
+});
+
+test("using blocks (compiled by tsc): rotations stay, WasmArrays and keyframe tracks are freed at the end of the block", async () => {
+  // Node 20 does not parse `using` yet; using.ts is compiled by the pinned tsc
+  // (scripts/test-package.sh), as a TypeScript user's code would be.
+  const { scoped } = await import("./using.js");
+  const { rotation, array, slerp, spline, inside } = scoped();
+  close(inside, [0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0], 3e-16);
+  assert.ok(rotation.equals(Rotation.fromRotationVector([0, 0, Math.PI / 2]), 1e-15));
+  assert.throws(() => array.array, { name: "TypeError", code: "freed" });
+  assert.throws(() => slerp.at(0), { name: "TypeError", code: "freed" });
+  assert.throws(() => spline.at(0), { name: "TypeError", code: "freed" });
 });
 
 test("bad input throws TypeError or RangeError named after the function", () => {
@@ -187,10 +270,17 @@ test("sequences: sign-continuous quaternions and unwrapped Euler angles", () => 
 });
 
 test("the SIMD and baseline wasm builds compute the same bits", async () => {
-  // The Node entry loaded the SIMD build (this Node supports it); load the
-  // baseline build through the browser glue and compare.
-  const web = await import(new URL("./node_modules/rotations/web/rotations.js", import.meta.url));
-  web.initSync({ module: readFileSync(new URL("./node_modules/rotations/web/rotations_nosimd_bg.wasm", import.meta.url)) });
+  // The Node entry loaded the SIMD build (this Node supports it). A second copy
+  // of the package's dist/, whose rotations_bg.wasm is the baseline build,
+  // loads that one through the same entry; compare.
+  const dist = dirname(fileURLToPath(import.meta.resolve("rotations")));
+  const copy = fileURLToPath(new URL("./baseline/", import.meta.url));
+  cpSync(dist, join(copy, "dist"), { recursive: true });
+  writeFileSync(join(copy, "package.json"), '{ "type": "module" }\n');
+  cpSync(join(dist, "rotations_nosimd_bg.wasm"), join(copy, "dist", "rotations_bg.wasm"));
+  assert.notDeepEqual(readFileSync(join(copy, "dist", "rotations_bg.wasm")), readFileSync(join(dist, "rotations_bg.wasm")));
+  const web = await import(new URL("./baseline/dist/node.js", import.meta.url));
+  assert.notEqual(web.convert, convert);
   const q = randomQuaternions(2000, 11);
   for (const to of ["matrix", "euler-ZYX", "euler-zxz", "rotation-vector", "axis-angle"]) {
     assert.deepEqual(Array.from(web.convert(q, "quaternion", to)), Array.from(convert(q, "quaternion", to)), to);
@@ -230,35 +320,79 @@ test("WasmArray: zero-copy batch work in wasm memory", () => {
   for (const a of [input, output, q32, m32, product, rotated]) a.free();
 });
 
-test("every exported class, function, method and getter of the .d.ts has JSDoc with an @example", () => {
-  // The installed package's declarations, found through its package.json.
+test("every exported class, function, method, getter, type and field of the .d.ts has JSDoc with an @example", () => {
+  // The installed package's declarations: the names its entry's api.d.ts
+  // re-exports, looked up in the files they come from (following re-exports).
+  // Internal exports of those files (helpers the entry does not re-export)
+  // are not API.
   const root = dirname(createRequire(import.meta.url).resolve("rotations/package.json"));
-  const text = readFileSync(join(root, "node", "rotations.d.ts"), "utf8");
-  let doc = null;
-  let inComment = false;
-  let inType = false; // the fields of an object type are data, not API
+  const dist = join(root, "dist");
+  assert.match(readFileSync(join(dist, "index.d.ts"), "utf8"), /export \* from "\.\/api\.js"/);
   const missing = [];
   let declarations = 0;
-  for (const line of text.split("\n")) {
-    const trimmed = line.trim();
-    if (trimmed.startsWith("/**")) { inComment = true; doc = ""; }
-    if (inComment) {
-      doc += trimmed + "\n";
-      if (trimmed.endsWith("*/")) inComment = false;
-      continue;
+
+  // Names a file takes from others: `export { A } from "./x.js"`, or `import { A } from "./x.js"` + `export { A }`.
+  const sources = (text) => {
+    const from = new Map();
+    for (const [, names, file] of text.matchAll(/(?:export|import) (?:type )?\{([^}]*)\} from "\.\/([\w-]+)\.js"/g)) {
+      for (const name of names.split(",").map((n) => n.replace(/^type /, "").trim()).filter(Boolean)) from.set(name, file);
     }
-    if (inType) { inType = trimmed !== "};"; doc = null; continue; }
-    if (trimmed.startsWith("export type")) { inType = trimmed.endsWith("{"); doc = null; continue; }
-    if (trimmed === "" || trimmed.startsWith("//") || trimmed === "}") continue;
-    // wasm-bindgen's own members, undocumented by design.
-    if (/^(private constructor\(\)|free\(\): void|\[Symbol\.dispose\]\(\): void);$/.test(trimmed)) { doc = null; continue; }
-    const declaration = trimmed.match(/^(?:export (?:function|class) (\w+)|(?:static |readonly )*(\w+)\s*[(:<])/);
-    if (declaration) {
-      declarations++;
-      if (!doc || !doc.includes("@example")) missing.push(declaration[1] ?? declaration[2]);
+    return from;
+  };
+
+  const check = (file, names) => {
+    const text = readFileSync(join(dist, `${file}.d.ts`), "utf8");
+    let doc = null;
+    let inComment = false;
+    let depth = 0; // braces open at the start of the line
+    let inPublic = false; // inside the body of a public declaration
+    const found = new Set();
+    for (const line of text.split("\n")) {
+      const trimmed = line.trim();
+      if (!inComment && trimmed.startsWith("/**")) { inComment = true; doc = ""; }
+      if (inComment) {
+        doc += trimmed + "\n";
+        if (trimmed.endsWith("*/")) inComment = false;
+        continue;
+      }
+      const opens = (trimmed.match(/[{]/g) ?? []).length - (trimmed.match(/[}]/g) ?? []).length;
+      const top = depth === 0 ? trimmed.match(/^export (?:declare )?(?:function|class|type|interface|const) (\w+)/) : null;
+      if (top) {
+        inPublic = names.has(top[1]);
+        if (inPublic) {
+          found.add(top[1]);
+          declarations++;
+          if (!doc || !doc.includes("@example")) missing.push(`${file}: ${top[1]}`);
+        }
+      } else if (depth > 0 && inPublic && trimmed !== "" && !/^[})|]/.test(trimmed) && !/^(#private;|private constructor\(\);)$/.test(trimmed)) {
+        // A member of a class or interface, or a field of an object type (an option too).
+        const member = trimmed.match(/^(?:static |readonly |get |set )*(\[Symbol\.\w+\]|\w+)\??\s*[(:<]/);
+        if (member) {
+          declarations++;
+          if (!doc || !doc.includes("@example")) missing.push(`${file}: ${member[1]} in "${trimmed.slice(0, 50)}"`);
+        }
+      }
+      if (trimmed !== "") doc = null;
+      depth += opens;
+      if (depth === 0 && !top) inPublic = false;
     }
-    doc = null;
-  }
-  assert.ok(declarations > 50, `only ${declarations} declarations found: the parser no longer matches the .d.ts`);
+    // Names this file only passes on.
+    const from = sources(text);
+    const onward = new Map();
+    for (const name of names) {
+      if (found.has(name)) continue;
+      const next = from.get(name);
+      assert.ok(next, `${name} is neither declared in nor re-exported by ${file}.d.ts`);
+      onward.set(next, (onward.get(next) ?? new Set()).add(name));
+    }
+    for (const [next, more] of onward) check(next, more);
+  };
+
+  const api = readFileSync(join(dist, "api.d.ts"), "utf8");
+  const byFile = new Map();
+  for (const [name, file] of sources(api)) byFile.set(file, (byFile.get(file) ?? new Set()).add(name));
+  assert.ok(byFile.size >= 8, `api.d.ts re-exports from only ${byFile.size} files`);
+  for (const [file, names] of byFile) check(file, names);
+  assert.ok(declarations > 100, `only ${declarations} declarations found: the parser no longer matches the .d.ts`);
   assert.deepEqual(missing, [], `without an @example: ${missing.join(", ")}`);
 });

@@ -13,7 +13,17 @@ import init, {
   type Euler,
   type Vec3,
   type AxisAngle,
+  WasmArray,
+  convertInto,
+  composeQuaternions,
+  type ArrayOf,
+  type FloatArray,
+  type Format,
+  type QuaternionLike,
+  type RotationsErrorFields,
+  type Sequence,
 } from "rotations";
+import { Rotation as InlineRotation, convert as inlineConvert } from "rotations/inline";
 
 export async function main(): Promise<number> {
   await init();
@@ -43,7 +53,48 @@ export async function main(): Promise<number> {
   const unwrapped = unwrapEulerAngles(new Float64Array(3), { degrees: true });
   const long: Rotation = r.slerpLong(back, 0.5).nlerp(mean, 0.5).pow(2);
   r.free();
-  return w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
+
+  // Element types: Float32Array in, Float32Array out (a WebGL upload takes it as is).
+  const q32 = new Float32Array([0, 0, 0, 1]);
+  const m32: Float32Array = convert(q32, "quaternion", "matrix-column-major");
+  const m64: Float64Array = convert(qs, "quaternion", "matrix");
+  const product32: Float32Array = composeQuaternions(q32, q32);
+  const some: FloatArray = Math.random() < 0.5 ? q32 : qs;
+  const either: FloatArray = convert(some, "quaternion", "rotation-vector");
+  const named: ArrayOf<Float32Array> = convert(q32, "quaternion", "matrix");
+  const input = WasmArray.from(q32);
+  const output = new WasmArray(9, "float32");
+  convertInto(input, "quaternion", output, "matrix-column-major");
+  const view: Float32Array = output.array;
+  const wide: WasmArray<"float64"> = new WasmArray(9);
+  const view64: Float64Array = wide.array;
+  output.free();
+  {
+    using scoped = new WasmArray(4);
+    scoped.array.set([0, 0, 0, 1]);
+  }
+  const gl = null as unknown as WebGL2RenderingContext;
+  if (gl) gl.uniformMatrix3fv(null, false, m32);
+
+  // Names as values: literal unions work with variables and templates.
+  const sequence: Sequence = "zyz";
+  const format: Format = `euler-${sequence}`;
+  const fromTemplate = convert(qs, "quaternion", format);
+
+  // three.js-style objects in, and a Rotation where a {x, y, z, w} is expected.
+  const fromObject = Rotation.fromQuaternion({ x: 0, y: 0, z: 0, w: 1 }).apply({ x: 1, y: 0, z: 0 });
+  const asQuaternion: QuaternionLike = r;
+  const inline: Rotation = InlineRotation.fromEuler("XYZ", [1, 2, 3]).compose(r);
+  const inlineBatch: Float64Array = inlineConvert(qs, "quaternion", "axis-angle");
+  let code = "";
+  try {
+    Rotation.fromMatrix([[2, 0, 0], [0, 1, 0], [0, 0, 1]]);
+  } catch (error) {
+    code = (error as RangeError & RotationsErrorFields).code;
+  }
+  const extras = m32.length + m64.length + product32.length + either.length + named.length + view.length + view64.length + fromTemplate.length + fromObject[0] + asQuaternion.w + inline.w + inlineBatch.length + code.length;
+
+  return extras + w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
 }
 
 // @ts-expect-error: Rotation has no public constructor

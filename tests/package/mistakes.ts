@@ -1,0 +1,52 @@
+// Typical mistakes, each of which must be a compile error under `tsc --strict`
+// against the shipped .d.ts (types.test.mjs runs tsc with Node and bundler
+// resolution and compares its diagnostics with the markers). A marker
+// `// error TSnnnn: text` names the code tsc must report on that line and a
+// part of its message; tsc must report nothing else. Never run.
+import { Rotation, WasmArray, convert, convertInto, composeQuaternions, composeQuaternionsInto, rotateVectors, slerpQuaternions, type Vec3 } from "rotations";
+import { Rotation as InlineRotation } from "rotations/inline";
+
+const q64 = new Float64Array([0, 0, 0, 1]);
+const q32 = new Float32Array([0, 0, 0, 1]);
+const r = Rotation.identity();
+
+// Names: formats, sequences, orders, layouts and element types are literal unions.
+convert(q64, "quaternoin", "matrix"); // error TS2345: Argument of type '"quaternoin"' is not assignable to parameter of type 'Format'
+convert(q64, "quaternion", "euler-ZZY"); // error TS2345: Argument of type '"euler-ZZY"' is not assignable to parameter of type 'Format'
+convert(q64, "quaternion", "euler-XY"); // error TS2345: Argument of type '"euler-XY"' is not assignable to parameter of type 'Format'
+Rotation.fromEuler("ZZY", [0, 0, 0]); // error TS2345: Argument of type '"ZZY"' is not assignable to parameter of type 'Sequence'
+Rotation.fromEuler("XY", [0, 0, 0]); // error TS2345: Argument of type '"XY"' is not assignable to parameter of type 'Sequence'
+InlineRotation.identity().toEuler("zyxz"); // error TS2345: Argument of type '"zyxz"' is not assignable to parameter of type 'Sequence'
+Rotation.fromQuaternion([0, 0, 0, 1], { order: "zyxw" }); // error TS2322: Type '"zyxw"' is not assignable to type 'QuaternionOrder | undefined'
+r.toMatrixArray("col-major"); // error TS2345: Argument of type '"col-major"' is not assignable to parameter of type 'MatrixLayout | undefined'
+new WasmArray(4, "float16"); // error TS2345: Argument of type '"float16"' is not assignable to parameter of type 'ElementType'
+
+// Element types: a Float32Array in gives a Float32Array out, and no other.
+const f: Float32Array = convert(new Float64Array(4), "quaternion", "matrix"); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
+const d: Float64Array = convert(new Float32Array(4), "quaternion", "matrix"); // error TS2322: Type 'Float32Array<ArrayBuffer>' is not assignable to type 'Float64Array<ArrayBufferLike>'
+const w: Float64Array = new WasmArray(4, "float32").array; // error TS2322: Type 'Float32Array<ArrayBuffer>' is not assignable to type 'Float64Array<ArrayBufferLike>'
+const v32: Float32Array = new WasmArray(4).array; // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
+const from32: WasmArray<"float64"> = WasmArray.from(q32); // error TS2322: Type 'WasmArray<"float32">' is not assignable to type 'WasmArray<"float64">'
+composeQuaternions(q64, q32); // error TS2345: Argument of type 'Float32Array<ArrayBuffer>' is not assignable to parameter of type 'Float64Array<ArrayBuffer>'
+rotateVectors(q32, new Float64Array(3)); // error TS2345: Argument of type 'Float64Array<ArrayBuffer>' is not assignable to parameter of type 'Float32Array<ArrayBuffer>'
+convertInto(WasmArray.from(q64), "quaternion", new WasmArray(9, "float32"), "matrix"); // error TS2345: Argument of type 'WasmArray<"float32">' is not assignable to parameter of type 'WasmArray<"float64">'
+composeQuaternionsInto(new WasmArray(4, "float32"), new WasmArray(4, "float32"), WasmArray.from(q64)); // error TS2345: Argument of type 'WasmArray<"float64">' is not assignable to parameter of type 'WasmArray<"float32">'
+composeQuaternionsInto(new WasmArray(4, "float32"), new WasmArray(4, "float32"), new WasmArray(4)); // error TS2554: Expected 2 arguments, but got 1.
+const single: WasmArray<"float32"> = new WasmArray(4); // error TS2554: Expected 2 arguments, but got 1.
+convert(new WasmArray(4), "quaternion", "matrix"); // error TS2345: Argument of type 'WasmArray<"float64">' is not assignable to parameter of type 'FloatArray'
+convert([0, 0, 0, 1], "quaternion", "matrix"); // error TS2345: Argument of type 'number[]' is not assignable to parameter of type 'FloatArray'
+
+// Options and arguments.
+convert(q64, "quaternion", "matrix", { degree: true }); // error TS2561: 'degree' does not exist in type 'ConvertOptions'. Did you mean to write 'degrees'?
+Rotation.fromEuler("ZYX", [90, 0, 0], { degress: true }); // error TS2561: 'degress' does not exist in type 'AngleOptions'. Did you mean to write 'degrees'?
+slerpQuaternions(q64, q64); // error TS2554: Expected 3 arguments, but got 2.
+r.compose(q64); // error TS2740: Type 'Float64Array<ArrayBuffer>' is missing the following properties from type 'Rotation'
+
+// A Rotation is an immutable value with no public constructor.
+new Rotation(); // error TS2673: Constructor of class 'Rotation' is private
+r.x = 1; // error TS2540: Cannot assign to 'x' because it is a read-only property.
+const v: Vec3 = r.apply([1, 0, 0]);
+v[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '3'.
+r.toEuler("ZYX").sequence = "ZZY"; // error TS2322: Type '"ZZY"' is not assignable to type 'Sequence'.
+
+export { f, d, w, v32, from32, single };
