@@ -197,7 +197,7 @@ export type FloatArray = Float64Array | Float32Array;
  * `"float64"` and `Float64Array`. A union gives the union.
  *
  * @example
- * const matrices: ArrayOf<Float32Array> = convert(new Float32Array(4), "quaternion", "matrix"); // a Float32Array
+ * const matrices: ArrayOf<Float32Array> = convert(new Float32Array([0, 0, 0, 1]), "quaternion", "matrix"); // a Float32Array
  * const view: ArrayOf<"float32"> = new WasmArray(4, "float32").array; // a Float32Array
  */
 export type ArrayOf<T extends ElementType | FloatArray> = T extends "float32" | Float32Array
@@ -219,7 +219,7 @@ export type AngleOptions = {
  * How a matrix is read: its flat layout, and how far from orthogonal it may be.
  *
  * @example
- * Rotation.fromMatrix(m, { layout: "column-major", orthonormalize: true });
+ * Rotation.fromMatrix(new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1]), { layout: "column-major", orthonormalize: true });
  */
 export type MatrixOptions = {
   /** The order of 9 flat numbers: `"row-major"` (default) or `"column-major"`. @example ({ layout: "column-major" }) */
