@@ -34,4 +34,4 @@ fi
 [ -f target/docs/index.html ] && [ -f target/typedoc.json ] || { echo "docs: typedoc wrote no target/docs/index.html" >&2; exit 1; }
 node docs/check-docs.mjs target/typedoc.json pkg
 node docs/check-readme-links.mjs pkg
-echo "docs: target/docs/index.html (typedoc $(docs/node_modules/.bin/typedoc --version | head -n 1 | tr -d '\n'), 0 warnings)"
+echo "docs: target/docs/index.html ($(docs/node_modules/.bin/typedoc --version | grep -m1 TypeDoc), 0 warnings)"
