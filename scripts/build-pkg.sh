@@ -40,7 +40,7 @@ node scripts/write-inline-wasm.mjs pkg/dist/rotations_bg.wasm target/glue/rotati
 
 node_modules/.bin/tsc -p js/tsconfig.json
 cp target/glue/rotations_inline.js target/glue/rotations_inline.d.ts pkg/dist/
-cp README.md LICENSE pkg/
+cp README.md LICENSE BENCHMARKS.md pkg/
 node scripts/write-package-json.mjs "$version" > pkg/package.json
 
 node scripts/bundle-size.mjs

@@ -29,7 +29,7 @@ const pkg = {
     "./rotations_nosimd_bg.wasm": "./dist/rotations_nosimd_bg.wasm",
     "./package.json": "./package.json",
   },
-  files: ["dist/", "README.md", "LICENSE"],
+  files: ["dist/", "README.md", "BENCHMARKS.md", "LICENSE"],
   sideEffects: ["./dist/index.js", "./dist/node.js", "./dist/inline.js"],
   keywords: ["rotation", "quaternion", "euler", "euler-angles", "so3", "slerp", "gimbal-lock", "wasm", "3d", "three"],
   // require() of an ES module: Node 20.19 and 22.12 on.
