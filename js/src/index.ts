@@ -1,6 +1,9 @@
 // The entry point for browsers and bundlers: the wasm is a separate file,
 // found through literal `new URL("…", import.meta.url)` expressions (so Vite,
 // webpack and Rollup plugins emit it), and loaded before the import finishes.
+// The declarations name Symbol.dispose (the no-op [Symbol.dispose]() methods): this
+// brings its lib into every program that imports the package, whatever its "lib".
+/// <reference lib="esnext.disposable" preserve="true" />
 import initialize from "./rotations.js";
 import { hasSimd, loadError, loaded } from "./load.js";
 

@@ -1,6 +1,9 @@
 // The entry point with the wasm embedded (base64), for tools that handle no
 // assets: esbuild without a copy step, test runners, workers, SSR. It needs
 // WebAssembly SIMD (every browser since 2023, Node ≥ 16.4).
+// The declarations name Symbol.dispose (the no-op [Symbol.dispose]() methods): this
+// brings its lib into every program that imports the package, whatever its "lib".
+/// <reference lib="esnext.disposable" preserve="true" />
 import initialize from "./rotations.js";
 import { WASM_BASE64 } from "./rotations_inline.js";
 import { hasSimd, loadError, loaded } from "./load.js";

@@ -1,6 +1,9 @@
 // The entry point for Node: the wasm is read and instantiated synchronously,
 // so the module graph has no top-level await and `require("rotations")`
 // works (Node ≥ 20.19 and ≥ 22.12 load ES modules from require).
+// The declarations name Symbol.dispose (the no-op [Symbol.dispose]() methods): this
+// brings its lib into every program that imports the package, whatever its "lib".
+/// <reference lib="esnext.disposable" preserve="true" />
 import { readFileSync } from "node:fs";
 import { initSync as initializeSync } from "./rotations.js";
 import { hasSimd, loadError, loaded } from "./load.js";
