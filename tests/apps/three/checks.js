@@ -41,3 +41,10 @@ near(v.toArray(), new Vector3(1, 0, 0).applyEuler(euler).toArray(), 1e-12, "rota
 assert.ok(matrices instanceof Float32Array && matrices.length === 18);
 near(matrices.subarray(0, 9), matrix3.elements, 1e-6, "convert(…, \"matrix-column-major\") as Matrix3");
 near(second.elements, new Matrix3().elements, 0, "the identity's Matrix3");
+
+// The methods the README says take a Rotation as it is, and one it says does not.
+const o = new Object3D();
+o.setRotationFromQuaternion(rotation);
+near(o.quaternion.toArray(), object.quaternion.toArray(), 0, "setRotationFromQuaternion(rotation)");
+assert.ok(new Quaternion().multiply(rotation).toArray().some(Number.isNaN));
+assert.ok(new Euler().setFromQuaternion(rotation).toArray().slice(0, 3).some(Number.isNaN));
