@@ -10,7 +10,8 @@
 //   - the SIMD wasm was emitted where the bundler puts assets, byte for byte
 //     the package's, and that file is what the page fetched (as
 //     application/wasm); with WebAssembly SIMD reported missing, the page
-//     fetches the emitted fallback instead and logs the same;
+//     fetches the emitted fallback instead and logs the same (while the
+//     package ships a fallback; the README names it exactly then);
 //   - the build printed no warning.
 // A last test checks that every file and command of the section is run by
 // some app, and that its `npm install` lines name only pinned packages.
@@ -173,8 +174,16 @@ function glob(base, pattern) {
 
 const WASM = {
   simd: readFileSync(join(PACKAGE, "dist", "rotations_bg.wasm")),
-  fallback: readFileSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm")),
+  fallback: existsSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm"))
+    ? readFileSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm"))
+    : null,
 };
+
+test("the README's web-app section names the no-SIMD fallback exactly when the package ships one", () => {
+  const markdown = readFileSync(join(ROOT, "README.md"), "utf8");
+  const text = markdown.slice(markdown.indexOf("<!-- web-app:begin -->"), markdown.indexOf("<!-- web-app:end -->"));
+  assert.equal(text.includes("rotations_nosimd_bg.wasm"), WASM.fallback !== null);
+});
 
 /** The one file of the glob whose bytes are the package's wasm of that kind. */
 function emittedFile(dir, pattern, kind) {
@@ -321,12 +330,12 @@ for (const name of APPS) {
       const urlPath = (file) => "/" + relative(spec.page.root ? base : WORK, file).split(sep).join("/");
       expected = {
         simd: urlPath(emittedFile(dir, spec.emitted.simd, "simd")),
-        fallback: urlPath(emittedFile(dir, spec.emitted.fallback, "fallback")),
+        fallback: WASM.fallback && urlPath(emittedFile(dir, spec.emitted.fallback, "fallback")),
       };
     } else {
       // Served from the installed package (dev server, script tag).
       const endsWith = (suffix) => new RegExp(suffix.replace(/[.+?^${}()|[\]\\]/g, "\\$&") + "$");
-      expected = { simd: endsWith(spec.fetched.simd), fallback: endsWith(spec.fetched.fallback) };
+      expected = { simd: endsWith(spec.fetched.simd), fallback: WASM.fallback && endsWith(spec.fetched.fallback) };
     }
 
     // Serve it and open it.
