@@ -18,9 +18,13 @@ test-native:
 	cargo test --release
 
 ## wasm-bindgen tests (tests/js_*.rs) in headless Node: the wasm export surface (src/ffi) as JS calls it.
+## The runner writes CommonJS glue to TMPDIR: a folder of its own whose package.json says so, so
+## that no package.json with "type": "module" above the system temp folder can break it.
 test-wasm:
 	scripts/setup.sh rust
-	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+	mkdir -p target/wasm-test-tmp
+	echo '{ "type": "commonjs" }' > target/wasm-test-tmp/package.json
+	TMPDIR=$(CURDIR)/target/wasm-test-tmp CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
 		cargo test --target wasm32-unknown-unknown --test 'js_*'
 
 ## The npm package in pkg/: the wasm (SIMD and baseline), wasm-bindgen's glue, the TypeScript API compiled.

@@ -131,7 +131,7 @@ impl Rotation {
         weights: Option<&[f64]>,
     ) -> Result<Alignment, Error> {
         if a.len() != b.len() {
-            return Err(Error::LengthMismatch {
+            return Err(Error::UnequalCounts {
                 first: "a",
                 first_count: a.len(),
                 second: "b",
@@ -148,7 +148,7 @@ impl Rotation {
             check_vector("a", *va).map_err(|e| e.at_index(i))?;
             check_vector("b", *vb).map_err(|e| e.at_index(i))?;
         }
-        let (weights, weight_sum) = check_weights(weights, a.len(), "vector pairs")?;
+        let (weights, weight_sum) = check_weights(weights, a.len(), "a")?;
         let rotation = if a.len() == 1 {
             Rotation::between(a[0], b[0])?
         } else {

@@ -123,8 +123,23 @@ pub enum Error {
         /// What one element is, e.g. `"format \"quaternion\""`.
         what: String,
     },
-    /// Two batch arguments with different element counts (neither is 1).
+    /// Two batch arguments with different element counts, neither of them 1,
+    /// for an operation that uses a single element for every element of the
+    /// other side (`composeQuaternions`, `rotateVectors`, `slerpQuaternions`).
     LengthMismatch {
+        /// First argument name.
+        first: &'static str,
+        /// Its element count.
+        first_count: usize,
+        /// Second argument name.
+        second: &'static str,
+        /// Its element count.
+        second_count: usize,
+    },
+    /// Two arguments that need the same number of elements, for an operation
+    /// that does not use one element for all (keyframe times and rotations,
+    /// weights and what they weigh, the two sets of vectors to align).
+    UnequalCounts {
         /// First argument name.
         first: &'static str,
         /// Its element count.
@@ -239,6 +254,7 @@ impl Error {
             | Error::WrongLength { .. }
             | Error::NotMultiple { .. }
             | Error::LengthMismatch { .. }
+            | Error::UnequalCounts { .. }
             | Error::WrongType { .. }
             | Error::TooFewKeys { .. }
             | Error::Empty { .. }
@@ -270,7 +286,7 @@ impl Error {
             Error::InapplicableOption { .. } => "inapplicable-option",
             Error::WrongLength { .. } => "wrong-length",
             Error::NotMultiple { .. } => "wrong-length",
-            Error::LengthMismatch { .. } => "length-mismatch",
+            Error::LengthMismatch { .. } | Error::UnequalCounts { .. } => "length-mismatch",
             Error::WrongType { .. } => "wrong-type",
             Error::TooFewKeys { .. } => "too-few-keys",
             Error::NotIncreasing { .. } => "not-increasing",
@@ -304,6 +320,17 @@ impl Error {
 /// Writes a number the way JavaScript prints it (`NaN`, `Infinity`).
 pub(crate) fn js_number(value: f64) -> String {
     crate::number_text::shortest(value)
+}
+
+/// A count and its noun, the noun singular for exactly 1: "1 element",
+/// "0 elements", "2 elements". Every count in a message is written with it.
+pub(crate) struct Count(pub usize, pub &'static str);
+
+impl fmt::Display for Count {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Count(n, noun) = *self;
+        write!(f, "{n} {noun}{}", if n == 1 { "" } else { "s" })
+    }
 }
 
 /// Writes a string in double quotes (what `{:?}` does, without its escaping
@@ -391,24 +418,34 @@ impl fmt::Display for Error {
             }
             Error::WrongLength { argument, expected, actual } => write!(
                 f,
-                "{argument} needs {expected} numbers, got {actual}"
+                "{argument} needs {}, got {actual}",
+                Count(*expected, "number")
             ),
             Error::NotMultiple { argument, stride, actual, what } => write!(
                 f,
-                "{argument} has {actual} numbers, not a multiple of {stride} ({what} uses {stride} per element)"
+                "{argument} has {}, not a multiple of {stride} ({what} uses {stride} per element)",
+                Count(*actual, "number")
             ),
             Error::LengthMismatch { first, first_count, second, second_count } => write!(
                 f,
-                "{first} has {first_count} elements but {second} has {second_count}; \
-                 give the same number, or exactly one to use for all"
+                "{first} has {} but {second} has {second_count}; \
+                 give the same number, or exactly one to use for all",
+                Count(*first_count, "element")
+            ),
+            Error::UnequalCounts { first, first_count, second, second_count } => write!(
+                f,
+                "{first} has {} but {second} has {second_count}; \
+                 give both the same number of elements",
+                Count(*first_count, "element")
             ),
             Error::WrongType { argument, expected, actual } => {
                 write!(f, "{argument} must be {expected}, got {actual}")
             }
             Error::TooFewKeys { count } => write!(
                 f,
-                "{count} key{} given; interpolation needs at least 2 keys",
-                if *count == 1 { " is" } else { "s are" }
+                "{} {} given; interpolation needs at least 2 keys",
+                Count(*count, "key"),
+                if *count == 1 { "is" } else { "are" }
             ),
             Error::NotIncreasing { argument, index, value, previous } => write!(
                 f,

@@ -303,7 +303,7 @@ pub(crate) fn at_each<T>(
 /// and strictly increasing.
 pub(crate) fn check_keys(times: &[f64], rotations: &[Rotation]) -> Result<(), Error> {
     if times.len() != rotations.len() {
-        return Err(Error::LengthMismatch {
+        return Err(Error::UnequalCounts {
             first: "times",
             first_count: times.len(),
             second: "rotations",

@@ -13,7 +13,7 @@ pub(crate) fn check_weights(
         None => vec![1.0; count],
         Some(w) => {
             if w.len() != count {
-                return Err(Error::LengthMismatch {
+                return Err(Error::UnequalCounts {
                     first: "weights",
                     first_count: w.len(),
                     second: items,

@@ -135,7 +135,7 @@ fn bad_input_is_refused() {
     ));
     assert!(matches!(
         Rotation::align_vectors(&[[1.0, 0.0, 0.0]], &[], None),
-        Err(Error::LengthMismatch { .. })
+        Err(Error::UnequalCounts { .. })
     ));
     let e = Rotation::align_vectors(
         &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],

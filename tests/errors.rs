@@ -436,6 +436,15 @@ fn every_error_has_a_stable_code() {
             "length-mismatch",
         ),
         (
+            Error::UnequalCounts {
+                first: "times",
+                first_count: 3,
+                second: "rotations",
+                second_count: 2,
+            },
+            "length-mismatch",
+        ),
+        (
             Error::WrongType {
                 argument: "a".to_owned(),
                 expected: "e",
@@ -549,4 +558,138 @@ fn a_thrown_message_is_clipped_in_the_error() {
             && text.ends_with("x…); pass plain numbers"),
         "{text}"
     );
+}
+
+#[test]
+fn operations_that_do_not_broadcast_do_not_offer_it() {
+    use rotations::{KeyframeSlerp, RotationSpline};
+    let r = Rotation::identity();
+    let pairs = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+    let cases: Vec<(Error, &str)> = vec![
+        (
+            KeyframeSlerp::new(vec![0.0, 1.0, 2.0], vec![r, r]).unwrap_err(),
+            "times has 3 elements but rotations has 2; give both the same number of elements",
+        ),
+        (
+            KeyframeSlerp::new(vec![0.0, 1.0], vec![r]).unwrap_err(),
+            "times has 2 elements but rotations has 1; give both the same number of elements",
+        ),
+        (
+            RotationSpline::new(vec![0.0], vec![r, r]).unwrap_err(),
+            "times has 1 element but rotations has 2; give both the same number of elements",
+        ),
+        (
+            Rotation::mean(&[r, r], Some(&[1.0])).unwrap_err(),
+            "weights has 1 element but rotations has 2; give both the same number of elements",
+        ),
+        (
+            Rotation::mean(&[r], Some(&[1.0, 1.0])).unwrap_err(),
+            "weights has 2 elements but rotations has 1; give both the same number of elements",
+        ),
+        (
+            Rotation::align_vectors(&pairs[..1], &pairs, None).unwrap_err(),
+            "a has 1 element but b has 2; give both the same number of elements",
+        ),
+        (
+            Rotation::align_vectors(&pairs, &pairs, Some(&[1.0])).unwrap_err(),
+            "weights has 1 element but a has 2; give both the same number of elements",
+        ),
+    ];
+    for (e, message) in cases {
+        assert!(matches!(e, Error::UnequalCounts { .. }), "{e:?}");
+        assert_eq!(e.to_string(), message);
+        assert_eq!(e.code(), "length-mismatch");
+        assert_eq!(e.class(), ErrorClass::Type);
+        assert!(!e.to_string().contains("exactly one"), "{e}");
+    }
+    // Where the message does offer one element for all, one element is taken.
+    let two = [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0];
+    let one = [0.0f64, 0.0, 0.0, 1.0];
+    assert_eq!(compose_quaternions(&two, &one).unwrap().len(), 8);
+    assert_eq!(compose_quaternions(&one, &two).unwrap().len(), 8);
+    assert_eq!(rotate_vectors(&one, &[0.0; 6]).unwrap().len(), 6);
+    assert_eq!(rotate_vectors(&two, &[1.0, 0.0, 0.0]).unwrap().len(), 6);
+    assert_eq!(slerp_quaternions(&one, &two, 0.5).unwrap().len(), 8);
+    let e = rotate_vectors(&two, &[0.0; 9]).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "quaternions has 2 elements but vectors has 3; give the same number, or exactly one to use for all"
+    );
+}
+
+#[test]
+fn counts_agree_with_their_nouns() {
+    let quaternion = Format::parse("quaternion").unwrap();
+    let matrix = Format::parse("matrix").unwrap();
+    let e = convert(&[0.0f64], quaternion, matrix, &ConvertOptions::default()).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "input has 1 number, not a multiple of 4 (format \"quaternion\" uses 4 per element)"
+    );
+    let e = convert(&[0.0f64; 2], quaternion, matrix, &ConvertOptions::default()).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "input has 2 numbers, not a multiple of 4 (format \"quaternion\" uses 4 per element)"
+    );
+    let e = compose_quaternions::<f64>(&[], &[0.0; 8]).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "a has 0 elements but b has 2; give the same number, or exactly one to use for all"
+    );
+    let cases = [
+        (
+            Error::WrongLength {
+                argument: "weight",
+                expected: 1,
+                actual: 0,
+            },
+            "weight needs 1 number, got 0",
+        ),
+        (
+            Error::WrongLength {
+                argument: "vector",
+                expected: 3,
+                actual: 1,
+            },
+            "vector needs 3 numbers, got 1",
+        ),
+        (
+            Error::NotMultiple {
+                argument: "vectors",
+                stride: 3,
+                actual: 1,
+                what: "a vector (x,y,z)".to_owned(),
+            },
+            "vectors has 1 number, not a multiple of 3 (a vector (x,y,z) uses 3 per element)",
+        ),
+        (
+            Error::LengthMismatch {
+                first: "a",
+                first_count: 1,
+                second: "b",
+                second_count: 2,
+            },
+            "a has 1 element but b has 2; give the same number, or exactly one to use for all",
+        ),
+        (
+            Error::UnequalCounts {
+                first: "times",
+                first_count: 0,
+                second: "rotations",
+                second_count: 1,
+            },
+            "times has 0 elements but rotations has 1; give both the same number of elements",
+        ),
+        (
+            Error::TooFewKeys { count: 0 },
+            "0 keys are given; interpolation needs at least 2 keys",
+        ),
+        (
+            Error::TooFewKeys { count: 1 },
+            "1 key is given; interpolation needs at least 2 keys",
+        ),
+    ];
+    for (error, message) in cases {
+        assert_eq!(error.to_string(), message);
+    }
 }

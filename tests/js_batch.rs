@@ -1,32 +1,19 @@
-//! wasm-bindgen tests (headless Node) of the batch functions: every format
-//! pair of `convert`, Float64Array and Float32Array, and the quaternion ops.
+//! wasm-bindgen tests (headless Node) of the batch exports
+//! (`rotations::ffi::batch`) over numbers staged in the workspace as
+//! batch.ts stages them: every format pair of convert with both element
+//! types, the quaternion operations, and the in-place sequence helpers, each
+//! the core's result exactly.
 #![cfg(target_arch = "wasm32")]
 
 mod js_common;
 
 use js_common::*;
-use js_sys::{Float32Array, Float64Array};
-use rotations::batch::{ConvertOptions, Format};
-use rotations::js::{compose_quaternions, convert, rotate_vectors, slerp_quaternions};
-use rotations::{AngleUnit, EulerSequence, Rotation};
-use wasm_bindgen::{JsCast, JsValue};
+use rotations::batch::{self, ConvertOptions, Format};
+use rotations::ffi::batch::*;
+use rotations::ffi::codes::format_stride;
+use rotations::sequence::{make_quaternions_continuous, unwrap_euler_angles};
+use rotations::{AngleUnit, MatrixOptions, QuaternionOrder, Rotation};
 use wasm_bindgen_test::wasm_bindgen_test;
-
-fn format_names() -> Vec<String> {
-    let mut names: Vec<String> = [
-        "quaternion",
-        "quaternion-wxyz",
-        "matrix",
-        "matrix-column-major",
-        "rotation-vector",
-        "axis-angle",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    names.extend(EulerSequence::ALL.iter().map(|s| format!("euler-{s}")));
-    names
-}
 
 fn samples() -> Vec<Rotation> {
     (0..5)
@@ -36,18 +23,17 @@ fn samples() -> Vec<Rotation> {
         .collect()
 }
 
-fn encode(format: Format, rotations: &[Rotation], unit: AngleUnit) -> Vec<f64> {
-    let options = ConvertOptions {
+fn options(unit: AngleUnit) -> ConvertOptions {
+    ConvertOptions {
         unit,
         ..ConvertOptions::default()
-    };
+    }
+}
+
+fn encode(format: Format, rotations: &[Rotation], unit: AngleUnit) -> Vec<f64> {
     let mut out = vec![0.0; format.stride() * rotations.len()];
-    for (i, r) in rotations.iter().enumerate() {
-        format.write(
-            r,
-            &options,
-            &mut out[i * format.stride()..(i + 1) * format.stride()],
-        );
+    for (r, chunk) in rotations.iter().zip(out.chunks_mut(format.stride())) {
+        format.write(r, &options(unit), chunk);
     }
     out
 }
@@ -55,7 +41,7 @@ fn encode(format: Format, rotations: &[Rotation], unit: AngleUnit) -> Vec<f64> {
 fn decode(format: Format, values: &[f64], unit: AngleUnit) -> Vec<Rotation> {
     let options = ConvertOptions {
         unit,
-        matrix: rotations::MatrixOptions {
+        matrix: MatrixOptions {
             tolerance: 1e-5,
             ..Default::default()
         },
@@ -66,49 +52,69 @@ fn decode(format: Format, values: &[f64], unit: AngleUnit) -> Vec<Rotation> {
         .collect()
 }
 
+/// `convert` through the export, as batch.ts calls it.
+fn convert<T: Number>(
+    input: &[T],
+    from: &str,
+    to: &str,
+    degrees: u32,
+    orthonormalize: u32,
+    tolerance: Option<f64>,
+) -> Result<Vec<T>, Kept>
+where
+    T: 'static,
+{
+    let (from, to) = (format_code(from), format_code(to));
+    let out_length = input.len() / format_stride(from) * format_stride(to);
+    let a = stage(&[input], out_length);
+    let run = if std::mem::size_of::<T>() == 4 {
+        convert_f32
+    } else {
+        convert_f64
+    };
+    match run(
+        a[0],
+        input.len(),
+        a[1],
+        out_length,
+        from,
+        to,
+        degrees,
+        orthonormalize,
+        tolerance,
+    ) {
+        0 => Ok(read(a[1], out_length)),
+        _ => Err(kept()),
+    }
+}
+
 #[wasm_bindgen_test]
 fn every_format_pair_with_both_element_types() {
     let rotations = samples();
-    for (unit, options) in [
-        (AngleUnit::Radians, None),
-        (AngleUnit::Degrees, opt("{ degrees: true }")),
-    ] {
+    for (unit, degrees) in [(AngleUnit::Radians, 0), (AngleUnit::Degrees, 1)] {
         for from_name in format_names() {
             let from = Format::parse(&from_name).unwrap();
             let input = encode(from, &rotations, unit);
             for to_name in format_names() {
                 let to = Format::parse(&to_name).unwrap();
-                let wide = convert(
-                    Float64Array::from(&input[..]).into(),
-                    JsValue::from_str(&from_name),
-                    JsValue::from_str(&to_name),
-                    options.clone(),
-                )
-                .unwrap();
-                assert!(
-                    wide.is_instance_of::<Float64Array>(),
+                let wide = convert(&input, &from_name, &to_name, degrees, 0, None).unwrap();
+                assert_eq!(
+                    wide,
+                    batch::convert(&input, from, to, &options(unit)).unwrap(),
                     "{from_name} -> {to_name}"
                 );
-                for (got, want) in decode(to, &numbers(&wide), unit).iter().zip(&rotations) {
+                for (got, want) in decode(to, &wide, unit).iter().zip(&rotations) {
                     assert!(got.angle_to(want) < 1e-14, "{from_name} -> {to_name}");
                 }
                 let narrow_input: Vec<f32> = input.iter().map(|v| *v as f32).collect();
-                let narrow = convert(
-                    Float32Array::from(&narrow_input[..]).into(),
-                    JsValue::from_str(&from_name),
-                    JsValue::from_str(&to_name),
-                    options.clone(),
-                )
-                .unwrap();
-                assert!(
-                    narrow.is_instance_of::<Float32Array>(),
+                let narrow =
+                    convert(&narrow_input, &from_name, &to_name, degrees, 0, None).unwrap();
+                assert_eq!(
+                    narrow,
+                    batch::convert(&narrow_input, from, to, &options(unit)).unwrap(),
                     "{from_name} -> {to_name} f32"
                 );
-                let values = Float32Array::from(narrow)
-                    .to_vec()
-                    .iter()
-                    .map(|v| f64::from(*v))
-                    .collect::<Vec<_>>();
+                let values: Vec<f64> = narrow.iter().map(|v| f64::from(*v)).collect();
                 for (got, want) in decode(to, &values, unit).iter().zip(&rotations) {
                     assert!(got.angle_to(want) < 2e-6, "{from_name} -> {to_name} f32");
                 }
@@ -119,49 +125,71 @@ fn every_format_pair_with_both_element_types() {
 
 #[wasm_bindgen_test]
 fn convert_matrix_options() {
-    let drifted = js("new Float64Array([1, 0.01, 0, 0, 1, 0, 0, 0, 1])");
-    range_error(
-        convert(drifted.clone(), js("'matrix'"), js("'quaternion'"), None),
-        "convert: element 0: not orthogonal (max |RRᵀ - I| = 1.0e-2 > tolerance 1e-6); pass { orthonormalize: true } for the nearest rotation",
+    let drifted = [1.0f64, 0.01, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let e = convert(&drifted, "matrix", "quaternion", 0, 0, None).unwrap_err();
+    assert_eq!(
+        e.message,
+        "element 0: not orthogonal (max |RRᵀ - I| = 1.0e-2 > tolerance 1e-6); pass { orthonormalize: true } for the nearest rotation"
     );
-    let q = convert(
-        drifted.clone(),
-        js("'matrix'"),
-        js("'quaternion'"),
-        opt("{ orthonormalize: true }"),
-    )
-    .unwrap();
-    assert_eq!(numbers(&q).len(), 4);
-    assert!(convert(
-        drifted,
-        js("'matrix'"),
-        js("'quaternion'"),
-        opt("{ tolerance: 0.1 }")
-    )
-    .is_ok());
+    assert_eq!(
+        convert(&drifted, "matrix", "quaternion", 0, 1, None)
+            .unwrap()
+            .len(),
+        4
+    );
+    assert_eq!(
+        convert(&drifted, "matrix", "quaternion", 0, 0, Some(0.1))
+            .unwrap()
+            .len(),
+        4
+    );
+    assert_eq!(
+        convert(&drifted, "matrix", "quaternion", 0, 0, Some(1e-3))
+            .unwrap_err()
+            .code,
+        "not-orthogonal"
+    );
+    assert_eq!(
+        convert(&drifted, "matrix", "quaternion", 0, 0, Some(-1.0))
+            .unwrap_err()
+            .code,
+        "invalid-tolerance"
+    );
+    // An empty batch is fine.
+    assert_eq!(
+        convert::<f64>(&[], "matrix", "quaternion", 0, 0, None).unwrap(),
+        Vec::<f64>::new()
+    );
+}
+
+fn xyzw(rotations: &[Rotation]) -> Vec<f64> {
+    rotations
+        .iter()
+        .flat_map(|r| r.to_quaternion_array(QuaternionOrder::Xyzw))
+        .collect()
 }
 
 #[wasm_bindgen_test]
 fn quaternion_operations_match_the_core_for_both_types() {
     let rotations = samples();
-    let q: Vec<f64> = rotations
-        .iter()
-        .flat_map(|r| r.to_quaternion_array(rotations::QuaternionOrder::Xyzw))
-        .collect();
+    let q = xyzw(&rotations);
+    let first = &q[..4];
     let vectors: Vec<f64> = (0..15).map(|i| (i as f64 * 0.7).cos()).collect();
-    let a = Float64Array::from(&q[..]);
-    let first = Float64Array::from(&q[..4]);
-    let composed = numbers(&compose_quaternions(a.clone().into(), first.clone().into()).unwrap());
-    let rotated = numbers(
-        &rotate_vectors(a.clone().into(), Float64Array::from(&vectors[..]).into()).unwrap(),
-    );
-    let slerped =
-        numbers(&slerp_quaternions(first.clone().into(), a.clone().into(), js("0.25")).unwrap());
+
+    let a = stage(&[&q[..], first], 20);
+    done(compose_quaternions_f64(a[0], 20, a[1], 4, a[2], 20));
+    let composed: Vec<f64> = read(a[2], 20);
+    let a = stage(&[&q[..], &vectors[..]], 15);
+    done(rotate_vectors_f64(a[0], 20, a[1], 15, a[2], 15));
+    let rotated: Vec<f64> = read(a[2], 15);
+    let a = stage(&[first, &q[..]], 20);
+    done(slerp_quaternions_f64(a[0], 4, a[1], 20, 0.25, a[2], 20));
+    let slerped: Vec<f64> = read(a[2], 20);
     for (i, r) in rotations.iter().enumerate() {
         close(
             &composed[4 * i..4 * i + 4],
             &r.compose(&rotations[0])
-                .to_quaternion_array(rotations::QuaternionOrder::Xyzw),
+                .to_quaternion_array(QuaternionOrder::Xyzw),
             0.0,
         );
         close(
@@ -175,19 +203,91 @@ fn quaternion_operations_match_the_core_for_both_types() {
             &rotations[0]
                 .slerp(r, 0.25)
                 .unwrap()
-                .to_quaternion_array(rotations::QuaternionOrder::Xyzw),
+                .to_quaternion_array(QuaternionOrder::Xyzw),
             0.0,
         );
     }
+    assert_eq!(composed, batch::compose_quaternions(&q, first).unwrap());
+    assert_eq!(rotated, batch::rotate_vectors(&q, &vectors).unwrap());
+    assert_eq!(slerped, batch::slerp_quaternions(first, &q, 0.25).unwrap());
+
     let q32: Vec<f32> = q.iter().map(|v| *v as f32).collect();
-    let a32 = Float32Array::from(&q32[..]);
-    for result in [
-        compose_quaternions(a32.clone().into(), a32.clone().into()),
-        rotate_vectors(a32.clone().into(), js("new Float32Array([1, 0, 0])")),
-        slerp_quaternions(a32.clone().into(), a32.clone().into(), js("0.5")),
-    ] {
-        assert!(result.unwrap().is_instance_of::<Float32Array>());
-    }
-    let one_vector = numbers(&rotate_vectors(a.into(), js("new Float64Array([1, 0, 0])")).unwrap());
-    assert_eq!(one_vector.len(), 15);
+    let v32: Vec<f32> = vectors.iter().map(|v| *v as f32).collect();
+    let a = stage(&[&q32[..], &q32[..]], 20);
+    done(compose_quaternions_f32(a[0], 20, a[1], 20, a[2], 20));
+    assert_eq!(
+        read::<f32>(a[2], 20),
+        batch::compose_quaternions(&q32, &q32).unwrap()
+    );
+    let a = stage(&[&q32[..], &[1.0f32, 0.0, 0.0][..]], 15);
+    done(rotate_vectors_f32(a[0], 20, a[1], 3, a[2], 15));
+    assert_eq!(
+        read::<f32>(a[2], 15),
+        batch::rotate_vectors(&q32, &[1.0f32, 0.0, 0.0]).unwrap()
+    );
+    let a = stage(&[&q32[..], &v32[..]], 15);
+    done(rotate_vectors_f32(a[0], 20, a[1], 15, a[2], 15));
+    assert_eq!(
+        read::<f32>(a[2], 15),
+        batch::rotate_vectors(&q32, &v32).unwrap()
+    );
+    let a = stage(&[&q32[..], &q32[..]], 20);
+    done(slerp_quaternions_f32(a[0], 20, a[1], 20, 0.5, a[2], 20));
+    assert_eq!(
+        read::<f32>(a[2], 20),
+        batch::slerp_quaternions(&q32, &q32, 0.5).unwrap()
+    );
+    // One vector for all quaternions.
+    let a = stage(&[&q[..], &[1.0f64, 0.0, 0.0][..]], 15);
+    done(rotate_vectors_f64(a[0], 20, a[1], 3, a[2], 15));
+    assert_eq!(read::<f64>(a[2], 15).len(), 15);
+}
+
+#[wasm_bindgen_test]
+fn sequence_helpers_work_in_place_and_only_on_success() {
+    let mut q = vec![0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, -0.1, -0.99];
+    let a = stage(&[&q[..]], 0);
+    done(continuous_quaternions_f64(a[0], 8));
+    make_quaternions_continuous(&mut q).unwrap();
+    assert_eq!(read::<f64>(a[0], 8), q);
+    close(&q, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.1, 0.99], 0.0);
+    let q32 = [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0];
+    let a = stage(&[&q32[..]], 0);
+    done(continuous_quaternions_f32(a[0], 8));
+    assert_eq!(
+        read::<f32>(a[0], 8),
+        [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    );
+
+    let mut u = vec![179.0f64, 0.0, 0.0, -179.0, 0.0, 0.0];
+    let a = stage(&[&u[..]], 0);
+    done(unwrap_euler_angles_f64(a[0], 6, 1));
+    unwrap_euler_angles(&mut u, AngleUnit::Degrees).unwrap();
+    assert_eq!(read::<f64>(a[0], 6), u);
+    close(&u, &[179.0, 0.0, 0.0, 181.0, 0.0, 0.0], 0.0);
+    let a = stage(&[&[3.0f32, 0.0, 0.0, -3.0, 0.0, 0.0][..]], 0);
+    done(unwrap_euler_angles_f32(a[0], 6, 0));
+    let unwrapped = read::<f32>(a[0], 6);
+    assert!(
+        (f64::from(unwrapped[3]) - (2.0 * std::f64::consts::PI - 3.0)).abs() < 1e-6,
+        "{unwrapped:?}"
+    );
+
+    // A failure leaves the numbers as they were.
+    let bad = [0.0f64, 0.0, 0.0, 1.0, f64::NAN, 0.0, 0.0, -1.0];
+    let a = stage(&[&bad[..]], 0);
+    let status = continuous_quaternions_f64(a[0], 8);
+    assert_eq!(status, 1);
+    assert_eq!(
+        kept().message,
+        "quaternions[4] is NaN; every number must be finite"
+    );
+    let after = read::<f64>(a[0], 8);
+    assert_eq!(after[..4], bad[..4]);
+    assert!(after[4].is_nan());
+    assert_eq!(after[5..], bad[5..]);
+    let a = stage(&[&[1.0f64, 2.0][..]], 0);
+    assert_eq!(unwrap_euler_angles_f64(a[0], 2, 0), 1);
+    assert_eq!(read::<f64>(a[0], 2), [1.0, 2.0]);
+    assert_eq!(kept().code, "wrong-length");
 }

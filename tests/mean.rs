@@ -66,7 +66,7 @@ fn bad_input_is_refused() {
     );
     assert!(matches!(
         Rotation::mean(&[r, r], Some(&[1.0])),
-        Err(Error::LengthMismatch { .. })
+        Err(Error::UnequalCounts { .. })
     ));
     let e = Rotation::mean(&[r, r], Some(&[1.0, -1.0])).unwrap_err();
     assert_eq!(

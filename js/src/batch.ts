@@ -48,7 +48,10 @@ function stage(fn: string, inputs: readonly (Float64Array | Float32Array)[], out
   if (base === 0) throw failure(fn);
   for (let i = 0; i <= sources.length; i++) addresses[i]! += base;
   const heap = size === 4 ? heap32() : heap64();
-  sources.forEach((source, i) => heap.set(source, addresses[i]! / size));
+  // A detached buffer reads as empty (length 0); `set` would throw on it.
+  sources.forEach((source, i) => {
+    if (source.length > 0) heap.set(source, addresses[i]! / size);
+  });
 }
 
 /** The output the kernel wrote at the staged output address, as a new typed array. */

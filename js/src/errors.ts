@@ -42,9 +42,14 @@ export function wrongType(fn: string, argument: string, expected: string, value:
   return makeError(false, `${fn}: ${argument} must be ${expected}, got ${describe(value)}`, "wrong-type");
 }
 
-/** `function: argument needs N numbers, got M` (code "wrong-length"). */
-export function wrongLength(fn: string, argument: string, expected: number, actual: number): TypeError {
-  return makeError(false, `${fn}: ${argument} needs ${expected} numbers, got ${actual}`, "wrong-length");
+/** A count and its noun, singular for exactly 1: "1 number", "3 numbers", "0 rows". */
+export function count(n: number, noun: string): string {
+  return `${n} ${noun}${n === 1 ? "" : "s"}`;
+}
+
+/** `function: argument needs N numbers, got M` (code "wrong-length"); `noun` counts what is needed. */
+export function wrongLength(fn: string, argument: string, expected: number, actual: number, noun = "number"): TypeError {
+  return makeError(false, `${fn}: ${argument} needs ${count(expected, noun)}, got ${actual}`, "wrong-length");
 }
 
 /** Text cut to 60 characters, so that a huge argument cannot make a huge message. */

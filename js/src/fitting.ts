@@ -1,11 +1,13 @@
 // Fitting and sampling: the rotation that best aligns two sets of vectors,
 // and uniformly random quaternions.
 import { glue, failure, resultNumbers, scratch } from "./wasm.js";
-import { field, isArrayOfObjects, isPlainObject, lengthOf, property, read, readFixed, readNumber, readNumbers } from "./read.js";
+import { field, isArrayOfObjects, isNumberArray, isPlainObject, lengthOf, property, read, readFixed, readNumber, readNumbers } from "./read.js";
+import { wrongType } from "./errors.js";
 import { rotationOf, type Rotation } from "./rotation.js";
 import type { Vec3Like } from "./types.js";
 
-const VECTORS_EXPECTED = "an array of [x, y, z] or of numbers (3 per vector)";
+const VECTORS_EXPECTED = "an array of [x, y, z] or {x, y, z} vectors, or of numbers (3 per vector)";
+const VECTOR_EXPECTED = "an array of 3 numbers or an object {x, y, z}";
 
 /** Vectors as `[x, y, z]`s, `{x, y, z}`s or flat numbers (3 per vector), flat. */
 function vectorsOf(fn: string, argument: string, value: unknown): Float64Array {
@@ -18,8 +20,10 @@ function vectorsOf(fn: string, argument: string, value: unknown): Float64Array {
         read[0] = field(fn, `${argument}[${i}]`, item, "x");
         read[1] = field(fn, `${argument}[${i}]`, item, "y");
         read[2] = field(fn, `${argument}[${i}]`, item, "z");
+      } else if (isNumberArray(item)) {
+        readFixed(fn, argument, VECTOR_EXPECTED, item, 3);
       } else {
-        readFixed(fn, argument, VECTORS_EXPECTED, item, 3);
+        throw wrongType(fn, `${argument}[${i}]`, VECTOR_EXPECTED, item);
       }
       flat.set(read.subarray(0, 3), 3 * i);
     }

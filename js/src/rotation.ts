@@ -2,7 +2,7 @@
 // quaternion. Every operation is one call into the core with plain numbers;
 // the result is read back from the scratch area.
 import { glue, failure, scratch } from "./wasm.js";
-import { describeInstance, makeError, wrongType } from "./errors.js";
+import { describeInstance, makeError, wrongLength, wrongType } from "./errors.js";
 import {
   booleanOption,
   degreesFlag,
@@ -697,9 +697,7 @@ function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path
 /** Three rows of three numbers into `read[0…9]`. */
 function readRows(fn: string, argument: string, value: unknown[]): void {
   const rows = lengthOf(fn, argument, value);
-  if (rows !== 3) {
-    throw makeError(false, `${fn}: ${argument} needs 3 numbers, got ${rows}`, "wrong-length");
-  }
+  if (rows !== 3) throw wrongLength(fn, argument, 3, rows, "row");
   for (let r = 0; r < 3; r++) {
     const row = property(fn, `${argument}[${r}]`, value, r);
     const name = `${argument}[${r}]`;

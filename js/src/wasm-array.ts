@@ -104,7 +104,8 @@ export class WasmArray<T extends ElementType = "float64"> {
     } catch (error) {
       throw makeError(error instanceof RangeError, String((error as Error).message).replace(/^WasmArray:/, `${F}:`), (error as { code: string }).code);
     }
-    array.array.set(source);
+    // A detached buffer reads as empty (length 0); `set` would throw on it.
+    if (source.length > 0) array.array.set(source);
     return array;
   }
 
