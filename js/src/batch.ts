@@ -59,7 +59,13 @@ function output<T extends Float64Array | Float32Array>(like: T, index: number, l
 }
 
 /** Two typed arrays of one element type (the second named after the first). */
-function sameType(fn: string, first: string, a: unknown, second: string, b: unknown): boolean {
+function sameType(
+  fn: string,
+  first: string,
+  a: unknown,
+  second: string,
+  b: unknown,
+): [Float64Array | Float32Array, Float64Array | Float32Array] {
   const ta = readTyped(fn, first, a), tb = readTyped(fn, second, b);
   const single = ta instanceof Float32Array;
   if (single !== tb instanceof Float32Array) {
@@ -69,7 +75,7 @@ function sameType(fn: string, first: string, a: unknown, second: string, b: unkn
       "wrong-type",
     );
   }
-  return single;
+  return [ta, tb];
 }
 
 /** The element count of a pairwise batch: equal counts, or one side of one element. */
@@ -117,7 +123,8 @@ export function composeQuaternions(a: Float64Array, b: Float64Array): Float64Arr
 export function composeQuaternions(a: Float32Array, b: Float32Array): Float32Array<ArrayBuffer>;
 export function composeQuaternions(a: Float64Array | Float32Array, b: Float64Array | Float32Array): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
   const F = "composeQuaternions";
-  const single = sameType(F, "a", a, "b", b);
+  [a, b] = sameType(F, "a", a, "b", b);
+  const single = a instanceof Float32Array;
   const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
   stage(F, [a, b], outLength);
   const run = single ? glue.compose_quaternions_f32 : glue.compose_quaternions_f64;
@@ -136,7 +143,8 @@ export function rotateVectors(quaternions: Float64Array, vectors: Float64Array):
 export function rotateVectors(quaternions: Float32Array, vectors: Float32Array): Float32Array<ArrayBuffer>;
 export function rotateVectors(quaternions: Float64Array | Float32Array, vectors: Float64Array | Float32Array): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
   const F = "rotateVectors";
-  const single = sameType(F, "quaternions", quaternions, "vectors", vectors);
+  [quaternions, vectors] = sameType(F, "quaternions", quaternions, "vectors", vectors);
+  const single = quaternions instanceof Float32Array;
   const outLength = 3 * pairedCount(Math.floor(quaternions.length / 4), Math.floor(vectors.length / 3));
   stage(F, [quaternions, vectors], outLength);
   const run = single ? glue.rotate_vectors_f32 : glue.rotate_vectors_f64;
@@ -158,7 +166,8 @@ export function slerpQuaternions(a: Float32Array, b: Float32Array, t: number): F
 export function slerpQuaternions(a: Float64Array | Float32Array, b: Float64Array | Float32Array, t: number): Float64Array<ArrayBuffer> | Float32Array<ArrayBuffer> {
   const F = "slerpQuaternions";
   const time = readNumber(F, "t", t);
-  const single = sameType(F, "a", a, "b", b);
+  [a, b] = sameType(F, "a", a, "b", b);
+  const single = a instanceof Float32Array;
   const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
   stage(F, [a, b], outLength);
   const run = single ? glue.slerp_quaternions_f32 : glue.slerp_quaternions_f64;

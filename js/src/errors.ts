@@ -53,14 +53,21 @@ export function clip(text: string): string {
   return characters.length > 60 ? `${characters.slice(0, 60).join("")}…` : text;
 }
 
-/** The message of a caught exception. */
-function exceptionMessage(exception: unknown): string {
-  if (exception instanceof Error) {
-    try {
-      return String(exception.message);
-    } catch {
-      return "an exception";
-    }
+/** `Array.isArray`, false for a revoked Proxy (on which `Array.isArray` throws). */
+export function isArray(value: unknown): value is unknown[] {
+  try {
+    return Array.isArray(value);
+  } catch {
+    return false;
+  }
+}
+
+/** The message of a caught exception (a revoked Proxy or a throwing `message` getter included). */
+export function exceptionMessage(exception: unknown): string {
+  try {
+    if (exception instanceof Error) return String(exception.message);
+  } catch {
+    return "an exception";
   }
   return typeof exception === "string" ? exception : "an exception";
 }
@@ -95,16 +102,16 @@ export function describe(value: unknown): string {
       return "a function";
   }
   if (value === null) return "null";
-  if (Array.isArray(value)) {
+  if (isArray(value)) {
     try {
       return `an array of ${(value as unknown[]).length}`;
     } catch {
       return "an array";
     }
   }
-  if (value instanceof Float64Array) return "a Float64Array";
-  if (value instanceof Float32Array) return "a Float32Array";
   if (ArrayBuffer.isView(value)) {
+    if (value instanceof Float64Array) return "a Float64Array";
+    if (value instanceof Float32Array) return "a Float32Array";
     let name = "typed array";
     try {
       const found = (value as { constructor?: { name?: unknown } }).constructor?.name;
@@ -119,7 +126,7 @@ export function describe(value: unknown): string {
 
 /** Like `describe`, naming the class of an object ("a Slerp"), for class-typed arguments. */
 export function describeInstance(value: unknown): string {
-  if (typeof value === "object" && value !== null && !Array.isArray(value)) {
+  if (typeof value === "object" && value !== null && !isArray(value)) {
     try {
       const name = (value as { constructor?: { name?: unknown } }).constructor?.name;
       if (typeof name === "string" && name !== "Object" && name !== "") return `a ${name}`;

@@ -2,7 +2,7 @@
 // arrays and options objects, with errors that name the argument and say
 // what it should have been. No arithmetic on the numbers read: they go to
 // the core as they are.
-import { clip, describe, makeError, unreadable, wrongLength, wrongType } from "./errors.js";
+import { clip, describe, isArray, makeError, unreadable, wrongLength, wrongType } from "./errors.js";
 import { viewsWasmMemory } from "./wasm.js";
 
 /** Numbers read by the fixed-size readers below, for the caller to pass on. */
@@ -26,7 +26,7 @@ export function readNumber(fn: string, argument: string, value: unknown): number
 /** True for an array or a typed array of numbers (not BigInt64Array or DataView). */
 export function isNumberArray(value: unknown): value is ArrayLike<unknown> {
   return (
-    Array.isArray(value) ||
+    isArray(value) ||
     (ArrayBuffer.isView(value) &&
       !(value instanceof DataView) &&
       !(value instanceof BigInt64Array) &&
@@ -36,7 +36,12 @@ export function isNumberArray(value: unknown): value is ArrayLike<unknown> {
 
 /** True for an object that is not an array, typed array or function. */
 export function isPlainObject(value: unknown): value is object {
-  return typeof value === "object" && value !== null && !Array.isArray(value) && !ArrayBuffer.isView(value);
+  return typeof value === "object" && value !== null && !isArray(value) && !ArrayBuffer.isView(value);
+}
+
+/** The number of elements of an array or typed array; 0 for a typed array with no bytes (see `readTyped`). */
+function countOf(fn: string, argument: string, value: ArrayLike<unknown>): number {
+  return ArrayBuffer.isView(value) && value.byteLength === 0 ? 0 : lengthOf(fn, argument, value);
 }
 
 /** The `length` of an array or typed array (a Proxy's trap is caught). */
@@ -65,9 +70,9 @@ export function readFixed(
   at = 0,
 ): void {
   if (!isNumberArray(value)) throw wrongType(fn, argument, expected, value);
-  const length = lengthOf(fn, argument, value);
+  const length = countOf(fn, argument, value);
   if (length !== count) throw wrongLength(fn, argument, count, length);
-  if (Array.isArray(value)) {
+  if (isArray(value)) {
     for (let i = 0; i < count; i++) read[at + i] = arrayNumber(fn, argument, value, i);
   } else {
     for (let i = 0; i < count; i++) read[at + i] = Number((value as ArrayLike<number>)[i]);
@@ -85,7 +90,7 @@ const VECTOR_EXPECTED = "an array of 3 numbers or an object {x, y, z}";
 
 /** A vector: 3 numbers, or an object `{x, y, z}` (a three.js `Vector3`), into `read[at…]`. */
 export function readVector(fn: string, argument: string, value: unknown, at = 0): void {
-  if (Array.isArray(value)) {
+  if (isArray(value)) {
     // The common case: three numbers in a plain array (anything else, and a
     // Proxy that throws, is read again below with the full checks).
     let x: unknown, y: unknown, z: unknown;
@@ -118,8 +123,8 @@ export function detached<T extends Float64Array | Float32Array>(view: T): T {
 /** The numbers of an array or any numeric typed array, as a Float64Array copy. */
 export function readNumbers(fn: string, argument: string, expected: string, value: unknown): Float64Array {
   if (!isNumberArray(value)) throw wrongType(fn, argument, expected, value);
-  const length = lengthOf(fn, argument, value);
-  if (!Array.isArray(value)) {
+  const length = countOf(fn, argument, value);
+  if (!isArray(value)) {
     if (length === 0) return new Float64Array(0);
     return value instanceof Float64Array ? value.slice() : Float64Array.from(value as ArrayLike<number>);
   }
@@ -132,14 +137,23 @@ export function readNumbers(fn: string, argument: string, expected: string, valu
 
 /** True when `value` is an array whose first element is an object (rows, `Rotation`s, `[x, y, z]`s). */
 export function isArrayOfObjects(fn: string, argument: string, value: unknown): value is unknown[] {
-  if (!Array.isArray(value) || lengthOf(fn, argument, value) === 0) return false;
+  if (!isArray(value) || lengthOf(fn, argument, value) === 0) return false;
   const first = property(fn, `${argument}[0]`, value, 0);
   return typeof first === "object" && first !== null;
 }
 
-/** A Float64Array or Float32Array argument. */
+/** A Float64Array or Float32Array argument (a JS-owned copy if it is a view of wasm memory). */
 export function readTyped(fn: string, argument: string, value: unknown): Float64Array | Float32Array {
-  if (value instanceof Float64Array || value instanceof Float32Array) return value;
+  // (ArrayBuffer.isView first: `instanceof` throws on a revoked Proxy.)
+  if (ArrayBuffer.isView(value) && (value instanceof Float64Array || value instanceof Float32Array)) {
+    // No bytes: a view of a detached ArrayBuffer (or out of bounds of a shrunk resizable
+    // one). Its length is 0, but Node 20's optimizing compiler (V8 11.3) can read a detached
+    // view's old length, and copying from it then throws: a new empty array stands in.
+    if (value.byteLength === 0) return value instanceof Float32Array ? new Float32Array(0) : new Float64Array(0);
+    // A view of wasm memory is copied now: the next allocation may grow the memory and
+    // detach it, and its length (read again after the allocation) would then be 0.
+    return detached(value);
+  }
   throw wrongType(fn, argument, "a Float64Array or a Float32Array", value);
 }
 

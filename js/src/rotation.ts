@@ -2,7 +2,7 @@
 // quaternion. Every operation is one call into the core with plain numbers;
 // the result is read back from the scratch area.
 import { glue, failure, scratch } from "./wasm.js";
-import { describeInstance, makeError, wrongType } from "./errors.js";
+import { clip, describeInstance, exceptionMessage, makeError, wrongType } from "./errors.js";
 import {
   booleanOption,
   degreesFlag,
@@ -105,8 +105,7 @@ function readRotationLike(fn: string, argument: string, item: unknown): void {
   try {
     q = (method as () => unknown).call(item);
   } catch (exception) {
-    const message = exception instanceof Error ? exception.message : "";
-    throw makeError(false, `${fn}: ${argument} must be a Rotation, got one that cannot be read (${message})`, "wrong-type");
+    throw makeError(false, `${fn}: ${argument} must be a Rotation, got one that cannot be read (${clip(exceptionMessage(exception))})`, "wrong-type");
   }
   readFixed(fn, "quaternion", QUATERNION_EXPECTED, q, 4);
   if (glue.rotation_from_quaternion(read[0]!, read[1]!, read[2]!, read[3]!) !== 0) throw failure(fn);

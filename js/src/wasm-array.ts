@@ -2,7 +2,7 @@
 // that read and write them in place with no copies.
 import { glue, failure, heap32, heap64 } from "./wasm.js";
 import { clip, describeInstance, makeError, wrongType } from "./errors.js";
-import { detached, readNumber } from "./read.js";
+import { detached, readNumber, readTyped } from "./read.js";
 import { convertOptions } from "./batch.js";
 import { formatCode } from "./names.js";
 import type { ConvertOptions, ElementType, Format } from "./types.js";
@@ -93,11 +93,8 @@ export class WasmArray<T extends ElementType = "float64"> {
   static from(values: Float32Array): WasmArray<"float32">;
   static from(values: Float64Array | Float32Array): WasmArray<"float64"> | WasmArray<"float32"> {
     const F = "WasmArray.from";
-    if (!(values instanceof Float64Array || values instanceof Float32Array)) {
-      throw wrongType(F, "values", "a Float64Array or a Float32Array", values);
-    }
     // A view of wasm memory is copied first: the allocation may grow the memory.
-    const source = detached(values);
+    const source = detached(readTyped(F, "values", values));
     let array: WasmArray<"float64"> | WasmArray<"float32">;
     try {
       array = source instanceof Float32Array ? new WasmArray(source.length, "float32") : new WasmArray<"float64">(source.length);
@@ -171,7 +168,8 @@ export class WasmArray<T extends ElementType = "float64"> {
    * { using buffer = new WasmArray(16); } // freed here
    */
   [Symbol.dispose](): void {
-    this.free();
+    // Not `this.free()`: called on another class's instance, that would run its free().
+    WasmArray.prototype.free.call(this);
   }
 }
 

@@ -1,20 +1,23 @@
-// Memory soak of the npm package's Node build (pkg/node): a million Rotation
-// objects created and freed, a million more dropped without free() for the
-// FinalizationRegistry to collect, and a million small batch conversions
-// (every batch function, the zero-copy WasmArray ones, and refused input).
-// Each phase runs in two halves; the wasm memory after the second half must
-// equal the memory after the first: no leak per call.
+// Memory soak of the npm package's Node entry (pkg/dist/node.js), issue 11:
+// a million Rotations made and used without any free() (a Rotation is a JS
+// value holding no wasm memory), a million small batch calls (every batch
+// function, the zero-copy WasmArray ones, keyframe sampling and refused
+// input), and WasmArrays, Slerps and RotationSplines dropped without free()
+// for the FinalizationRegistry to reclaim. Each phase runs in two halves; the
+// wasm memory after the second half must equal the memory after the first:
+// no leak per call.
 //
 //   make test-soak        (node --expose-gc; builds pkg/ first)
 //   ROTATIONS_SOAK_COUNT=100000 node --expose-gc --test tests/node/soak.test.mjs
 //
-// How the memory is reached: the glue keeps its wasm instance private (no
-// `memory` export, no `__wasm` handle). The Node glue instantiates with
-// `new WebAssembly.Instance(...)` while it is imported, so this file wraps
-// that constructor for the duration of the import and keeps the instance's
-// `exports.memory`: the very memory the public API uses, with the package
-// unchanged. (The other choice, instantiating rotations_bg.wasm a second
-// time, would measure a different instance from the one the calls use.)
+// How the memory is reached: the package keeps its wasm instance private (no
+// `memory` export). The Node entry instantiates synchronously with
+// `new WebAssembly.Instance(...)` (the glue's initSync) while it is imported,
+// so this file wraps that constructor for the duration of the import and
+// keeps the instance's `exports.memory`; and it checks that this is the very
+// memory the API uses: the glue's own initSync(), called again, returns the
+// exports it holds. (Instantiating rotations_bg.wasm a second time would
+// measure a different instance from the one the calls use.)
 import { test, before } from "node:test";
 import assert from "node:assert/strict";
 
@@ -35,6 +38,7 @@ async function collect(rounds = 4) {
 
 before(async () => {
   assert.equal(typeof globalThis.gc, "function", "run node with --expose-gc");
+  const dist = new URL("../../pkg/dist/", import.meta.url);
   const instances = [];
   const Original = WebAssembly.Instance;
   WebAssembly.Instance = function Instance(module, imports) {
@@ -44,19 +48,28 @@ before(async () => {
   };
   WebAssembly.Instance.prototype = Original.prototype;
   try {
-    mod = await import(new URL("../../pkg/node/index.js", import.meta.url));
+    mod = await import(new URL("node.js", dist));
   } finally {
     WebAssembly.Instance = Original;
   }
-  memory = instances.map((i) => i.exports.memory).find((m) => m instanceof WebAssembly.Memory);
-  assert.ok(memory, "the package's wasm memory was found");
+  const memories = instances.map((i) => i.exports.memory).filter((m) => m instanceof WebAssembly.Memory);
+  assert.equal(memories.length, 1, "the import created one wasm instance");
+  memory = memories[0];
+  const glue = await import(new URL("rotations.js", dist));
+  assert.equal(glue.initSync().memory, memory, "the memory measured is the one the package's glue holds");
   console.log(`soak: ${COUNT} per phase; wasm memory at import ${mib(bytes())}`);
 });
 
-/** Runs `step(i)` for i in [0, COUNT) in two halves; returns the memory after each. */
-async function halves(name, step, { chunk = 10_000, after = async () => {} } = {}) {
+/**
+ * Runs `step(i)` for i in [0, COUNT) in two halves (after `warmup` uncounted calls);
+ * returns the memory before the first half and after each.
+ */
+async function halves(name, step, { chunk = 10_000, after = async () => {}, warmup = 0 } = {}) {
+  for (let i = 0; i < warmup; i++) step(i);
+  await collect();
   const start = bytes();
   const marks = [];
+  const started = performance.now();
   for (let half = 0; half < 2; half++) {
     for (let i = half * HALF; i < (half + 1) * HALF; i += chunk) {
       for (let j = i; j < Math.min(i + chunk, (half + 1) * HALF); j++) step(j);
@@ -65,78 +78,112 @@ async function halves(name, step, { chunk = 10_000, after = async () => {} } = {
     await collect();
     marks.push(bytes());
   }
+  const seconds = (performance.now() - started) / 1000;
   const heap = process.memoryUsage().heapUsed;
-  console.log(`soak: ${name}: wasm memory ${mib(start)} before, ${mib(marks[0])} after the first half, ${mib(marks[1])} after the second (JS heap ${mib(heap)})`);
+  console.log(`soak: ${name}: ${COUNT} in ${seconds.toFixed(1)} s (${Math.round(COUNT / seconds)}/s); wasm memory ${mib(start)} before, ${mib(marks[0])} after the first half, ${mib(marks[1])} after the second (JS heap ${mib(heap)})`);
   assert.equal(marks[1], marks[0], `${name}: wasm memory grew from ${marks[0]} to ${marks[1]} bytes in the second half`);
-  return marks;
+  return { start, marks };
 }
 
-test(`${COUNT} Rotations created and freed`, async () => {
+test(`${COUNT} Rotations made and used without any free()`, async () => {
   const { Rotation } = mod;
   let sum = 0;
-  await halves("create + free", (i) => {
-    const r = i % 3 === 0 ? Rotation.fromRotationVector([i * 1e-6, 0.5, -0.25])
-      : i % 3 === 1 ? Rotation.fromQuaternion({ w: 1, x: i % 7, y: 0, z: 1 })
-      : Rotation.fromEuler("ZYX", [i % 360, 10, 20], { degrees: true });
-    const c = r.compose(r);
-    sum += c.toQuaternion().w;
-    c.free();
-    r.free();
-  });
+  const { start, marks } = await halves("Rotations, no free()", (i) => {
+    const r = i % 4 === 0 ? Rotation.fromRotationVector([i * 1e-6, 0.5, -0.25])
+      : i % 4 === 1 ? Rotation.fromQuaternion({ w: 1, x: i % 7, y: 0, z: 1 })
+      : i % 4 === 2 ? Rotation.fromEuler("ZYX", [i % 360, 10, 20], { degrees: true })
+      : Rotation.fromMatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]);
+    const c = r.compose(r).slerp(r.inverse(), 0.25);
+    sum += c.toQuaternion().w + c.toEuler("zyx").angles[1] + c.apply([1, 2, 3])[0] + c.toMatrix()[0][0] + r.angleTo(c);
+  }, { warmup: 1000 });
   assert.ok(Number.isFinite(sum));
+  // A Rotation holds no wasm memory at all: after the warm-up (whose first sequence
+  // name passed to the core is the allocator's first allocation, one page), not even
+  // the first half grew it.
+  assert.equal(marks[0], start, `wasm memory grew from ${start} to ${marks[0]} bytes while making Rotations`);
 });
 
-test(`${COUNT} Rotations dropped without free(), collected by the FinalizationRegistry`, async () => {
-  const { Rotation } = mod;
-  const registry = new FinalizationRegistry(() => { collected++; });
-  let collected = 0;
-  let keep = null;
-  await halves("dropped, finalized", (i) => {
-    const r = Rotation.random(i);
-    if (i % 1000 === 0) registry.register(r, i); // a sample, to see that finalizers run
-    keep = r.inverse(); // the previous one is dropped here
-  }, { after: collect.bind(null, 1) });
-  keep = null;
-  await collect();
-  console.log(`soak: dropped, finalized: ${collected} of ${COUNT / 1000} sampled Rotations seen finalized`);
-  assert.ok(collected >= COUNT / 1000 / 2, `only ${collected} sampled Rotations were finalized`);
-});
-
-test(`${COUNT} small batch conversions (every batch function, WasmArray, refused input)`, async () => {
-  const { convert, composeQuaternions, rotateVectors, slerpQuaternions, continuousQuaternions, unwrapEulerAngles, randomQuaternions, WasmArray } = mod;
+test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe sampling, refused input)`, async () => {
+  const { convert, composeQuaternions, rotateVectors, slerpQuaternions, continuousQuaternions, unwrapEulerAngles, randomQuaternions, alignVectors,
+    WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, Slerp, RotationSpline, Rotation } = mod;
   const q64 = new Float64Array([0, 0, 0, 1, 0, Math.SQRT1_2, 0, Math.SQRT1_2, 0.5, 0.5, 0.5, 0.5]);
   const q32 = Float32Array.from(q64);
   const v64 = new Float64Array([1, 2, 3, -1, 0, 4, 0, 0, 1]);
   const bad = new Float64Array([0, 0, 0, 0]);
   const formats = ["matrix", "matrix-column-major", "rotation-vector", "axis-angle", "euler-ZYX", "euler-zxz", "quaternion-wxyz"];
+  const slerp = new Slerp([0, 1, 2], q64);
+  const spline = new RotationSpline([0, 1, 2], q64);
+  const times = new Float64Array([0, 0.5, 1.25, 2]);
+  // The zero-copy API: one pair of buffers reused, and buffers created and freed.
+  const input = WasmArray.from(q64);
+  const input32 = WasmArray.from(q32);
+  const output = new WasmArray(9 * 3);
+  const quaternions = new WasmArray(12);
+  const vectors = WasmArray.from(v64);
+  const rotated = new WasmArray(9); // 3 quaternions × 3 vectors
   let refused = 0, checksum = 0;
-  const steps = [
-    (i) => { checksum += convert(q64, "quaternion", formats[i % formats.length])[0]; },
-    () => { checksum += convert(q32, "quaternion", "euler-XYZ", { degrees: true })[1]; },
-    () => { checksum += composeQuaternions(q64, q64)[3]; },
-    () => { checksum += rotateVectors(q64, v64)[2]; },
-    (i) => { checksum += slerpQuaternions(q64, q64, (i % 10) / 10)[3]; },
-    () => { checksum += continuousQuaternions(q64)[3] + unwrapEulerAngles(v64)[0]; },
-    (i) => { checksum += randomQuaternions(3, i)[0]; },
-    () => { try { convert(bad, "quaternion", "matrix"); } catch (e) { if (e instanceof RangeError) refused++; else throw e; } },
-    () => { try { composeQuaternions(q64, v64); } catch (e) { if (e instanceof TypeError) refused++; else throw e; } },
-  ];
-  if (WasmArray && mod.convertInto) {
-    // The zero-copy API: buffers created and freed, and one pair reused.
-    const input = WasmArray.from(q64);
-    const output = new WasmArray(9 * 3);
-    steps.push(() => { mod.convertInto(input, "quaternion", output, "matrix"); checksum += output.array[0]; });
-    steps.push(() => {
+  const refuse = (f) => { try { f(); } catch (e) { if (e instanceof TypeError || e instanceof RangeError) refused++; else throw e; } };
+  const steps = {
+    convert: (i) => { checksum += convert(q64, "quaternion", formats[i % formats.length])[0] + convert(q32, "quaternion", "euler-XYZ", { degrees: true })[1]; },
+    composeQuaternions: () => { checksum += composeQuaternions(q64, q64)[3] + composeQuaternions(q32, q32.subarray(0, 4))[0]; },
+    rotateVectors: () => { checksum += rotateVectors(q64, v64)[2]; },
+    slerpQuaternions: (i) => { checksum += slerpQuaternions(q64, q64, (i % 10) / 10)[3]; },
+    continuousQuaternions: () => { checksum += continuousQuaternions(q64)[3]; },
+    unwrapEulerAngles: () => { checksum += unwrapEulerAngles(v64, { degrees: true })[0]; },
+    randomQuaternions: (i) => { checksum += randomQuaternions(3, i)[0]; },
+    alignVectors: () => { checksum += alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]).rms; },
+    "Rotation.mean": () => { checksum += Rotation.mean(q64).w; },
+    "Slerp.sample": () => { checksum += slerp.sample(times)[3]; },
+    "RotationSpline.sample": () => { checksum += spline.sample(times)[3] + spline.angularVelocities(times)[0]; },
+    convertInto: () => { convertInto(input, "quaternion", output, "matrix"); checksum += output.array[0]; },
+    composeQuaternionsInto: () => { composeQuaternionsInto(input, input, quaternions); checksum += quaternions.array[3]; },
+    rotateVectorsInto: () => { rotateVectorsInto(input, vectors, rotated); checksum += rotated.array[1]; },
+    slerpQuaternionsInto: (i) => { slerpQuaternionsInto(input, input, (i % 10) / 10, quaternions); checksum += quaternions.array[0]; },
+    "WasmArray, freed": () => {
       const a = WasmArray.from(q64), m = new WasmArray(9 * 3);
-      mod.convertInto(a, "quaternion", m, "matrix");
+      convertInto(a, "quaternion", m, "matrix");
       checksum += m.array[4];
       a.free();
       m.free();
-    });
-    steps.push(() => { try { mod.convertInto(input, "quaternion", input, "matrix"); } catch (e) { if (e instanceof TypeError || e instanceof RangeError) refused++; else throw e; } });
-  }
-  await halves("batch", (i) => steps[i % steps.length](i));
-  console.log(`soak: batch: ${refused} refused calls among them (each a TypeError or RangeError)`);
+    },
+    "refused: zero quaternion": () => refuse(() => convert(bad, "quaternion", "matrix")),
+    "refused: wrong stride": () => refuse(() => composeQuaternions(q64, v64)),
+    "refused: mixed element types": () => refuse(() => convertInto(input32, "quaternion", output, "matrix")),
+    "refused: unknown format": (i) => refuse(() => convert(q64, "quaternion", i % 2 ? "matrx" : "euler-ZZY")),
+    "refused: freed WasmArray": () => { const w = new WasmArray(4); w.free(); refuse(() => convertInto(w, "quaternion", output, "matrix")); },
+    "refused: same output as input": () => refuse(() => convertInto(input, "quaternion", input, "matrix")),
+    "refused: keyframe outside the times": () => refuse(() => new Slerp([1, 0], q64.subarray(0, 8))),
+  };
+  // Every exported function is exercised here or in another phase.
+  const elsewhere = new Set(["init", "initSync", "default", "Rotation", "WasmArray", "Slerp", "RotationSpline"]);
+  const names = Object.keys(steps).map((k) => k.split(/[.,:]/)[0]);
+  const missing = Object.keys(mod).filter((k) => typeof mod[k] === "function" && !elsewhere.has(k) && !names.includes(k));
+  assert.deepEqual(missing, [], "exported functions the soak does not call (add them to a phase)");
+  const list = Object.values(steps);
+  await halves("batch", (i) => list[i % list.length](i));
+  console.log(`soak: batch: ${list.length} kinds of call; ${refused} refused calls among them (each a TypeError or RangeError)`);
   assert.ok(Number.isFinite(checksum));
-  assert.ok(refused > COUNT / steps.length, "the error path ran");
+  assert.ok(refused >= (COUNT / list.length) * 7 - 7, `the error paths ran (${refused} refused)`);
+  for (const w of [input, input32, output, quaternions, vectors, rotated, slerp, spline]) w.free();
 });
+
+for (const [name, make, count] of [
+  ["WasmArrays", (m, i) => { const w = i % 2 ? new m.WasmArray(48) : m.WasmArray.from(new Float32Array(24)); w.array[0] = i; return w; }, COUNT],
+  ["Slerps", (m, i) => { const s = new m.Slerp([0, 1, 2, 3], new Float64Array([0, 0, 0, 1, 0, 0.6, 0, 0.8, 0.6, 0, 0, 0.8, 0, 0, 1, 0])); s.at(i % 3); return s; }, COUNT],
+  ["RotationSplines", (m, i) => { const s = new m.RotationSpline([0, 1, 2, 3], new Float64Array([0, 0, 0, 1, 0, 0.6, 0, 0.8, 0.6, 0, 0, 0.8, 0, 0, 1, 0])); s.at(i % 3); return s; }, COUNT],
+]) {
+  test(`${count} ${name} dropped without free(), reclaimed by the FinalizationRegistry`, async () => {
+    let collected = 0;
+    const registry = new FinalizationRegistry(() => { collected++; });
+    let keep = null;
+    const { start, marks } = await halves(`${name} dropped`, (i) => {
+      const x = make(mod, i);
+      if (i % 1000 === 0) registry.register(x, i); // a sample, to see that finalizers run
+      keep = x; // the previous one is dropped here
+    }, { chunk: 1000, after: collect.bind(null, 1) });
+    keep = null;
+    await collect();
+    console.log(`soak: ${name} dropped: ${collected} of ${COUNT / 1000} sampled objects seen finalized; the first half grew the memory by ${marks[0] - start} B`);
+    assert.ok(collected >= COUNT / 1000 / 2, `only ${collected} sampled ${name} were finalized`);
+  });
+}
