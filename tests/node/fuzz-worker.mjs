@@ -206,7 +206,7 @@ const report = {
   declaredExports: [...decl.exports.keys()],
   declared: [...decl.signatures.keys()],
   dtsFiles: decl.files,
-  outcomes: {}, onLive: {}, failures: [], wording: [], health: 0, growth: [],
+  outcomes: {}, onLive: {}, failures: [], wording: [], health: 0, growth: [], smallGrowth: { bytes: 0, calls: 0 },
   afterFree: { freedAnswered: 0, freedRefused: 0, noopFreedAnswered: 0, freeTwice: 0, foreign: 0 },
 };
 refill();
@@ -233,6 +233,14 @@ function health(index) {
   const ok = m.every((x, i) => Math.abs(x - expected[i]) <= 1e-15) && q.every((x, i) => Math.abs(x - z90[i]) <= 1e-15);
   if (!ok) throw new Error(`the module stopped working after call ${index}: R1ᵀR2 = [${m}], convert gave [${q}]`);
 }
+
+/**
+ * Growth of the wasm memory in one call below this is counted as small: a call
+ * asked for a large buffer (randomQuaternions(2 ** 24), new WasmArray(1e8)) grows it
+ * by what it asked for, and memory never shrinks; a leak shows as small growths
+ * adding up.
+ */
+const SMALL_GROWTH = 1 << 20;
 
 const weights = targets.map((t) => (/getter|setter/.test(t.kind) ? 0.3 : 1));
 const totalWeight = weights.reduce((a, b) => a + b, 0);
@@ -299,6 +307,10 @@ for (let index = 0; report.calls < calls; index++) {
   }
   report.calls++;
   const grown = memoryBytes() - before;
+  if (grown > 0 && grown < SMALL_GROWTH) {
+    report.smallGrowth.bytes += grown;
+    report.smallGrowth.calls++;
+  }
   if (grown > 0) {
     report.growth.push({ bytes: grown, call: `${target.label}(${descriptions.join(", ")})` });
     report.growth.sort((a, b) => b.bytes - a.bytes);

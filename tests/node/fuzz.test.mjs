@@ -58,6 +58,7 @@ test(`${calls} seeded random calls (seed ${seed}): valid results or TypeError/Ra
   const f = report.afterFree;
   console.log(`fuzz: freed WasmArray/Slerp/RotationSpline refused ${f.freedRefused} calls (answered ${f.freedAnswered}); Rotations after free() answered ${f.noopFreedAnswered}; free() twice ${f.freeTwice} times; ${f.foreign} calls on foreign receivers refused`);
   console.log(`fuzz: wasm memory ${report.startMemory} → ${report.endMemory} bytes; ${report.health} health checks; pools at the end ${JSON.stringify(report.pools)}`);
+  console.log(`fuzz: ${report.smallGrowth.calls} calls grew the wasm memory by less than 1 MiB each, ${report.smallGrowth.bytes} bytes in all`);
   for (const g of report.growth) console.log(`fuzz: wasm memory grew by ${g.bytes} bytes in ${g.call.slice(0, 160)}`);
   for (const failure of report.failures) {
     console.log(`fuzz: FAILURE at call ${failure.call}: ${failure.target}(${(failure.args ?? []).join(", ")})${failure.receiver ? ` on ${failure.receiver}` : ""}: ${failure.what}`);
@@ -90,5 +91,10 @@ test("every export was discovered and called, and each declared in the .d.ts", (
   assert.deepEqual(report.declared.filter((l) => !report.targets.includes(l)), [], "declared members not discovered");
   const f = report.afterFree;
   assert.ok(f.freedRefused > 0 && f.noopFreedAnswered > 0 && f.freeTwice > 0 && f.foreign > 0, `the free() contract was exercised: ${JSON.stringify(f)}`);
-  assert.ok(report.endMemory < 1024 * 1024 * 1024, `wasm memory ${report.endMemory} bytes after the run`);
+  // No leak per call: the calls that grew the memory by less than 1 MiB each (large
+  // requests, such as randomQuaternions(2 ** 24), grow it by what they ask) add up to
+  // little; and the memory stays within wasm32's 4 GiB.
+  const small = report.smallGrowth;
+  assert.ok(small.bytes <= 32 * 1024 * 1024, `${small.calls} calls grew the wasm memory by ${small.bytes} bytes in all, each by less than 1 MiB (a leak?)`);
+  assert.ok(report.endMemory < 4 * 1024 * 1024 * 1024, `wasm memory ${report.endMemory} bytes after the run`);
 });
