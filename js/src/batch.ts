@@ -62,7 +62,13 @@ function output<T extends Float64Array | Float32Array>(like: T, index: number, l
 }
 
 /** Two typed arrays of one element type (the second named after the first). */
-function sameType(fn: string, first: string, a: unknown, second: string, b: unknown): boolean {
+function sameType(
+  fn: string,
+  first: string,
+  a: unknown,
+  second: string,
+  b: unknown,
+): [Float64Array | Float32Array, Float64Array | Float32Array] {
   const ta = readTyped(fn, first, a), tb = readTyped(fn, second, b);
   const single = ta instanceof Float32Array;
   if (single !== tb instanceof Float32Array) {
@@ -72,7 +78,7 @@ function sameType(fn: string, first: string, a: unknown, second: string, b: unkn
       "wrong-type",
     );
   }
-  return single;
+  return [ta, tb];
 }
 
 /** The element count of a pairwise batch: equal counts, or one side of one element. */
@@ -116,7 +122,8 @@ export function convert<T extends FloatArray>(input: T, from: Format, to: Format
  */
 export function composeQuaternions<T extends FloatArray>(a: T, b: T): ArrayOf<T> {
   const F = "composeQuaternions";
-  const single = sameType(F, "a", a, "b", b);
+  [a, b] = sameType(F, "a", a, "b", b);
+  const single = a instanceof Float32Array;
   const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
   stage(F, [a, b], outLength);
   const run = single ? glue.compose_quaternions_f32 : glue.compose_quaternions_f64;
@@ -133,7 +140,8 @@ export function composeQuaternions<T extends FloatArray>(a: T, b: T): ArrayOf<T>
  */
 export function rotateVectors<T extends FloatArray>(quaternions: T, vectors: T): ArrayOf<T> {
   const F = "rotateVectors";
-  const single = sameType(F, "quaternions", quaternions, "vectors", vectors);
+  [quaternions, vectors] = sameType(F, "quaternions", quaternions, "vectors", vectors);
+  const single = quaternions instanceof Float32Array;
   const outLength = 3 * pairedCount(Math.floor(quaternions.length / 4), Math.floor(vectors.length / 3));
   stage(F, [quaternions, vectors], outLength);
   const run = single ? glue.rotate_vectors_f32 : glue.rotate_vectors_f64;
@@ -153,7 +161,8 @@ export function rotateVectors<T extends FloatArray>(quaternions: T, vectors: T):
 export function slerpQuaternions<T extends FloatArray>(a: T, b: T, t: number): ArrayOf<T> {
   const F = "slerpQuaternions";
   const time = readNumber(F, "t", t);
-  const single = sameType(F, "a", a, "b", b);
+  [a, b] = sameType(F, "a", a, "b", b);
+  const single = a instanceof Float32Array;
   const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
   stage(F, [a, b], outLength);
   const run = single ? glue.slerp_quaternions_f32 : glue.slerp_quaternions_f64;
