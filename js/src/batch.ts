@@ -122,13 +122,13 @@ export function convert<T extends FloatArray>(input: T, from: Format, to: Format
  */
 export function composeQuaternions<T extends FloatArray>(a: T, b: T): ArrayOf<T> {
   const F = "composeQuaternions";
-  [a, b] = sameType(F, "a", a, "b", b);
-  const single = a instanceof Float32Array;
-  const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
-  stage(F, [a, b], outLength);
+  const [qa, qb] = sameType(F, "a", a, "b", b);
+  const single = qa instanceof Float32Array;
+  const outLength = 4 * pairedCount(Math.floor(qa.length / 4), Math.floor(qb.length / 4));
+  stage(F, [qa, qb], outLength);
   const run = single ? glue.compose_quaternions_f32 : glue.compose_quaternions_f64;
-  if (run(addresses[0]!, a.length, addresses[1]!, b.length, addresses[2]!, outLength) !== 0) throw failure(F);
-  return output(a, 2, outLength) as ArrayOf<T>;
+  if (run(addresses[0]!, qa.length, addresses[1]!, qb.length, addresses[2]!, outLength) !== 0) throw failure(F);
+  return output(qa, 2, outLength) as ArrayOf<T>;
 }
 
 /**
@@ -140,15 +140,15 @@ export function composeQuaternions<T extends FloatArray>(a: T, b: T): ArrayOf<T>
  */
 export function rotateVectors<T extends FloatArray>(quaternions: T, vectors: T): ArrayOf<T> {
   const F = "rotateVectors";
-  [quaternions, vectors] = sameType(F, "quaternions", quaternions, "vectors", vectors);
-  const single = quaternions instanceof Float32Array;
-  const outLength = 3 * pairedCount(Math.floor(quaternions.length / 4), Math.floor(vectors.length / 3));
-  stage(F, [quaternions, vectors], outLength);
+  const [q, v] = sameType(F, "quaternions", quaternions, "vectors", vectors);
+  const single = q instanceof Float32Array;
+  const outLength = 3 * pairedCount(Math.floor(q.length / 4), Math.floor(v.length / 3));
+  stage(F, [q, v], outLength);
   const run = single ? glue.rotate_vectors_f32 : glue.rotate_vectors_f64;
-  if (run(addresses[0]!, quaternions.length, addresses[1]!, vectors.length, addresses[2]!, outLength) !== 0) {
+  if (run(addresses[0]!, q.length, addresses[1]!, v.length, addresses[2]!, outLength) !== 0) {
     throw failure(F);
   }
-  return output(quaternions, 2, outLength) as ArrayOf<T>;
+  return output(q, 2, outLength) as ArrayOf<T>;
 }
 
 /**
@@ -161,13 +161,13 @@ export function rotateVectors<T extends FloatArray>(quaternions: T, vectors: T):
 export function slerpQuaternions<T extends FloatArray>(a: T, b: T, t: number): ArrayOf<T> {
   const F = "slerpQuaternions";
   const time = readNumber(F, "t", t);
-  [a, b] = sameType(F, "a", a, "b", b);
-  const single = a instanceof Float32Array;
-  const outLength = 4 * pairedCount(Math.floor(a.length / 4), Math.floor(b.length / 4));
-  stage(F, [a, b], outLength);
+  const [qa, qb] = sameType(F, "a", a, "b", b);
+  const single = qa instanceof Float32Array;
+  const outLength = 4 * pairedCount(Math.floor(qa.length / 4), Math.floor(qb.length / 4));
+  stage(F, [qa, qb], outLength);
   const run = single ? glue.slerp_quaternions_f32 : glue.slerp_quaternions_f64;
-  if (run(addresses[0]!, a.length, addresses[1]!, b.length, time, addresses[2]!, outLength) !== 0) throw failure(F);
-  return output(a, 2, outLength) as ArrayOf<T>;
+  if (run(addresses[0]!, qa.length, addresses[1]!, qb.length, time, addresses[2]!, outLength) !== 0) throw failure(F);
+  return output(qa, 2, outLength) as ArrayOf<T>;
 }
 
 /**
