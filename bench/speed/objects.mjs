@@ -205,13 +205,18 @@ const THREE_JS = {
   },
 };
 
-const now = () => process.hrtime.bigint();
+// CPU time of this process (user + system), not wall-clock time: on a shared
+// machine the time other processes take the CPU is not the code's cost.
+const now = () => {
+  const { user, system } = process.cpuUsage();
+  return (user + system) * 1000; // ns
+};
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
 
-const BATCHES_PER_REP = 40; // one rep: 40 × 2,048 calls (about 1-10 ms per column)
+const BATCHES_PER_REP = 100; // one rep: 100 × 2,048 calls (about 4-40 ms per column)
 const WARMUP_BATCHES = 400;
 
 /** ns per call of each op for both libraries: medians over `reps` interleaved reps. */
@@ -229,7 +234,7 @@ export function measureObjects(Rotation, { reps = 21, only = null, log = () => {
         const c = (j + rep) % 2;
         const t0 = now();
         for (let b = 0; b < BATCHES_PER_REP; b++) sink += columns[c](b * CALLS);
-        times[c].push(Number(now() - t0) / (BATCHES_PER_REP * CALLS));
+        times[c].push((now() - t0) / (BATCHES_PER_REP * CALLS));
       }
     }
     const [r, t] = times.map(median);

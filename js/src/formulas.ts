@@ -5,12 +5,23 @@
 // neither does JS), so the results have the same bits. Each returns false where
 // the core would take its unusual path (non-finite or huge or tiny inputs, a
 // half turn's canonical sign, a sum of squares that needs rescaling, …): the
-// caller then asks the core, which also owns every error. Results go to `out`.
+// caller then asks the core, which also owns every error.
 // tests/node/api/formulas.test.mjs checks every formula against the core, bit
 // for bit, on the accuracy fixtures and on random and adversarial inputs.
+//
+// A rotation is an array of 4 doubles, x, y, z, w (what a `Rotation` holds);
+// formulas take arrays and return new ones (or null: ask the core). No
+// function here takes or returns a fractional number where it may not be
+// inlined: V8 passes numbers between functions it does not inline as heap
+// objects, one allocation each, which would cost more than the arithmetic.
 
-/** Results of the last formula that returned true (x, y, z, w for a rotation). */
-export const out: number[] = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+/** Results that are not a new array (angleTo's angle, toEuler's five numbers). */
+export const out: number[] = [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5];
+
+/** A new array for a result quaternion, of doubles from the start (one elements kind for all). */
+export function quaternion(): number[] {
+  return [0.5, 0.5, 0.5, 0.5];
+}
 
 const PI = Math.PI;
 const TAU = 2 * Math.PI;
@@ -33,17 +44,23 @@ function signBit(x: number): boolean {
 }
 
 /**
- * The canonical form (`canonical`, src/rotation.rs) of a quaternion whose w is
- * not 0, into out[0…4] as x, y, z, w: multiplied by the sign of w, +0 added.
- * False for w = 0 (the half-turn rule is the core's).
+ * q (x, y, z, w) divided by its norm (`normalize_lanes`) and made canonical
+ * (`canonical`: times the sign of w, +0 added), in place. False where the core
+ * goes another way: `checked` and a squared norm outside (1e-290, 1e290), or
+ * w = 0 (the half-turn rule is the core's).
  */
-function canonical(x: number, y: number, z: number, w: number): boolean {
-  if (w === 0 || w !== w) return false;
-  const s = w < 0 ? -1 : 1;
-  out[0] = x * s + 0;
-  out[1] = y * s + 0;
-  out[2] = z * s + 0;
-  out[3] = w * s + 0;
+function finish(q: number[], checked: boolean): boolean {
+  const x = q[0]!, y = q[1]!, z = q[2]!, w = q[3]!;
+  const n2 = w * w + x * x + y * y + z * z;
+  if (checked && !(n2 > SAFE_MIN && n2 < SAFE_MAX)) return false;
+  const s = 1 / Math.sqrt(n2);
+  const uw = w * s;
+  if (uw === 0 || uw !== uw) return false;
+  const sign = uw < 0 ? -1 : 1;
+  q[0] = x * s * sign + 0;
+  q[1] = y * s * sign + 0;
+  q[2] = z * s * sign + 0;
+  q[3] = uw * sign + 0;
   return true;
 }
 
@@ -62,31 +79,33 @@ const S6 = 1 / 6227020800, S7 = -1 / 1307674368000, S8 = 1 / 355687428096000;
 const C1 = 1 / 24, C2 = -1 / 720, C3 = 1 / 40320, C4 = -1 / 3628800, C5 = 1 / 479001600;
 const C6 = -1 / 87178291200, C7 = 1 / 20922789888000, C8 = -1 / 6402373705728000;
 
-let sinOut = 0;
-let cosOut = 0;
+/** sinCos(n): the arguments at ANGLE[0…n], results at SIN[k] and COS[k]. */
+const ANGLE: number[] = [0.5, 0.5, 0.5];
+const SIN: number[] = [0.5, 0.5, 0.5];
+const COS: number[] = [0.5, 0.5, 0.5];
 
-function round(y: number): number {
-  return y + ROUNDING_MAGIC - ROUNDING_MAGIC;
-}
-
-/** `sin_cos_lanes`: sin and cos of x (|x| below the reduction limit) into sinOut, cosOut. */
-function sinCos(x: number): void {
-  const k = round(x * FRAC_2_PI);
-  const r = x - k * P1 - k * P2 - k * P3;
-  const z = r * r;
-  const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * (S6 + z * (S7 + z * S8)))))));
-  const cp = C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * (C6 + z * (C7 + z * C8))))));
-  const half = 0.5 * z;
-  const w = 1 - half;
-  const c = w + (1 - w - half + z * z * cp);
-  const h = k * 0.5;
-  const odd = round(h) !== h;
-  const quarter = k * 0.25;
-  const high = quarter - round(quarter - 0.375) > 0.375;
-  let sn = odd ? c : s, cs = odd ? -s : c;
-  if (high) (sn = -sn), (cs = -cs);
-  sinOut = sn;
-  cosOut = cs;
+/** `sin_cos_lanes` of ANGLE[0…n] (each below the reduction limit). */
+function sinCos(n: number): void {
+  for (let slot = 0; slot < n; slot++) {
+    const x = ANGLE[slot]!;
+    const k = x * FRAC_2_PI + ROUNDING_MAGIC - ROUNDING_MAGIC;
+    const r = x - k * P1 - k * P2 - k * P3;
+    const z = r * r;
+    const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * (S6 + z * (S7 + z * S8)))))));
+    const cp = C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * (C6 + z * (C7 + z * C8))))));
+    const half = 0.5 * z;
+    const w = 1 - half;
+    const c = w + (1 - w - half + z * z * cp);
+    // the quadrant k mod 4: odd, and ≥ 2
+    const h = k * 0.5;
+    const odd = h + ROUNDING_MAGIC - ROUNDING_MAGIC !== h;
+    const quarter = k * 0.25;
+    const high = quarter - (quarter - 0.375 + ROUNDING_MAGIC - ROUNDING_MAGIC) > 0.375;
+    let sn = odd ? c : s, cs = odd ? -s : c;
+    if (high) (sn = -sn), (cs = -cs);
+    SIN[slot] = sn;
+    COS[slot] = cs;
+  }
 }
 
 const ATAN_C1 = 0.2679491924311227, ATAN_C2 = 0.5773502691896257, ATAN_C3 = 1.0;
@@ -95,98 +114,108 @@ const ATAN_LO1 = 1.8752499114174e-17, ATAN_LO2 = 3.2330503585443845e-17, ATAN_LO
 const SWITCH0 = 0.13165249758739586, SWITCH1 = 0.41421356237309503, SWITCH2 = 0.7673269879789604;
 const FRAC_PI_2_LO = 6.123233995736766e-17;
 const PI_LO = 1.2246467991473532e-16;
+const A3 = -1 / 3, A5 = 1 / 5, A7 = -1 / 7, A9 = 1 / 9, A11 = -1 / 11, A13 = 1 / 13, A15 = -1 / 15;
+const A17 = 1 / 17, A19 = -1 / 19;
 
-/** `atan_unit`: atan(z) for z in [0, 1]. */
-function atanUnit(z: number): number {
-  let c = 0, hi = 0, lo = 0;
-  if (z > SWITCH2) (c = ATAN_C3), (hi = ATAN_HI3), (lo = ATAN_LO3);
-  else if (z > SWITCH1) (c = ATAN_C2), (hi = ATAN_HI2), (lo = ATAN_LO2);
-  else if (z > SWITCH0) (c = ATAN_C1), (hi = ATAN_HI1), (lo = ATAN_LO1);
-  const t = (z - c) / (1 + z * c);
-  const u = t * t;
-  const series =
-    -1 / 3 + u * (1 / 5 + u * (-1 / 7 + u * (1 / 9 + u * (-1 / 11 + u * (1 / 13 + u * (-1 / 15 + u * (1 / 17 + u * (-1 / 19))))))));
-  return hi + (lo + (t + t * u * series));
-}
+/** atan2(n): the arguments at Y[0…n], X[0…n]; results at ATAN[k] and NEARER[k]. */
+const Y: number[] = [0.5, 0.5, 0.5];
+const X: number[] = [0.5, 0.5, 0.5];
+const ATAN: number[] = [0.5, 0.5, 0.5];
+const NEARER: number[] = [0.5, 0.5, 0.5];
 
-let nearerOut = 0;
-
-/** `first_quadrant_atan2_lanes` for finite y, x ≥ 0: atan2(y, x), and atan2(min, max) into nearerOut. */
-function firstQuadrantAtan2(y: number, x: number): number {
-  const swap = y > x;
-  const zeros = x === 0 && y === 0;
-  const z = zeros ? 0 : (swap ? x : y) / (swap ? y : x);
-  const nearer = atanUnit(z);
-  nearerOut = nearer;
-  return swap ? FRAC_PI_2 - nearer + FRAC_PI_2_LO : nearer;
-}
-
-/** `atan2_lanes` for finite y and x. */
-function atan2(y: number, x: number): number {
-  let a = firstQuadrantAtan2(Math.abs(y), Math.abs(x));
-  if (signBit(x)) a = PI - a + PI_LO;
-  return signBit(y) ? -a : a;
+/**
+ * `atan2_lanes` of Y[k], X[k] (finite) to ATAN[k], for k < n, and the angle of
+ * |Y[k]|, |X[k]| from the nearer axis to NEARER[k] (`first_quadrant_atan2_lanes`,
+ * whose angle ATAN[k] also is for y, x ≥ +0).
+ */
+function atan2(n: number): void {
+  for (let slot = 0; slot < n; slot++) {
+    const sy = Y[slot]!, sx = X[slot]!;
+    const y = Math.abs(sy), x = Math.abs(sx);
+    const swap = y > x;
+    const z = x === 0 && y === 0 ? 0 : swap ? x / y : y / x;
+    // atan_unit: the breakpoint nearest z
+    let c = 0, hi = 0, lo = 0;
+    if (z > SWITCH2) (c = ATAN_C3), (hi = ATAN_HI3), (lo = ATAN_LO3);
+    else if (z > SWITCH1) (c = ATAN_C2), (hi = ATAN_HI2), (lo = ATAN_LO2);
+    else if (z > SWITCH0) (c = ATAN_C1), (hi = ATAN_HI1), (lo = ATAN_LO1);
+    const t = (z - c) / (1 + z * c);
+    const u = t * t;
+    const series = A3 + u * (A5 + u * (A7 + u * (A9 + u * (A11 + u * (A13 + u * (A15 + u * (A17 + u * A19)))))));
+    const nearer = hi + (lo + (t + t * u * series));
+    NEARER[slot] = nearer;
+    let a = swap ? FRAC_PI_2 - nearer + FRAC_PI_2_LO : nearer;
+    if (signBit(sx)) a = PI - a + PI_LO;
+    ATAN[slot] = signBit(sy) ? -a : a;
+  }
 }
 
 // ---------------------------------------------------------------------------
 // src/rotation.rs
 
-/** `Rotation::from_quaternion` then canonical: false for the core's unusual quaternions. */
-export function fromQuaternion(x: number, y: number, z: number, w: number): boolean {
-  const n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > SAFE_MIN && n2 < SAFE_MAX)) return false;
-  const s = 1 / Math.sqrt(n2);
-  return canonical(x * s, y * s, z * s, w * s);
+/** `Rotation::from_quaternion` of q (any x, y, z, w), in place, canonical; false for the core's unusual quaternions. */
+export function fromQuaternion(q: number[]): boolean {
+  return finish(q, true);
 }
 
 /** `a · b` (glam's product, renormalised, canonical). */
-export function compose(
-  ax: number, ay: number, az: number, aw: number,
-  bx: number, by: number, bz: number, bw: number,
-): boolean {
-  const x = aw * bx + ax * bw + ay * bz - az * by;
-  const y = aw * by - ax * bz + ay * bw + az * bx;
-  const z = aw * bz + ax * by - ay * bx + az * bw;
-  const w = aw * bw - ax * bx - ay * by - az * bz;
-  const n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > SAFE_MIN && n2 < SAFE_MAX)) return false;
-  const s = 1 / Math.sqrt(n2);
-  return canonical(x * s, y * s, z * s, w * s);
+export function compose(a: number[], b: number[]): number[] | null {
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  const q = quaternion();
+  q[0] = aw * bx + ax * bw + ay * bz - az * by;
+  q[1] = aw * by - ax * bz + ay * bw + az * bx;
+  q[2] = aw * bz + ax * by - ay * bx + az * bw;
+  q[3] = aw * bw - ax * bx - ay * by - az * bz;
+  return finish(q, true) ? q : null;
 }
 
 /** `a⁻¹ · b`: the conjugate of a times b. */
-export function difference(
-  ax: number, ay: number, az: number, aw: number,
-  bx: number, by: number, bz: number, bw: number,
-): boolean {
-  return compose(-ax, -ay, -az, aw, bx, by, bz, bw);
+export function difference(a: number[], b: number[]): number[] | null {
+  const ax = -a[0]!, ay = -a[1]!, az = -a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  const q = quaternion();
+  q[0] = aw * bx + ax * bw + ay * bz - az * by;
+  q[1] = aw * by - ax * bz + ay * bw + az * bx;
+  q[2] = aw * bz + ax * by - ay * bx + az * bw;
+  q[3] = aw * bw - ax * bx - ay * by - az * bz;
+  return finish(q, true) ? q : null;
 }
 
 /** The inverse: the conjugate, canonical. */
-export function inverse(x: number, y: number, z: number, w: number): boolean {
-  return canonical(-x, -y, -z, w);
+export function inverse(a: number[]): number[] | null {
+  const w = a[3]!;
+  if (w === 0 || w !== w) return null;
+  const s = w < 0 ? -1 : 1;
+  const q = quaternion();
+  q[0] = -a[0]! * s + 0;
+  q[1] = -a[1]! * s + 0;
+  q[2] = -a[2]! * s + 0;
+  q[3] = w * s + 0;
+  return q;
 }
 
-/** `R v` (`rotate_by_quaternion`) into out[0…3]; false for non-finite, huge or tiny vectors. */
-export function apply(x: number, y: number, z: number, w: number, vx: number, vy: number, vz: number): boolean {
+/** `R v` (`rotate_by_quaternion`), v at v[0…3]: a new [x, y, z]; null for non-finite, huge or tiny vectors. */
+export function apply(a: number[], v: ArrayLike<number>): number[] | null {
+  const vx = v[0]!, vy = v[1]!, vz = v[2]!;
   const largest = Math.max(Math.abs(vx), Math.abs(vy), Math.abs(vz));
   // NaN fails both comparisons, as in the core.
-  if (!(largest < 1e150 && (largest > 1e-150 || largest === 0))) return false;
+  if (!(largest < 1e150 && (largest > 1e-150 || largest === 0))) return null;
+  const x = a[0]!, y = a[1]!, z = a[2]!, w = a[3]!;
   const s = 2 / (x * x + y * y + z * z + w * w);
   const uv0 = y * vz - z * vy, uv1 = z * vx - x * vz, uv2 = x * vy - y * vx;
   const uuv0 = y * uv2 - z * uv1, uuv1 = z * uv0 - x * uv2, uuv2 = x * uv1 - y * uv0;
-  out[0] = vx + (uv0 * w + uuv0) * s + 0;
-  out[1] = vy + (uv1 * w + uuv1) * s + 0;
-  out[2] = vz + (uv2 * w + uuv2) * s + 0;
-  return true;
+  const r = [0.5, 0.5, 0.5];
+  r[0] = vx + (uv0 * w + uuv0) * s + 0;
+  r[1] = vy + (uv1 * w + uuv1) * s + 0;
+  r[2] = vz + (uv2 * w + uuv2) * s + 0;
+  return r;
 }
 
-/** The geodesic angle (`rotation_angle_between`, at most π); NaN where the core must decide. */
-export function angleTo(
-  ax: number, ay: number, az: number, aw: number,
-  bx: number, by: number, bz: number, bw: number,
-  degrees: number,
-): number {
+/** The geodesic angle (`rotation_angle_between`, at most π; degrees for 1) to out[0]; false: ask the core. */
+export function angleTo(a: number[], b: number[], degrees: number): boolean {
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
   const w = aw * bw + ax * bx + ay * by + az * bz;
   const v0 = aw * bx - bw * ax - (ay * bz - az * by);
   const v1 = aw * by - bw * ay - (az * bx - ax * bz);
@@ -195,19 +224,23 @@ export function angleTo(
   let n: number;
   if (s > SAFE_MIN && s < SAFE_MAX) n = Math.sqrt(s);
   else if (v0 === 0 && v1 === 0 && v2 === 0) n = 0;
-  else return NaN;
+  else return false; // norm::norm rescales
   const aw2 = Math.abs(w);
-  if (!(aw2 < Infinity && n < Infinity)) return NaN;
-  let angle = 2 * atan2(n, aw2);
+  if (!(aw2 < Infinity && n < Infinity)) return false;
+  (Y[0] = n), (X[0] = aw2);
+  atan2(1);
+  let angle = 2 * ATAN[0]!;
   if (angle > PI) angle = PI;
-  return degrees === 1 ? angle * DEGREES_PER_RADIAN : angle;
+  out[0] = degrees === 1 ? angle * DEGREES_PER_RADIAN : angle;
+  return true;
 }
 
 // ---------------------------------------------------------------------------
 // src/matrix.rs
 
-/** The rotation matrix (`matrix_lanes`) into out[0…9], rows, or columns for layout 1. */
-export function toMatrix(x: number, y: number, z: number, w: number, layout: number): void {
+/** The rotation matrix (`matrix_lanes`) into out[0…9]: rows, or columns for layout 1. */
+export function toMatrix(a: number[], layout: number): void {
+  const x = a[0]!, y = a[1]!, z = a[2]!, w = a[3]!;
   const s = 2 / (x * x + y * y + z * z + w * w);
   const xx = x * x * s, yy = y * y * s, zz = z * z * s;
   const xy = x * y * s, xz = x * z * s, yz = y * z * s;
@@ -218,19 +251,33 @@ export function toMatrix(x: number, y: number, z: number, w: number, layout: num
   const m01 = xy - wz + 0, m02 = xz + wy + 0, m10 = xy + wz + 0;
   const m12 = yz - wx + 0, m20 = xz - wy + 0, m21 = yz + wx + 0;
   if (layout === 1) {
-    out[1] = m10, out[2] = m20, out[3] = m01, out[5] = m21, out[6] = m02, out[7] = m12;
+    (out[1] = m10), (out[2] = m20), (out[3] = m01), (out[5] = m21), (out[6] = m02), (out[7] = m12);
   } else {
-    out[1] = m01, out[2] = m02, out[3] = m10, out[5] = m12, out[6] = m20, out[7] = m21;
+    (out[1] = m01), (out[2] = m02), (out[3] = m10), (out[5] = m12), (out[6] = m20), (out[7] = m21);
   }
 }
 
+/** The rotation matrix as three new rows (`matrix_lanes`). */
+export function toRows(a: number[]): number[][] {
+  const x = a[0]!, y = a[1]!, z = a[2]!, w = a[3]!;
+  const s = 2 / (x * x + y * y + z * z + w * w);
+  const xx = x * x * s, yy = y * y * s, zz = z * z * s;
+  const xy = x * y * s, xz = x * z * s, yz = y * z * s;
+  const wx = w * x * s, wy = w * y * s, wz = w * z * s;
+  const r0 = [0.5, 0.5, 0.5], r1 = [0.5, 0.5, 0.5], r2 = [0.5, 0.5, 0.5];
+  (r0[0] = 1 - (yy + zz) + 0), (r0[1] = xy - wz + 0), (r0[2] = xz + wy + 0);
+  (r1[0] = xy + wz + 0), (r1[1] = 1 - (xx + zz) + 0), (r1[2] = yz - wx + 0);
+  (r2[0] = xz - wy + 0), (r2[1] = yz + wx + 0), (r2[2] = 1 - (xx + yy) + 0);
+  return [r0, r1, r2];
+}
+
 /**
- * `Rotation::from_matrix_with` for a matrix (rows, out of `m`) that is a
- * rotation to rounding: finite, orthogonality error ≤ 32ε and ≤ `tolerance`,
- * det > 0 (normalised Shepperd). False for every other matrix.
+ * `Rotation::from_matrix_with` for a matrix (rows, m[0…9]) that is a rotation
+ * to rounding: finite, orthogonality error ≤ 32ε and ≤ `tolerance`, det > 0
+ * (normalised Shepperd). False for every other matrix.
  */
-export function fromMatrix(m: ArrayLike<number>, tolerance: number): boolean {
-  if (!(tolerance < Infinity && tolerance > -Infinity)) return false;
+export function fromMatrix(m: ArrayLike<number>, tolerance: number): number[] | null {
+  if (!(tolerance < Infinity && tolerance > -Infinity)) return null;
   const m00 = m[0]!, m01 = m[1]!, m02 = m[2]!, m10 = m[3]!, m11 = m[4]!, m12 = m[5]!;
   const m20 = m[6]!, m21 = m[7]!, m22 = m[8]!;
   let error = Math.abs(m00 * m00 + m01 * m01 + m02 * m02 - 1);
@@ -245,83 +292,86 @@ export function fromMatrix(m: ArrayLike<number>, tolerance: number): boolean {
   e = Math.abs(m10 * m20 + m11 * m21 + m12 * m22);
   if (e > error) error = e;
   const sum = m00 + m01 + m02 + m10 + m11 + m12 + m20 + m21 + m22;
-  if (!(sum - sum === 0 && error <= ROUNDING && error <= tolerance)) return false;
+  if (!(sum - sum === 0 && error <= ROUNDING && error <= tolerance)) return null;
   const det = m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20) + m02 * (m10 * m21 - m11 * m20);
-  if (!(det > 0)) return false;
+  if (!(det > 0)) return null;
+  // Shepperd: the column of 4 q qᵀ with the largest diagonal entry.
   const trace = m00 + m11 + m22;
-  let w: number, x: number, y: number, z: number;
+  const q = quaternion();
   if (m00 <= trace && m11 <= trace && m22 <= trace) {
-    w = 1 + trace, x = m21 - m12, y = m02 - m20, z = m10 - m01;
+    (q[3] = 1 + trace), (q[0] = m21 - m12), (q[1] = m02 - m20), (q[2] = m10 - m01);
   } else if (m11 <= m00 && m22 <= m00) {
-    w = m21 - m12, x = 1 + m00 - m11 - m22, y = m01 + m10, z = m02 + m20;
+    (q[3] = m21 - m12), (q[0] = 1 + m00 - m11 - m22), (q[1] = m01 + m10), (q[2] = m02 + m20);
   } else if (m22 <= m11) {
-    w = m02 - m20, x = m01 + m10, y = 1 - m00 + m11 - m22, z = m12 + m21;
+    (q[3] = m02 - m20), (q[0] = m01 + m10), (q[1] = 1 - m00 + m11 - m22), (q[2] = m12 + m21);
   } else {
-    w = m10 - m01, x = m02 + m20, y = m12 + m21, z = 1 - m00 - m11 + m22;
+    (q[3] = m10 - m01), (q[0] = m02 + m20), (q[1] = m12 + m21), (q[2] = 1 - m00 - m11 + m22);
   }
-  return fromQuaternion(x, y, z, w);
+  return finish(q, true) ? q : null;
 }
 
 // ---------------------------------------------------------------------------
 // src/euler.rs
 
-/** Per sequence code (EulerSequence::ALL): the three axes (0 x, 1 y, 2 z) and 1 for intrinsic. */
+/** Per sequence code (EulerSequence::ALL): the three axes (0 x, 1 y, 2 z); codes 12… are extrinsic. */
 const SEQUENCES = [
   [0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0],
   [0, 1, 0], [0, 2, 0], [1, 0, 1], [1, 2, 1], [2, 0, 2], [2, 1, 2],
 ];
-const AXIS_A = new Int32Array(24), AXIS_B = new Int32Array(24), AXIS_C = new Int32Array(24);
+const AXIS_A: number[] = [], AXIS_B: number[] = [], AXIS_C: number[] = [];
 for (let code = 0; code < 24; code++) {
   const axes = SEQUENCES[code % 12]!;
-  AXIS_A[code] = axes[0]!;
-  AXIS_B[code] = axes[1]!;
-  AXIS_C[code] = axes[2]!;
+  AXIS_A.push(axes[0]!);
+  AXIS_B.push(axes[1]!);
+  AXIS_C.push(axes[2]!);
+}
+/** Per axis, the next axis and the one after it, cyclically (no `%` on the way). */
+const NEXT = [1, 2, 0], AFTER_NEXT = [2, 0, 1];
+
+/** The quaternion being built: w, x, y, z. */
+const E: number[] = [0.5, 0.5, 0.5, 0.5];
+
+/** `q · (cos + sin·e_axis)` in place (`times_elementary`), the half angle's sine and cosine at slot k. */
+function timesElementary(axis: number, slot: number): void {
+  const s = SIN[slot]!, c = COS[slot]!;
+  const i = 1 + axis, j = 1 + NEXT[axis]!, k = 1 + AFTER_NEXT[axis]!;
+  const w = E[0]!, vi = E[i]!, vj = E[j]!, vk = E[k]!;
+  E[0] = w * c - vi * s;
+  E[i] = w * s + vi * c;
+  E[j] = vj * c + vk * s;
+  E[k] = vk * c - vj * s;
 }
 
-/** The quaternion being built, w, x, y, z. */
-const q: number[] = [1, 0, 0, 0];
-
-/** `q · (cos + sin·e_axis)` in place (`times_elementary`). */
-function timesElementary(axis: number, s: number, c: number): void {
-  const i = 1 + axis, j = 1 + ((axis + 1) % 3), k = 1 + ((axis + 2) % 3);
-  const w = q[0]!, vi = q[i]!, vj = q[j]!, vk = q[k]!;
-  q[0] = w * c - vi * s;
-  q[i] = w * s + vi * c;
-  q[j] = vj * c + vk * s;
-  q[k] = vk * c - vj * s;
-}
-
-/** `AngleUnit::to_radians` for a degrees flag. */
-function radians(angle: number, degrees: number): number {
-  return degrees === 1 && angle - angle === 0 ? (angle % 360) * RADIANS_PER_DEGREE : angle;
-}
-
-/** `Rotation::from_euler` (angles in the sequence's order), canonical; false for non-finite or huge angles. */
-export function fromEuler(code: number, a: number, b: number, c: number, degrees: number): boolean {
-  const ha = 0.5 * radians(a, degrees), hb = 0.5 * radians(b, degrees), hc = 0.5 * radians(c, degrees);
-  // Non-finite angles (NaN included) and huge ones fail here, as they take other paths in the core.
-  if (!(Math.abs(ha) < REDUCTION_LIMIT && Math.abs(hb) < REDUCTION_LIMIT && Math.abs(hc) < REDUCTION_LIMIT)) return false;
-  const first = AXIS_A[code]!, second = AXIS_B[code]!, third = AXIS_C[code]!;
-  sinCos(ha);
-  const sa = sinOut, ca = cosOut;
-  sinCos(hb);
-  const sb = sinOut, cb = cosOut;
-  sinCos(hc);
-  const sc = sinOut, cc = cosOut;
-  // elementary(first axis), then the other two; extrinsic: the third first.
-  q[1] = 0, q[2] = 0, q[3] = 0;
-  if (code < 12) {
-    q[0] = ca, q[1 + first] = sa;
-    timesElementary(second, sb, cb);
-    timesElementary(third, sc, cc);
-  } else {
-    q[0] = cc, q[1 + third] = sc;
-    timesElementary(second, sb, cb);
-    timesElementary(first, sa, ca);
+/**
+ * `Rotation::from_euler` of the angles[0…3] (in the sequence's order; degrees
+ * for `degrees` 1), canonical; null for non-finite or huge angles.
+ */
+export function fromEuler(code: number, angles: ArrayLike<number>, degrees: number): number[] | null {
+  for (let k = 0; k < 3; k++) {
+    const angle = angles[k]!;
+    // AngleUnit::to_radians: degrees are reduced modulo 360 first
+    const radians = degrees === 1 && angle - angle === 0 ? (angle % 360) * RADIANS_PER_DEGREE : angle;
+    const half = 0.5 * radians;
+    // Non-finite angles (NaN included) and huge ones take other paths in the core.
+    if (!(Math.abs(half) < REDUCTION_LIMIT)) return null;
+    ANGLE[k] = half;
   }
-  const w = q[0]!, x = q[1]!, y = q[2]!, z = q[3]!;
-  const s = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
-  return canonical(x * s, y * s, z * s, w * s);
+  sinCos(3);
+  const first = AXIS_A[code]!, second = AXIS_B[code]!, third = AXIS_C[code]!;
+  // elementary(first axis) times the other two; extrinsic: the third first.
+  (E[1] = 0), (E[2] = 0), (E[3] = 0);
+  if (code < 12) {
+    (E[0] = COS[0]!), (E[1 + first] = SIN[0]!);
+    timesElementary(second, 1);
+    timesElementary(third, 2);
+  } else {
+    (E[0] = COS[2]!), (E[1 + third] = SIN[2]!);
+    timesElementary(second, 1);
+    timesElementary(first, 0);
+  }
+  const q = quaternion();
+  (q[0] = E[1]!), (q[1] = E[2]!), (q[2] = E[3]!), (q[3] = E[0]!);
+  return finish(q, false) ? q : null;
 }
 
 function wrap(angle: number): number {
@@ -329,33 +379,31 @@ function wrap(angle: number): number {
 }
 
 /**
- * `intrinsic_angles`: the angles of `q = q_i(α) q_j(β) q_k(γ)`, α to out[o],
- * β to out[1], γ to out[o2]; the lock distance returned. `zeroFirst`: at lock
- * the first angle is 0 (else the third).
+ * `intrinsic_angles` of the quaternion q: the angles of `q = q_i(α) q_j(β) q_k(γ)`,
+ * α to out[o], β to out[1], γ to out[o2]; the lock distance to out[4].
+ * `zeroFirst`: at lock the first angle is 0 (else the third).
  */
-function intrinsicAngles(
-  x: number, y: number, z: number, w: number,
-  i: number, j: number, k: number, zeroFirst: boolean, o: number, o2: number,
-): number {
+function intrinsicAngles(q: number[], i: number, j: number, k: number, zeroFirst: boolean, o: number, o2: number): void {
+  const x = q[0]!, y = q[1]!, z = q[2]!, w = q[3]!;
   const proper = i === k;
   const other = 3 - i - j;
-  const sign = j === (i + 1) % 3 ? 1 : -1;
+  const sign = j === NEXT[i]! ? 1 : -1;
   const vi = i === 0 ? x : i === 1 ? y : z;
   const vj = j === 0 ? x : j === 1 ? y : z;
   const vk = k === 0 ? x : k === 1 ? y : z;
   let a: number, b: number, c: number, d: number;
   if (proper) {
     const vo = other === 0 ? x : other === 1 ? y : z;
-    a = w, b = vi, c = vj, d = sign * vo;
+    (a = w), (b = vi), (c = vj), (d = sign * vo);
   } else {
-    a = w - vj, b = vi - sign * vk, c = w + vj, d = vi + sign * vk;
+    (a = w - vj), (b = vi - sign * vk), (c = w + vj), (d = vi + sign * vk);
   }
   const outer = Math.sqrt(a * a + b * b);
   const inner = Math.sqrt(c * c + d * d);
-  const halfMiddle = firstQuadrantAtan2(inner, outer);
-  const middle0 = 2 * halfMiddle, distance = 2 * nearerOut;
-  const p = atan2(b, a);
-  const m = atan2(d, c);
+  (Y[0] = inner), (X[0] = outer), (Y[1] = b), (X[1] = a), (Y[2] = d), (X[2] = c);
+  atan2(3);
+  const middle = 2 * ATAN[0]!, distance = 2 * NEARER[0]!;
+  const p = ATAN[1]!, m = ATAN[2]!;
   const nearZeroMiddle = inner <= outer;
   let first: number, third: number;
   if (distance <= LOCK) {
@@ -372,9 +420,9 @@ function intrinsicAngles(
     third = proper ? p - m : sign * (m - p);
   }
   out[o] = wrap(first) + 0;
-  out[1] = (proper ? middle0 : middle0 - FRAC_PI_2) + 0;
+  out[1] = (proper ? middle : middle - FRAC_PI_2) + 0;
   out[o2] = wrap(third) + 0;
-  return distance;
+  out[4] = distance;
 }
 
 /**
@@ -382,47 +430,52 @@ function intrinsicAngles(
  * angles in the sequence's order, the lock flag (1 or 0), the lock distance;
  * in degrees for `degrees` 1 (`rotation_to_euler`).
  */
-export function toEuler(x: number, y: number, z: number, w: number, code: number, degrees: number): void {
+export function toEuler(q: number[], code: number, degrees: number): void {
   const a = AXIS_A[code]!, b = AXIS_B[code]!, c = AXIS_C[code]!;
   // Extrinsic "abc" with angles (α, β, γ) is intrinsic "CBA" with (γ, β, α).
-  const distance = code < 12 ? intrinsicAngles(x, y, z, w, a, b, c, false, 0, 2) : intrinsicAngles(x, y, z, w, c, b, a, true, 2, 0);
+  if (code < 12) intrinsicAngles(q, a, b, c, false, 0, 2);
+  else intrinsicAngles(q, c, b, a, true, 2, 0);
+  const distance = out[4]!;
   out[3] = distance <= LOCK ? 1 : 0;
   if (degrees === 1) {
     out[0] = out[0]! * DEGREES_PER_RADIAN;
     out[1] = out[1]! * DEGREES_PER_RADIAN;
     out[2] = out[2]! * DEGREES_PER_RADIAN;
     out[4] = distance * DEGREES_PER_RADIAN;
-  } else {
-    out[4] = distance;
   }
 }
 
 // ---------------------------------------------------------------------------
 // src/interpolate.rs
 
-/** Shortest-path slerp for t in [0, 1] (`shortest_slerp_lanes`), canonical; false elsewhere. */
-export function slerp(
-  ax: number, ay: number, az: number, aw: number,
-  bx: number, by: number, bz: number, bw: number,
-  t: number,
-): boolean {
-  if (!(t >= 0 && t <= 1)) return false;
+/** Shortest-path slerp (`shortest_slerp_lanes`) from a to b by t in [0, 1], canonical; null elsewhere. */
+export function slerp(a: number[], b: number[], t: number): number[] | null {
+  if (!(t >= 0 && t <= 1)) return null;
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  let bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
   const dot = ax * bx + ay * by + az * bz + aw * bw;
   const f = dot < 0 ? -1 : 1;
-  bx *= f, by *= f, bz *= f, bw *= f;
+  (bx *= f), (by *= f), (bz *= f), (bw *= f);
   const dx = ax - bx, dy = ay - by, dz = az - bz, dw = aw - bw;
   const sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
   const difference = dx * dx + dy * dy + dz * dz + dw * dw;
   const sum = sx * sx + sy * sy + sz * sz + sw * sw;
-  if (!(difference > SAFE_MIN && difference < SAFE_MAX && sum > SAFE_MIN && sum < SAFE_MAX)) return false;
+  if (!(difference > SAFE_MIN && difference < SAFE_MAX && sum > SAFE_MIN && sum < SAFE_MAX)) return null;
   const d = Math.sqrt(difference), e = Math.sqrt(sum);
-  const omega = 2 * firstQuadrantAtan2(d, e);
+  (Y[0] = d), (X[0] = e);
+  atan2(1);
+  const omega = 2 * ATAN[0]!;
   const total = difference + sum;
   const sinOmega = (2 * d * e) / total;
   const cosOmega = (sum - difference) / total;
-  sinCos(t * omega);
-  const wb = sinOut / sinOmega;
-  const wa = cosOut - cosOmega * wb;
-  const w = aw * wa + bw * wb, x = ax * wa + bx * wb, y = ay * wa + by * wb, z = az * wa + bz * wb;
-  return fromQuaternion(x, y, z, w);
+  ANGLE[0] = t * omega;
+  sinCos(1);
+  const wb = SIN[0]! / sinOmega;
+  const wa = COS[0]! - cosOmega * wb;
+  const q = quaternion();
+  q[3] = aw * wa + bw * wb;
+  q[0] = ax * wa + bx * wb;
+  q[1] = ay * wa + by * wb;
+  q[2] = az * wa + bz * wb;
+  return finish(q, true) ? q : null;
 }

@@ -39,22 +39,58 @@ export function isPlainObject(value: unknown): value is object {
   return typeof value === "object" && value !== null && !Array.isArray(value) && !ArrayBuffer.isView(value);
 }
 
-/** The `length` of an array or typed array (a Proxy's trap is caught). */
-export function lengthOf(fn: string, argument: string, value: ArrayLike<unknown>): number {
-  const length = property(fn, `${argument}.length`, value, "length");
+// The readers below name what they read (`matrix[1]`, `quaternion.w`,
+// `options.degrees`) only when they throw: a message is built for bad input,
+// never on the way of good input.
+
+/** `argument`, or `argument[row]` for one row of a nested argument. */
+function nameOf(argument: string, row: number | undefined): string {
+  return row === undefined ? argument : `${argument}[${row}]`;
+}
+
+/**
+ * The `length` of an array or typed array (a Proxy's trap is caught); `row`:
+ * the value is that row of `argument`.
+ */
+export function lengthOf(fn: string, argument: string, value: ArrayLike<unknown>, row?: number): number {
+  let length: unknown;
+  try {
+    length = value.length;
+  } catch (exception) {
+    throw unreadable(fn, `${nameOf(argument, row)}.length`, exception);
+  }
   return typeof length === "number" && Number.isFinite(length) && length >= 0 ? Math.floor(length) : 0;
 }
 
+/** Element `i` of an array, named `argument[i]` (or `argument[row][i]`) if reading it throws. */
+export function element(fn: string, argument: string, value: ArrayLike<unknown>, i: number, row?: number): unknown {
+  try {
+    return value[i];
+  } catch (exception) {
+    throw unreadable(fn, `${nameOf(argument, row)}[${i}]`, exception);
+  }
+}
+
+/** Field `key` of an object, named `argument.key` if reading it throws. */
+export function member(fn: string, argument: string, value: object, key: string): unknown {
+  try {
+    return (value as Record<string, unknown>)[key];
+  } catch (exception) {
+    throw unreadable(fn, `${argument}.${key}`, exception);
+  }
+}
+
 /** Element `i` of an array that must be a number. */
-function arrayNumber(fn: string, argument: string, value: ArrayLike<unknown>, i: number): number {
-  const item = property(fn, `${argument}[${i}]`, value, i);
-  if (typeof item !== "number") throw wrongType(fn, `${argument}[${i}]`, "a number", item);
+function arrayNumber(fn: string, argument: string, value: ArrayLike<unknown>, i: number, row?: number): number {
+  const item = element(fn, argument, value, i, row);
+  if (typeof item !== "number") throw wrongType(fn, `${nameOf(argument, row)}[${i}]`, "a number", item);
   return item;
 }
 
 /**
  * Exactly `count` numbers of an array or typed array into `read[at…]`; the
- * length is checked before any element is read.
+ * length is checked before any element is read. `row`: the value is that row
+ * of `argument` (named `argument[row]`).
  */
 export function readFixed(
   fn: string,
@@ -63,12 +99,13 @@ export function readFixed(
   value: unknown,
   count: number,
   at = 0,
+  row?: number,
 ): void {
-  if (!isNumberArray(value)) throw wrongType(fn, argument, expected, value);
-  const length = lengthOf(fn, argument, value);
-  if (length !== count) throw wrongLength(fn, argument, count, length);
+  if (!isNumberArray(value)) throw wrongType(fn, nameOf(argument, row), expected, value);
+  const length = lengthOf(fn, argument, value, row);
+  if (length !== count) throw wrongLength(fn, nameOf(argument, row), count, length);
   if (Array.isArray(value)) {
-    for (let i = 0; i < count; i++) read[at + i] = arrayNumber(fn, argument, value, i);
+    for (let i = 0; i < count; i++) read[at + i] = arrayNumber(fn, argument, value, i, row);
   } else {
     for (let i = 0; i < count; i++) read[at + i] = Number((value as ArrayLike<number>)[i]);
   }
@@ -76,7 +113,7 @@ export function readFixed(
 
 /** A named numeric field of an object: `quaternion.w` and so on. */
 export function field(fn: string, argument: string, object: object, name: string): number {
-  const value = property(fn, `${argument}.${name}`, object, name);
+  const value = member(fn, argument, object, name);
   if (typeof value !== "number") throw wrongType(fn, `${argument}.${name}`, "a number", value);
   return value;
 }
@@ -133,7 +170,7 @@ export function readNumbers(fn: string, argument: string, expected: string, valu
 /** True when `value` is an array whose first element is an object (rows, `Rotation`s, `[x, y, z]`s). */
 export function isArrayOfObjects(fn: string, argument: string, value: unknown): value is unknown[] {
   if (!Array.isArray(value) || lengthOf(fn, argument, value) === 0) return false;
-  const first = property(fn, `${argument}[0]`, value, 0);
+  const first = element(fn, argument, value, 0);
   return typeof first === "object" && first !== null;
 }
 
@@ -178,7 +215,7 @@ export function readOptions(
 
 /** One option's value (`undefined` when absent). */
 function option(fn: string, options: object | undefined, name: string): unknown {
-  return options === undefined ? undefined : property(fn, `options.${name}`, options, name);
+  return options === undefined ? undefined : member(fn, "options", options, name);
 }
 
 /** A boolean option. */
@@ -191,8 +228,8 @@ export function booleanOption(fn: string, options: object | undefined, name: str
 /** A number option. */
 export function numberOption(fn: string, options: object | undefined, name: string): number | undefined {
   const value = option(fn, options, name);
-  if (value === undefined) return undefined;
-  return readNumber(fn, `options.${name}`, value);
+  if (value === undefined || typeof value === "number") return value;
+  throw wrongType(fn, `options.${name}`, "a number", value);
 }
 
 /** A string option, left to the core to parse. */

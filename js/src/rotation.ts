@@ -1,14 +1,20 @@
 // The `Rotation` class: an immutable JS value holding its canonical unit
-// quaternion. Every operation is one call into the core with plain numbers;
-// the result is read back from the scratch area.
+// quaternion. Every operation is one call into the core with plain numbers,
+// the result read back from the scratch area; the per-call operations first
+// try the core's formula held in JS (formulas.ts, the same bits), which
+// declines wherever the core takes an unusual path (and owns the errors).
 import { glue, failure, scratch } from "./wasm.js";
+import * as formulas from "./formulas.js";
+import { out } from "./formulas.js";
 import { describeInstance, makeError, wrongType } from "./errors.js";
 import {
   booleanOption,
   degreesFlag,
+  element,
   isArrayOfObjects,
   isNumberArray,
   isPlainObject,
+  field,
   lengthOf,
   numberOption,
   property,
@@ -48,12 +54,17 @@ const KEY: unique symbol = Symbol("Rotation");
 let make: (x: number, y: number, z: number, w: number) => Rotation;
 let brand: (value: unknown) => value is Rotation;
 let parts: (r: Rotation, at: number) => void;
+/** The x, y, z, w array a rotation holds (never handed out: a `Rotation` is immutable). */
+let held: (r: Rotation) => number[];
 
 /** The rotation the core just wrote to the scratch area. */
 export function fromScratch(): Rotation {
   const s = scratch();
   return make(s[0]!, s[1]!, s[2]!, s[3]!);
 }
+
+/** The rotation of a formula's new array. */
+let fromArray: (q: number[]) => Rotation;
 
 /** A rotation from the canonical x, y, z, w numbers the core wrote (crate use only). */
 export function rotationOf(x: number, y: number, z: number, w: number): Rotation {
@@ -82,7 +93,7 @@ export function quaternionsOf(fn: string, argument: string, value: unknown): Flo
     const count = lengthOf(fn, argument, value);
     const flat = new Float64Array(4 * count);
     for (let i = 0; i < count; i++) {
-      const item = property(fn, `${argument}[${i}]`, value, i);
+      const item = element(fn, argument, value, i);
       if (brand(item)) {
         parts(item, 0);
       } else {
@@ -126,24 +137,30 @@ function readRotationLike(fn: string, argument: string, item: unknown): void {
  * r.apply([1, 0, 0]); // [0, 1, 0] (to rounding)
  */
 export class Rotation {
-  readonly #x: number;
-  readonly #y: number;
-  readonly #z: number;
-  readonly #w: number;
+  // The canonical unit quaternion x, y, z, w: an array of 4 doubles (stored
+  // unboxed, which 4 number fields would not be), never handed out.
+  readonly #q: number[];
 
   static {
-    make = (x, y, z, w) => new Rotation(KEY, x, y, z, w);
-    brand = (value): value is Rotation => typeof value === "object" && value !== null && #x in value;
-    parts = (r, at) => {
-      read[at] = r.#x;
-      read[at + 1] = r.#y;
-      read[at + 2] = r.#z;
-      read[at + 3] = r.#w;
+    make = (x, y, z, w) => {
+      const q = formulas.quaternion();
+      (q[0] = x), (q[1] = y), (q[2] = z), (q[3] = w);
+      return new Rotation(KEY, q);
     };
+    brand = (value): value is Rotation => typeof value === "object" && value !== null && #q in value;
+    parts = (r, at) => {
+      const q = r.#q;
+      read[at] = q[0]!;
+      read[at + 1] = q[1]!;
+      read[at + 2] = q[2]!;
+      read[at + 3] = q[3]!;
+    };
+    held = (r) => r.#q;
+    fromArray = (q) => new Rotation(KEY, q);
   }
 
   /** There is no public constructor: use `Rotation.identity()` or a `Rotation.from…` function. */
-  private constructor(key: symbol, x: number, y: number, z: number, w: number) {
+  private constructor(key: symbol, q: number[]) {
     if (key !== KEY) {
       throw makeError(
         false,
@@ -151,10 +168,7 @@ export class Rotation {
         "wrong-type",
       );
     }
-    this.#x = x;
-    this.#y = y;
-    this.#z = z;
-    this.#w = w;
+    this.#q = q;
   }
 
   /**
@@ -164,7 +178,7 @@ export class Rotation {
    * Rotation.fromAxisAngle([1, 0, 0], Math.PI).x; // 1
    */
   get x(): number {
-    return receiver("x", this).#x;
+    return receiver("x", this).#q[0]!;
   }
 
   /**
@@ -174,7 +188,7 @@ export class Rotation {
    * Rotation.fromAxisAngle([0, 1, 0], Math.PI).y; // 1
    */
   get y(): number {
-    return receiver("y", this).#y;
+    return receiver("y", this).#q[1]!;
   }
 
   /**
@@ -184,7 +198,7 @@ export class Rotation {
    * Rotation.fromAxisAngle([0, 0, 1], Math.PI).z; // 1
    */
   get z(): number {
-    return receiver("z", this).#z;
+    return receiver("z", this).#q[2]!;
   }
 
   /**
@@ -194,7 +208,7 @@ export class Rotation {
    * Rotation.identity().w; // 1
    */
   get w(): number {
-    return receiver("w", this).#w;
+    return receiver("w", this).#q[3]!;
   }
 
   /**
@@ -238,18 +252,16 @@ export class Rotation {
           "inapplicable-option",
         );
       }
-      const component = (name: string): number => {
-        const value = property(F, `quaternion.${name}`, quaternion, name);
-        if (typeof value !== "number") throw wrongType(F, `quaternion.${name}`, "a number", value);
-        return value;
-      };
-      w = component("w");
-      x = component("x");
-      y = component("y");
-      z = component("z");
+      w = field(F, "quaternion", quaternion, "w");
+      x = field(F, "quaternion", quaternion, "x");
+      y = field(F, "quaternion", quaternion, "y");
+      z = field(F, "quaternion", quaternion, "z");
     } else {
       throw wrongType(F, "quaternion", QUATERNION_EXPECTED, quaternion);
     }
+    const q = formulas.quaternion();
+    (q[0] = x), (q[1] = y), (q[2] = z), (q[3] = w);
+    if (formulas.fromQuaternion(q)) return new Rotation(KEY, q);
     if (glue.rotation_from_quaternion(x, y, z, w) !== 0) throw failure(F);
     return fromScratch();
   }
@@ -266,12 +278,17 @@ export class Rotation {
    */
   static fromMatrix(matrix: Matrix3 | ArrayLike<number> | readonly (readonly number[])[], options?: MatrixOptions): Rotation {
     const F = "fromMatrix";
-    const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
-    const orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
-    const tolerance = numberOption(F, o, "tolerance");
-    const layoutName = stringOption(F, o, "layout");
-    const layout = layoutName === undefined ? -1 : layoutCode(F, "options.layout", layoutName);
-    if (isArrayOfObjects(F, "matrix", matrix)) {
+    let orthonormalize = 0, tolerance: number | undefined, layout = -1;
+    if (options !== undefined) {
+      const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
+      orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
+      tolerance = numberOption(F, o, "tolerance");
+      const layoutName = stringOption(F, o, "layout");
+      if (layoutName !== undefined) layout = layoutCode(F, "options.layout", layoutName);
+    }
+    if (layout < 0 && plainRows(matrix)) {
+      // three rows of three numbers, read
+    } else if (isArrayOfObjects(F, "matrix", matrix)) {
       if (layout >= 0) {
         throw makeError(
           false,
@@ -284,6 +301,8 @@ export class Rotation {
       readFixed(F, "matrix", MATRIX_EXPECTED, matrix, 9);
       if (layout === 1) transposeRead();
     }
+    const q = formulas.fromMatrix(read, tolerance ?? formulas.DEFAULT_TOLERANCE);
+    if (q !== null) return new Rotation(KEY, q);
     const status = glue.rotation_from_matrix(
       read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, read[8]!,
       orthonormalize,
@@ -340,6 +359,8 @@ export class Rotation {
     const degrees = degreesFlag(F, options);
     const code = sequenceCode(F, "sequence", sequence);
     readVector(F, "angles", angles);
+    const q = formulas.fromEuler(code, read, degrees);
+    if (q !== null) return new Rotation(KEY, q);
     if (glue.rotation_from_euler(code, read[0]!, read[1]!, read[2]!, degrees) !== 0) throw failure(F);
     return fromScratch();
   }
@@ -401,7 +422,7 @@ export class Rotation {
    */
   toQuaternion(): Quaternion {
     const r = receiver("toQuaternion", this);
-    return { w: r.#w, x: r.#x, y: r.#y, z: r.#z };
+    return { w: r.#q[3]!, x: r.#q[0]!, y: r.#q[1]!, z: r.#q[2]! };
   }
 
   /**
@@ -415,7 +436,7 @@ export class Rotation {
     const F = "toQuaternionArray";
     const r = receiver(F, this);
     const code = order === undefined ? 0 : orderCode(F, "order", order);
-    return code === 1 ? [r.#w, r.#x, r.#y, r.#z] : [r.#x, r.#y, r.#z, r.#w];
+    return code === 1 ? [r.#q[3]!, r.#q[0]!, r.#q[1]!, r.#q[2]!] : [r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!];
   }
 
   /**
@@ -426,13 +447,7 @@ export class Rotation {
    */
   toMatrix(): Matrix3 {
     const r = receiver("toMatrix", this);
-    glue.rotation_to_matrix(r.#x, r.#y, r.#z, r.#w, 0);
-    const s = scratch();
-    return [
-      [s[0]!, s[1]!, s[2]!],
-      [s[3]!, s[4]!, s[5]!],
-      [s[6]!, s[7]!, s[8]!],
-    ];
+    return formulas.toRows(r.#q) as Matrix3;
   }
 
   /**
@@ -446,8 +461,10 @@ export class Rotation {
     const F = "toMatrixArray";
     const r = receiver(F, this);
     const code = layout === undefined ? 0 : layoutCode(F, "layout", layout);
-    glue.rotation_to_matrix(r.#x, r.#y, r.#z, r.#w, code);
-    return scratch().slice(0, 9);
+    formulas.toMatrix(r.#q, code);
+    const m = new Float64Array(9);
+    for (let k = 0; k < 9; k++) m[k] = out[k]!;
+    return m;
   }
 
   /**
@@ -460,7 +477,7 @@ export class Rotation {
   toAxisAngle(options?: AngleOptions): AxisAngle {
     const F = "toAxisAngle";
     const r = receiver(F, this);
-    glue.rotation_to_axis_angle(r.#x, r.#y, r.#z, r.#w, degreesFlag(F, options));
+    glue.rotation_to_axis_angle(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, degreesFlag(F, options));
     const s = scratch();
     return { axis: [s[0]!, s[1]!, s[2]!], angle: s[3]! };
   }
@@ -475,7 +492,7 @@ export class Rotation {
   toRotationVector(options?: AngleOptions): Vec3 {
     const F = "toRotationVector";
     const r = receiver(F, this);
-    glue.rotation_to_rotation_vector(r.#x, r.#y, r.#z, r.#w, degreesFlag(F, options));
+    glue.rotation_to_rotation_vector(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, degreesFlag(F, options));
     const s = scratch();
     return [s[0]!, s[1]!, s[2]!];
   }
@@ -496,9 +513,8 @@ export class Rotation {
     const r = receiver(F, this);
     const degrees = degreesFlag(F, options);
     const code = sequenceCode(F, "sequence", sequence);
-    glue.rotation_to_euler(r.#x, r.#y, r.#z, r.#w, code, degrees);
-    const s = scratch();
-    return { sequence, angles: [s[0]!, s[1]!, s[2]!], gimbalLock: s[3] === 1, lockDistance: s[4]! };
+    formulas.toEuler(r.#q, code, degrees);
+    return { sequence, angles: [out[0]!, out[1]!, out[2]!], gimbalLock: out[3] === 1, lockDistance: out[4]! };
   }
 
   /**
@@ -511,7 +527,9 @@ export class Rotation {
   compose(other: Rotation): Rotation {
     const F = "compose";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
-    glue.rotation_compose(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
+    const q = formulas.compose(a.#q, b.#q);
+    if (q !== null) return new Rotation(KEY, q);
+    glue.rotation_compose(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!);
     return fromScratch();
   }
 
@@ -524,7 +542,9 @@ export class Rotation {
    */
   inverse(): Rotation {
     const r = receiver("inverse", this);
-    glue.rotation_inverse(r.#x, r.#y, r.#z, r.#w);
+    const q = formulas.inverse(r.#q);
+    if (q !== null) return new Rotation(KEY, q);
+    glue.rotation_inverse(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!);
     return fromScratch();
   }
 
@@ -539,7 +559,9 @@ export class Rotation {
     const F = "apply";
     const r = receiver(F, this);
     readVector(F, "vector", vector);
-    if (glue.rotation_apply(r.#x, r.#y, r.#z, r.#w, read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
+    const v = formulas.apply(r.#q, read);
+    if (v !== null) return v as Vec3;
+    if (glue.rotation_apply(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
     const s = scratch();
     return [s[0]!, s[1]!, s[2]!];
   }
@@ -555,7 +577,9 @@ export class Rotation {
   difference(other: Rotation): Rotation {
     const F = "difference";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
-    glue.rotation_difference(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
+    const q = formulas.difference(a.#q, b.#q);
+    if (q !== null) return new Rotation(KEY, q);
+    glue.rotation_difference(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!);
     return fromScratch();
   }
 
@@ -570,7 +594,8 @@ export class Rotation {
     const F = "angleTo";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
     const degrees = degreesFlag(F, options);
-    return glue.rotation_angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, degrees);
+    if (formulas.angleTo(a.#q, b.#q, degrees)) return out[0]!;
+    return glue.rotation_angle_to(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!, degrees);
   }
 
   /**
@@ -619,7 +644,7 @@ export class Rotation {
     const F = "pow";
     const r = receiver(F, this);
     const e = readNumber(F, "exponent", exponent);
-    if (glue.rotation_pow(r.#x, r.#y, r.#z, r.#w, e) !== 0) throw failure(F);
+    if (glue.rotation_pow(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, e) !== 0) throw failure(F);
     return fromScratch();
   }
 
@@ -634,7 +659,7 @@ export class Rotation {
     const F = "equals";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
     const t = tolerance === undefined ? undefined : readNumber(F, "tolerance", tolerance);
-    const result = glue.rotation_equals(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, t);
+    const result = glue.rotation_equals(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!, t);
     if (result === 2) throw failure(F);
     return result === 1;
   }
@@ -647,7 +672,7 @@ export class Rotation {
    */
   toJSON(): Quaternion {
     const r = receiver("toJSON", this);
-    return { w: r.#w, x: r.#x, y: r.#y, z: r.#z };
+    return { w: r.#q[3]!, x: r.#q[0]!, y: r.#q[1]!, z: r.#q[2]! };
   }
 
   /**
@@ -658,7 +683,7 @@ export class Rotation {
    */
   toString(): string {
     const r = receiver("toString", this);
-    return `Rotation(w=${String(r.#w)}, x=${String(r.#x)}, y=${String(r.#y)}, z=${String(r.#z)})`;
+    return `Rotation(w=${String(r.#q[3]!)}, x=${String(r.#q[0]!)}, y=${String(r.#q[1]!)}, z=${String(r.#q[2]!)})`;
   }
 
   /**
@@ -687,6 +712,10 @@ export class Rotation {
 function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path: number): Rotation {
   const a = receiver(fn, self), b = rotationArgument(fn, "other", other);
   const time = readNumber(fn, "t", t);
+  if (path === 0) {
+    const q = formulas.slerp(held(a), held(b), time);
+    if (q !== null) return fromArray(q);
+  }
   parts(a, 0);
   parts(b, 4);
   const status = glue.rotation_interpolate(read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, time, path);
@@ -701,11 +730,34 @@ function readRows(fn: string, argument: string, value: unknown[]): void {
     throw makeError(false, `${fn}: ${argument} needs 3 numbers, got ${rows}`, "wrong-length");
   }
   for (let r = 0; r < 3; r++) {
-    const row = property(fn, `${argument}[${r}]`, value, r);
-    const name = `${argument}[${r}]`;
-    if (!isNumberArray(row)) throw wrongType(fn, name, "an array of 3 numbers", row);
-    if (lengthOf(fn, name, row) !== 3) throw wrongType(fn, name, "a row of 3 numbers", row);
-    readFixed(fn, name, "an array of 3 numbers", row, 3, 3 * r);
+    const row = element(fn, argument, value, r);
+    if (!isNumberArray(row)) throw wrongType(fn, `${argument}[${r}]`, "an array of 3 numbers", row);
+    if (lengthOf(fn, argument, row, r) !== 3) throw wrongType(fn, `${argument}[${r}]`, "a row of 3 numbers", row);
+    readFixed(fn, argument, "an array of 3 numbers", row, 3, 3 * r, r);
+  }
+}
+
+/**
+ * The common case of a matrix argument: three plain arrays of three numbers,
+ * read into `read[0…9]`. False for anything else (and for a Proxy that
+ * throws), which the full readers then read with their checks and messages.
+ */
+function plainRows(value: unknown): boolean {
+  if (!Array.isArray(value)) return false;
+  try {
+    if (value.length !== 3) return false;
+    for (let r = 0; r < 3; r++) {
+      const row: unknown = value[r];
+      if (!Array.isArray(row) || row.length !== 3) return false;
+      const a: unknown = row[0], b: unknown = row[1], c: unknown = row[2];
+      if (typeof a !== "number" || typeof b !== "number" || typeof c !== "number") return false;
+      read[3 * r] = a;
+      read[3 * r + 1] = b;
+      read[3 * r + 2] = c;
+    }
+    return true;
+  } catch {
+    return false;
   }
 }
 

@@ -60,12 +60,22 @@ function tally(name) {
   return tallies.get(name);
 }
 
-/** The formula's out[0…n] (when it answered) must have the core's bits. */
-function same(name, answered, expected, n, context) {
+/** An array of doubles, as a `Rotation` holds its quaternion (and as the formulas return). */
+const doubles = (values) => {
+  const a = [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5].slice(0, values.length);
+  values.forEach((v, k) => (a[k] = v));
+  return a;
+};
+
+/**
+ * The formula's answer (an array, or true for one in F.out; null, false: it
+ * declined) must have the core's bits in its first n numbers.
+ */
+function same(name, answer, expected, n, context) {
   const t = tally(name);
-  if (!answered) { t.declined++; return; }
+  if (answer === null || answer === false) { t.declined++; return; }
   t.answered++;
-  const got = F.out.slice(0, n);
+  const got = (answer === true ? F.out : answer.flat()).slice(0, n);
   assert.ok(expected !== null, `${name}(${context}): the formula answered ${show(got)} where the core fails`);
   for (let k = 0; k < n; k++) {
     if (!Object.is(got[k], expected[k])) {
@@ -75,53 +85,50 @@ function same(name, answered, expected, n, context) {
 }
 
 function checkRotation(a) {
-  same("inverse", F.inverse(...a), core.inverse(a), 4, a);
-  same("toMatrix", (F.toMatrix(...a, 0), true), core.toMatrix(a, 0), 9, a);
-  same("toMatrix column-major", (F.toMatrix(...a, 1), true), core.toMatrix(a, 1), 9, a);
+  const q = doubles(a);
+  same("inverse", F.inverse(q), core.inverse(a), 4, a);
+  same("toMatrix", (F.toMatrix(q, 0), true), core.toMatrix(a, 0), 9, a);
+  same("toMatrix column-major", (F.toMatrix(q, 1), true), core.toMatrix(a, 1), 9, a);
+  same("toRows", F.toRows(q), core.toMatrix(a, 0), 9, a);
   for (const s of ALL_SEQUENCES) {
     for (const degrees of [0, 1]) {
-      same(`toEuler`, (F.toEuler(...a, code(s), degrees), true), core.toEuler(a, code(s), degrees), 5, `${a} ${s} ${degrees}`);
+      same(`toEuler`, (F.toEuler(q, code(s), degrees), true), core.toEuler(a, code(s), degrees), 5, `${a} ${s} ${degrees}`);
     }
   }
 }
 
 function checkPair(a, b) {
-  same("compose", F.compose(...a, ...b), core.compose(a, b), 4, [a, b]);
-  same("difference", F.difference(...a, ...b), core.difference(a, b), 4, [a, b]);
+  const qa = doubles(a), qb = doubles(b);
+  same("compose", F.compose(qa, qb), core.compose(a, b), 4, [a, b]);
+  same("difference", F.difference(qa, qb), core.difference(a, b), 4, [a, b]);
   for (const degrees of [0, 1]) {
-    const angle = F.angleTo(...a, ...b, degrees);
-    const t = tally("angleTo");
-    if (Number.isNaN(angle)) t.declined++;
-    else {
-      t.answered++;
-      const expected = core.angleTo(a, b, degrees);
-      assert.ok(Object.is(angle, expected), `angleTo(${a}, ${b}, ${degrees}): formula ${show([angle])}, core ${show([expected])}`);
-    }
+    same("angleTo", F.angleTo(qa, qb, degrees), [core.angleTo(a, b, degrees)], 1, [a, b, degrees]);
   }
 }
 
 function checkSlerp(a, b, t) {
-  same("slerp", F.slerp(...a, ...b, t), core.slerp(a, b, t), 4, [a, b, t]);
+  same("slerp", F.slerp(doubles(a), doubles(b), t), core.slerp(a, b, t), 4, [a, b, t]);
 }
 
 function checkApply(a, v) {
-  same("apply", F.apply(...a, ...v), core.apply(a, v), 3, [a, v]);
+  same("apply", F.apply(doubles(a), new Float64Array(v)), core.apply(a, v), 3, [a, v]);
 }
 
 function checkFromQuaternion(x, y, z, w) {
-  same("fromQuaternion", F.fromQuaternion(x, y, z, w), core.fromQuaternion(x, y, z, w), 4, [x, y, z, w]);
+  const q = doubles([x, y, z, w]);
+  same("fromQuaternion", F.fromQuaternion(q) ? q : null, core.fromQuaternion(x, y, z, w), 4, [x, y, z, w]);
 }
 
 const TOLERANCES = [undefined, 0, 1e-15, 1e-3, -1, NaN, Infinity];
 function checkMatrix(m) {
   for (const tolerance of TOLERANCES) {
-    same("fromMatrix", F.fromMatrix(m, tolerance ?? F.DEFAULT_TOLERANCE), core.fromMatrix(m, tolerance), 4, [m, tolerance]);
+    same("fromMatrix", F.fromMatrix(new Float64Array(m), tolerance ?? F.DEFAULT_TOLERANCE), core.fromMatrix(m, tolerance), 4, [m, tolerance]);
   }
 }
 
 function checkEuler(c, angles) {
   for (const degrees of [0, 1]) {
-    same("fromEuler", F.fromEuler(c, ...angles, degrees), core.fromEuler(c, angles, degrees), 4, [c, angles, degrees]);
+    same("fromEuler", F.fromEuler(c, new Float64Array(angles), degrees), core.fromEuler(c, angles, degrees), 4, [c, angles, degrees]);
   }
 }
 
@@ -293,7 +300,7 @@ test("every formula has the core's bits on adversarial inputs", () => {
 });
 
 test("the formulas answer for ordinary inputs (the fast paths are taken)", () => {
-  for (const name of ["inverse", "toMatrix", "toEuler", "compose", "difference", "angleTo", "slerp", "apply",
+  for (const name of ["inverse", "toMatrix", "toRows", "toEuler", "compose", "difference", "angleTo", "slerp", "apply",
     "fromQuaternion", "fromMatrix", "fromEuler"]) {
     const t = tallies.get(name);
     assert.ok(t && t.answered > 1000, `${name}: answered ${t?.answered}, declined ${t?.declined}`);
@@ -301,9 +308,9 @@ test("the formulas answer for ordinary inputs (the fast paths are taken)", () =>
   // and for plain random unit inputs, always
   for (let i = 0; i < 1000; i++) {
     const a = held(...randomUnit()), b = held(...randomUnit());
-    assert.ok(F.compose(...a, ...b) && F.inverse(...a) && F.slerp(...a, ...b, rnd()) && F.apply(...a, 1, 2, 3));
-    assert.ok(!Number.isNaN(F.angleTo(...a, ...b, 0)) && F.fromMatrix(core.toMatrix(a, 0), 1e-6));
-    assert.ok(F.fromEuler(Math.floor(rnd() * 24), uniform(-4, 4), uniform(-4, 4), uniform(-4, 4), 0));
+    const qa = doubles(a), qb = doubles(b);
+    assert.ok(F.compose(qa, qb) && F.inverse(qa) && F.slerp(qa, qb, rnd()) && F.apply(qa, [1, 2, 3]) && F.angleTo(qa, qb, 0));
+    assert.ok(F.fromMatrix(core.toMatrix(a, 0), 1e-6) && F.fromEuler(Math.floor(rnd() * 24), [uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)], 0));
   }
 });
 
