@@ -2,8 +2,10 @@
 // new result object per call as an app makes (three.js: `new THREE.Quaternion()
 // .multiplyQuaternions(a, b)` and so on; this package: `a.compose(b)`), over the
 // same 1,024 inputs cycled. Columns interleaved: every rep times every column of
-// an op, in a rotating order; the result is the median of the reps. Nothing here
-// asserts a time.
+// an op, in a rotating order; the times are the medians of the reps, and the
+// ratio is the median of the reps' ratios (each rep times both libraries back to
+// back, so a change in the machine's load between reps cancels). CPU time of the
+// process, not wall-clock time. Nothing here asserts a time.
 //
 //   node bench/speed/objects.mjs [OUT.json] [--reps 21] [--only op,op]
 //   (or imported: measureObjects({ reps }) -> the same document)
@@ -216,11 +218,11 @@ const median = (xs) => {
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
 
-const BATCHES_PER_REP = 100; // one rep: 100 × 2,048 calls (about 4-40 ms per column)
+const BATCHES_PER_REP = 20; // one rep: 20 × 2,048 calls (about 1-10 ms per column)
 const WARMUP_BATCHES = 400;
 
 /** ns per call of each op for both libraries: medians over `reps` interleaved reps. */
-export function measureObjects(Rotation, { reps = 21, only = null, log = () => {} } = {}) {
+export function measureObjects(Rotation, { reps = 61, only = null, log = () => {} } = {}) {
   const d = inputs(Rotation);
   const ops = [];
   for (const op of OBJECT_OPS) {
@@ -238,7 +240,7 @@ export function measureObjects(Rotation, { reps = 21, only = null, log = () => {
       }
     }
     const [r, t] = times.map(median);
-    const ratio = r / t;
+    const ratio = median(times[0].map((x, k) => x / times[1][k]));
     const row = { key: op.key, label: op.label, target: op.target, rotations: r, three: t, ratio,
       met: ratio <= op.target, samples: { rotations: times[0], three: times[1] } };
     ops.push(row);
@@ -256,7 +258,7 @@ async function main() {
     return k >= 0 ? args[k + 1] : dflt;
   };
   const outPath = args[0] && !args[0].startsWith("--") ? args[0] : null;
-  const reps = Number(opt("--reps", "21"));
+  const reps = Number(opt("--reps", "61"));
   const only = opt("--only", null)?.split(",") ?? null;
   const { Rotation } = await import("../../pkg/dist/node.js");
   const loadBefore = loadavg();

@@ -79,6 +79,9 @@ const S6 = 1 / 6227020800, S7 = -1 / 1307674368000, S8 = 1 / 355687428096000;
 const C1 = 1 / 24, C2 = -1 / 720, C3 = 1 / 40320, C4 = -1 / 3628800, C5 = 1 / 479001600;
 const C6 = -1 / 87178291200, C7 = 1 / 20922789888000, C8 = -1 / 6402373705728000;
 
+/** s, c, −s, −c of one sinCos, for the quadrant to pick from. */
+const TURN: number[] = [0.5, 0.5, 0.5, 0.5];
+
 /** sinCos(n): the arguments at ANGLE[0…n], results at SIN[k] and COS[k]. */
 const ANGLE: number[] = [0.5, 0.5, 0.5];
 const SIN: number[] = [0.5, 0.5, 0.5];
@@ -96,21 +99,20 @@ function sinCos(n: number): void {
     const half = 0.5 * z;
     const w = 1 - half;
     const c = w + (1 - w - half + z * z * cp);
-    // the quadrant k mod 4: odd, and ≥ 2
-    const h = k * 0.5;
-    const odd = h + ROUNDING_MAGIC - ROUNDING_MAGIC !== h;
-    const quarter = k * 0.25;
-    const high = quarter - (quarter - 0.375 + ROUNDING_MAGIC - ROUNDING_MAGIC) > 0.375;
-    let sn = odd ? c : s, cs = odd ? -s : c;
-    if (high) (sn = -sn), (cs = -cs);
-    SIN[slot] = sn;
-    COS[slot] = cs;
+    // The quadrant k mod 4 (k is a whole number, |k| < 2²⁰) picks (s, c), (c, −s),
+    // (−s, −c) or (−c, s): the core's selects, here by index (no branch to mispredict).
+    const quadrant = (k | 0) & 3;
+    (TURN[0] = s), (TURN[1] = c), (TURN[2] = -s), (TURN[3] = -c);
+    SIN[slot] = TURN[quadrant]!;
+    COS[slot] = TURN[(quadrant + 1) & 3]!;
   }
 }
 
-const ATAN_C1 = 0.2679491924311227, ATAN_C2 = 0.5773502691896257, ATAN_C3 = 1.0;
-const ATAN_HI1 = 0.2617993877991494, ATAN_HI2 = 0.5235987755982988, ATAN_HI3 = Math.PI / 4;
-const ATAN_LO1 = 1.8752499114174e-17, ATAN_LO2 = 3.2330503585443845e-17, ATAN_LO3 = 3.061616997868383e-17;
+/** The breakpoints c = tan(jπ/12) and atan(c) as hi + lo. */
+const ATAN_C = [0.5, 0.2679491924311227, 0.5773502691896257, 1.0];
+const ATAN_HI = [0.5, 0.2617993877991494, 0.5235987755982988, Math.PI / 4];
+const ATAN_LO = [0.5, 1.8752499114174e-17, 3.2330503585443845e-17, 3.061616997868383e-17];
+(ATAN_C[0] = 0), (ATAN_HI[0] = 0), (ATAN_LO[0] = 0); // (arrays of doubles: the 0.5s above)
 const SWITCH0 = 0.13165249758739586, SWITCH1 = 0.41421356237309503, SWITCH2 = 0.7673269879789604;
 const FRAC_PI_2_LO = 6.123233995736766e-17;
 const PI_LO = 1.2246467991473532e-16;
@@ -134,11 +136,9 @@ function atan2(n: number): void {
     const y = Math.abs(sy), x = Math.abs(sx);
     const swap = y > x;
     const z = x === 0 && y === 0 ? 0 : swap ? x / y : y / x;
-    // atan_unit: the breakpoint nearest z
-    let c = 0, hi = 0, lo = 0;
-    if (z > SWITCH2) (c = ATAN_C3), (hi = ATAN_HI3), (lo = ATAN_LO3);
-    else if (z > SWITCH1) (c = ATAN_C2), (hi = ATAN_HI2), (lo = ATAN_LO2);
-    else if (z > SWITCH0) (c = ATAN_C1), (hi = ATAN_HI1), (lo = ATAN_LO1);
+    // atan_unit: the breakpoint nearest z (the core's selects, by index)
+    const j = (z > SWITCH0 ? 1 : 0) + (z > SWITCH1 ? 1 : 0) + (z > SWITCH2 ? 1 : 0);
+    const c = ATAN_C[j]!, hi = ATAN_HI[j]!, lo = ATAN_LO[j]!;
     const t = (z - c) / (1 + z * c);
     const u = t * t;
     const series = A3 + u * (A5 + u * (A7 + u * (A9 + u * (A11 + u * (A13 + u * (A15 + u * (A17 + u * A19)))))));
@@ -328,20 +328,6 @@ for (let code = 0; code < 24; code++) {
 /** Per axis, the next axis and the one after it, cyclically (no `%` on the way). */
 const NEXT = [1, 2, 0], AFTER_NEXT = [2, 0, 1];
 
-/** The quaternion being built: w, x, y, z. */
-const E: number[] = [0.5, 0.5, 0.5, 0.5];
-
-/** `q · (cos + sin·e_axis)` in place (`times_elementary`), the half angle's sine and cosine at slot k. */
-function timesElementary(axis: number, slot: number): void {
-  const s = SIN[slot]!, c = COS[slot]!;
-  const i = 1 + axis, j = 1 + NEXT[axis]!, k = 1 + AFTER_NEXT[axis]!;
-  const w = E[0]!, vi = E[i]!, vj = E[j]!, vk = E[k]!;
-  E[0] = w * c - vi * s;
-  E[i] = w * s + vi * c;
-  E[j] = vj * c + vk * s;
-  E[k] = vk * c - vj * s;
-}
-
 /**
  * `Rotation::from_euler` of the angles[0…3] (in the sequence's order; degrees
  * for `degrees` 1), canonical; null for non-finite or huge angles.
@@ -357,20 +343,33 @@ export function fromEuler(code: number, angles: ArrayLike<number>, degrees: numb
     ANGLE[k] = half;
   }
   sinCos(3);
-  const first = AXIS_A[code]!, second = AXIS_B[code]!, third = AXIS_C[code]!;
-  // elementary(first axis) times the other two; extrinsic: the third first.
-  (E[1] = 0), (E[2] = 0), (E[3] = 0);
-  if (code < 12) {
-    (E[0] = COS[0]!), (E[1 + first] = SIN[0]!);
-    timesElementary(second, 1);
-    timesElementary(third, 2);
-  } else {
-    (E[0] = COS[2]!), (E[1 + third] = SIN[2]!);
-    timesElementary(second, 1);
-    timesElementary(first, 0);
+  // euler_quaternion_lanes: elementary(first axis) times the other two (the
+  // extrinsic order: the third first), each `times_elementary`:
+  // w' = w c − v_i s, v_i' = w s + v_i c, v_j' = v_j c + v_k s, v_k' = v_k c − v_j s
+  // with (i, j, k) the axis and the two after it, cyclically.
+  const intrinsic = code < 12;
+  const a0 = intrinsic ? AXIS_A[code]! : AXIS_C[code]!, a1 = AXIS_B[code]!, a2 = intrinsic ? AXIS_C[code]! : AXIS_A[code]!;
+  const f0 = intrinsic ? 0 : 2, f2 = intrinsic ? 2 : 0;
+  const s0 = SIN[f0]!, c0 = COS[f0]!;
+  let w = c0, x = 0, y = 0, z = 0;
+  if (a0 === 0) x = s0;
+  else if (a0 === 1) y = s0;
+  else z = s0;
+  for (let step = 0; step < 2; step++) {
+    const axis = step === 0 ? a1 : a2, slot = step === 0 ? 1 : f2;
+    const s = SIN[slot]!, c = COS[slot]!;
+    let nw: number, nx: number, ny: number, nz: number;
+    if (axis === 0) {
+      (nw = w * c - x * s), (nx = w * s + x * c), (ny = y * c + z * s), (nz = z * c - y * s);
+    } else if (axis === 1) {
+      (nw = w * c - y * s), (ny = w * s + y * c), (nz = z * c + x * s), (nx = x * c - z * s);
+    } else {
+      (nw = w * c - z * s), (nz = w * s + z * c), (nx = x * c + y * s), (ny = y * c - x * s);
+    }
+    (w = nw), (x = nx), (y = ny), (z = nz);
   }
   const q = quaternion();
-  (q[0] = E[1]!), (q[1] = E[2]!), (q[2] = E[3]!), (q[3] = E[0]!);
+  (q[0] = x), (q[1] = y), (q[2] = z), (q[3] = w);
   return finish(q, false) ? q : null;
 }
 

@@ -48,6 +48,19 @@ const ROTATIONS_EXPECTED = "an array of Rotation objects or of numbers (x,y,z,w 
 const ORDER = ["order"] as const;
 const MATRIX_OPTIONS = ["layout", "orthonormalize", "tolerance"] as const;
 
+/** The last sequence name and its code: an app converts with one sequence, mostly. */
+let lastSequence: unknown = "ZYX";
+let lastSequenceCode = -1;
+
+/** `sequenceCode`, remembering the last name. */
+function sequenceOf(fn: string, sequence: unknown): number {
+  if (sequence === lastSequence && lastSequenceCode >= 0) return lastSequenceCode;
+  const code = sequenceCode(fn, "sequence", sequence);
+  lastSequence = sequence;
+  lastSequenceCode = code;
+  return code;
+}
+
 /** Only this module may call the constructor. */
 const KEY: unique symbol = Symbol("Rotation");
 
@@ -356,8 +369,8 @@ export class Rotation {
    */
   static fromEuler(sequence: Sequence, angles: Vec3Like, options?: AngleOptions): Rotation {
     const F = "fromEuler";
-    const degrees = degreesFlag(F, options);
-    const code = sequenceCode(F, "sequence", sequence);
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
+    const code = sequenceOf(F, sequence);
     readVector(F, "angles", angles);
     const q = formulas.fromEuler(code, read, degrees);
     if (q !== null) return new Rotation(KEY, q);
@@ -511,8 +524,8 @@ export class Rotation {
   toEuler(sequence: Sequence, options?: AngleOptions): Euler {
     const F = "toEuler";
     const r = receiver(F, this);
-    const degrees = degreesFlag(F, options);
-    const code = sequenceCode(F, "sequence", sequence);
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
+    const code = sequenceOf(F, sequence);
     formulas.toEuler(r.#q, code, degrees);
     return { sequence, angles: [out[0]!, out[1]!, out[2]!], gimbalLock: out[3] === 1, lockDistance: out[4]! };
   }
