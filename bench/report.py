@@ -4,12 +4,13 @@
     bench/.venv/bin/python bench/report.py [--out bench/out] [--started EPOCH_SECONDS]
 
 Reads accuracy.json (bench/accuracy/evaluate.py), speed-node.json
-(bench/speed/node.mjs) and speed-native.json (bench/native), measures the bundle
-sizes, writes BENCHMARKS.md at the repository root, replaces the text between
-``<!-- bench:begin -->`` and ``<!-- bench:end -->`` in README.md with the headline
-numbers, and prints a short summary. It judges the targets of issue 6 (met / not
-met, with the measured ratio); it asserts nothing and always exits 0 when the
-inputs exist.
+(bench/speed/node.mjs), speed-objects.json (bench/speed/objects.mjs: the object API
+against three.js, per call), speed-native.json (bench/native) and sizes.json
+(bench/size.mjs: what a browser downloads), writes BENCHMARKS.md at the repository
+root, replaces the text between ``<!-- bench:begin -->`` and ``<!-- bench:end -->``
+in README.md with the headline numbers, and prints a short summary. It judges the
+targets of issues 6 and 11 (met / not met, with the measured ratio); it asserts
+nothing and always exits 0 when the inputs exist.
 """
 
 from __future__ import annotations
@@ -180,28 +181,27 @@ def versions(acc):
 # bundle size
 
 
-def gz(path):
-    return len(gzip.compress(path.read_bytes(), compresslevel=9, mtime=0))
+SIZE_TITLES = {
+    "rotations": "rotations: main entry JS (esbuild, minified, every export kept) + SIMD wasm",
+    "three": "three.js: a small app using `Quaternion`, `Euler`, `Matrix4`, `Vector3`, "
+             "imported from `\"three\"` (esbuild, minified, tree-shaken)",
+    "three (src/math modules)": "three.js: the same app importing `three/src/math/*.js` "
+                                "(the least of three.js a bundler can ship)",
+    "gl-matrix": "gl-matrix: the same app with `quat`, `mat3`, `mat4`, `vec3` (esbuild, minified, tree-shaken)",
+}
 
 
-def bundle():
+def bundle(sizes):
+    """[(what, raw bytes, gzip bytes)] from bench/size.mjs's document."""
+    if not sizes:
+        return []
     rows = []
-    web = ROOT / "pkg" / "web"
-    ours = [web / "rotations_bg.wasm", web / "rotations.js"]
-    if all(p.exists() for p in ours):
-        rows.append(("rotations: `pkg/web/rotations_bg.wasm` + `rotations.js` (glue)",
-                     sum(p.stat().st_size for p in ours), sum(gz(p) for p in ours)))
-    glm = ROOT / "node_modules" / "gl-matrix" / "gl-matrix-min.js"
-    if glm.exists():
-        rows.append(("gl-matrix: `gl-matrix-min.js` (the whole library, minified)", glm.stat().st_size, gz(glm)))
-    three = [ROOT / "node_modules" / "three" / "build" / n for n in ("three.core.js", "three.module.js")]
-    three_min = [ROOT / "node_modules" / "three" / "build" / n for n in ("three.core.min.js", "three.module.min.js")]
-    if all(p.exists() for p in three_min):
-        rows.append(("three.js: `three.core.min.js` + `three.module.min.js`",
-                     sum(p.stat().st_size for p in three_min), sum(gz(p) for p in three_min)))
-    elif all(p.exists() for p in three):
-        rows.append(("three.js: `three.core.js` + `three.module.js` (the whole engine; the npm package ships no minified build)",
-                     sum(p.stat().st_size for p in three), sum(gz(p) for p in three)))
+    for r in sizes["rows"]:
+        title = SIZE_TITLES.get(r["name"], r["name"])
+        if r["name"] == "rotations" and "parts" in r:
+            p = r["parts"]
+            title += f" (JS {p['js']['raw']:,} B / {p['js']['gzip']:,} B gz, wasm {p['wasm']['raw']:,} B / {p['wasm']['gzip']:,} B gz)"
+        rows.append((f"{title} {r.get('version', '')}".strip(), r["raw"], r["gzip"]))
     return rows
 
 
@@ -342,6 +342,32 @@ def node_section(speed_node, speed_native):
     return "\n".join(lines)
 
 
+def objects_table(objects):
+    rows = []
+    for op in objects["ops"]:
+        rows.append([op["label"], ns(op["rotations"]), ns(op["three"]), f"{op['ratio']:.2f}×",
+                     f"≤ {op['target']:g}×", "met" if op["met"] else "**not met**"])
+    return table(["operation", "rotations (ns/call)", "three.js (ns/call)", "ratio", "target", "status"], rows)
+
+
+def objects_section(objects):
+    lines = [objects_table(objects), ""]
+    lines.append(table(["operation", "rotations", "three.js"],
+                       [[op["label"], op["rotations_call"], op["three_call"]] for op in objects["ops"]
+                        if op.get("rotations_call")]))
+    lines.append("")
+    lines.append(f"One Node {objects['node']} process loads both (three.js r{objects['three']}); {objects['inputs']:,} "
+                 "random unit quaternions, rows, vectors and ZYX angles, cycled, with a new result object per "
+                 "call that the loop keeps (as an app keeps what it computes: a result that escapes nowhere "
+                 "would let V8 remove three.js's allocation altogether). Each rep times "
+                 f"{objects['calls_per_batch'] * objects['batches_per_rep']:,} calls of one library then the "
+                 "other (in alternating order), after a warm-up; CPU time of the process (user + system), not "
+                 f"wall-clock time. The times are the medians of {objects['reps']} reps; the ratio is the median "
+                 "of the reps' ratios (rotations over three.js: below 1, this package is faster). Targets "
+                 "(issue 11): each ≤ 2× three.js's time, ≤ 1× for the Euler, matrix and slerp operations.")
+    return "\n".join(lines)
+
+
 def native_section(speed_native, speed_node):
     cols = speed_native["columns"]
     lines = []
@@ -372,6 +398,20 @@ def native_section(speed_native, speed_node):
                  "wasm / native: the Node zero-copy batch API's (WasmArray) time over the native "
                  "kernel's (below 1.5: within issue 6's target).")
     return "\n".join(lines)
+
+
+def object_targets(objects):
+    """[(target, measured, met)] for issue 11's per-call table."""
+    if not objects:
+        return []
+    out = []
+    for bound in sorted({op["target"] for op in objects["ops"]}):
+        ops = [op for op in objects["ops"] if op["target"] == bound]
+        out.append((f"object API vs three.js, ns per call, a new object per call: ≤ {bound:g}× for "
+                    + ", ".join(op["label"] for op in ops),
+                    "; ".join(f"{op['label']} {op['ratio']:.2f}×{'' if op['met'] else ' ✗'}" for op in ops),
+                    all(op["met"] for op in ops)))
+    return out
 
 
 def targets(acc, speed_node, speed_native):
@@ -435,9 +475,20 @@ def targets(acc, speed_node, speed_native):
     return out
 
 
-def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date):
+def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, objects=None):
     lines = [f"Measured by `{COMMAND}` on {date}; the full tables, the machine and the method are in "
              "[BENCHMARKS.md](BENCHMARKS.md) (rewritten, with this section, by every run).", ""]
+    if objects:
+        lines.append("The object API against three.js, ns per call in one Node process, a new object per call "
+                     "(CPU time, medians):")
+        lines.append("")
+        lines.append(objects_table(objects))
+        lines.append("")
+    if bundle_rows:
+        lines.append("What a browser downloads (bytes):")
+        lines.append("")
+        lines.append(table(["what", "raw", "gzip -9"], [[n, f"{r:,}", f"{g:,}"] for n, r, g in bundle_rows]))
+        lines.append("")
     lines.append("Issue 6's targets:")
     lines.append("")
     lines.append(table(["target", "measured", "status"],
@@ -484,9 +535,6 @@ def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date):
             rows.append(row)
         lines.append(table(["operation", f"batch, N = {small['n']:,}", "fastest peer",
                             f"batch, N = {big['n']:,}", "fastest peer"], rows))
-    if bundle_rows:
-        lines.append("")
-        lines.append("Bundle, gzip -9: " + "; ".join(f"{name.split(':')[0]} {g:,} B" for name, _, g in bundle_rows) + ".")
     return "\n".join(lines)
 
 
@@ -502,13 +550,15 @@ def main(argv=None):
         return json.loads(p.read_text(encoding="utf-8")) if p.exists() else None
 
     acc, speed_node, speed_native = load("accuracy.json"), load("speed-node.json"), load("speed-native.json")
+    objects, sizes = load("speed-objects.json"), load("sizes.json")
     now = dt.datetime.now(dt.timezone.utc)
     date = now.strftime("%Y-%m-%d %H:%M UTC")
     elapsed = time.time() - args.started if args.started else None
     mach = machine()
     vers = versions(acc) if acc else {}
-    bundle_rows = bundle()
+    bundle_rows = bundle(sizes)
     goals = targets(acc, speed_node, speed_native)
+    goals11 = object_targets(objects)
 
     doc = ["# Benchmarks", "",
            f"Written by `{COMMAND}` (bench/run.sh) on {date}"
@@ -525,9 +575,17 @@ def main(argv=None):
                                        if k in vers)],
                ["ground truth", f"mpmath {vers.get('mpmath', '?')}"],
            ]), "",
+           "## Issue 11 targets", "",
+           table(["target", "measured", "status"], [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals11])
+           if goals11 else "(no per-call measurement: bench/out/speed-objects.json is missing)", "",
            "## Issue 6 targets", "",
            table(["target", "measured", "status"], [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals]),
            ""]
+    if objects:
+        doc += ["## Object API vs three.js, per call", "",
+                "bench/speed/objects.mjs.", "",
+                load_note(objects, "per-call"), "",
+                objects_section(objects), ""]
     if acc:
         doc += ["## Accuracy", "",
                 f"{acc['cases']} cases (bench/accuracy/generate.py: random and adversarial inputs, exact answers "
@@ -560,7 +618,9 @@ def main(argv=None):
                 load_note(speed_native, "native"), "",
                 native_section(speed_native, speed_node), ""]
     if bundle_rows:
-        doc += ["## Bundle size", "",
+        doc += ["## What a browser downloads", "",
+                f"bench/size.mjs: each bundled by {sizes['bundler']} for browsers (ESM, minified), raw and "
+                "gzip -9 bytes.", "",
                 table(["what", "raw", "gzip -9"], [[n, f"{r:,} B", f"{g:,} B"] for n, r, g in bundle_rows]), ""]
     doc += ["## Reproduce", "",
             "```sh",
@@ -578,13 +638,13 @@ def main(argv=None):
         if begin in text and end in text:
             head, rest = text.split(begin, 1)
             _, tail = rest.split(end, 1)
-            section = readme_section(acc, speed_node, speed_native, bundle_rows, goals, date)
+            section = readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, objects)
             readme.write_text(head + begin + "\n" + section + "\n" + end + tail, encoding="utf-8")
 
     # the short summary
     print()
     print(f"== make bench: {date}" + (f", {elapsed / 60:.1f} min" if elapsed else "") + " ==")
-    for t, m, ok in goals:
+    for t, m, ok in goals11 + goals:
         print(f"[{'met' if ok else 'NOT MET'}] {t}\n    {m}")
     if acc:
         for lib in [l["name"] for l in acc["libraries"]]:

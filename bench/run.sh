@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 started=$(date +%s)
-[ -f pkg/node/index.js ] || { echo "bench: pkg/ is not built; run make bench (or make pkg) first" >&2; exit 1; }
+[ -f pkg/dist/node.js ] || { echo "bench: pkg/ is not built; run make bench (or make pkg) first" >&2; exit 1; }
 
 bench/setup.sh
 
@@ -38,6 +38,10 @@ step "accuracy: errors against the truth (mpmath)"
 
 step "speed in Node (N = $sizes)"
 node bench/speed/node.mjs "$out/speed-node.json" --sizes "$sizes" --reps-small "$reps_small" --reps-large "$reps_large"
+step "the object API against three.js, per call (one process)"
+node bench/speed/objects.mjs "$out/speed-objects.json"
+step "what a browser downloads"
+node bench/size.mjs "$out/sizes.json"
 step "speed natively (N = $sizes)"
 "$native" speed "$out/speed-native.json" --sizes "$sizes" --reps-small "$reps_small" --reps-large "$reps_large"
 

@@ -1,4 +1,4 @@
-// Accuracy adapters in Node: this package's object API and batch API (pkg/node),
+// Accuracy adapters in Node: this package's object API and batch API (pkg/dist/node.js),
 // three.js and gl-matrix (float64 mode). Reads bench/out/cases.json, writes
 // bench/out/acc-<library>.json with one result per case:
 //
@@ -19,7 +19,7 @@ import { readFileSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
-import * as rotations from "../../pkg/node/index.js";
+import * as rotations from "../../pkg/dist/node.js";
 import * as THREE from "three";
 import { glMatrix, mat3, quat } from "gl-matrix";
 
@@ -51,49 +51,43 @@ const byAxis = (seq, angles) => {
 const inSequence = (seq, o) => [o[seq[0].toLowerCase()], o[seq[1].toLowerCase()], o[seq[2].toLowerCase()]];
 
 // ---------------------------------------------------------------------------
-// this package, object API: one Rotation per case, freed afterwards
+// this package, object API: one Rotation per case (plain JS values: nothing to free)
 
 function rotationsObject(c) {
   const { Rotation } = rotations;
-  const made = [];
-  const keep = (r) => (made.push(r), r);
   const i = c.input;
-  try {
-    switch (c.operation) {
-      case "quaternion_to_matrix":
-        return ["m_row", flatRows(keep(Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] })).toMatrix())];
-      case "matrix_to_quaternion": {
-        const q = keep(Rotation.fromMatrix(rows(i))).toQuaternion();
-        return ["q_wxyz", [q.w, q.x, q.y, q.z]];
-      }
-      case "matrix_to_axis_angle": {
-        const a = keep(Rotation.fromMatrix(rows(i))).toAxisAngle();
-        return ["aa", [...a.axis, a.angle]];
-      }
-      case "quaternion_to_axis_angle": {
-        const a = keep(Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] })).toAxisAngle();
-        return ["aa", [...a.axis, a.angle]];
-      }
-      case "matrix_to_euler":
-        return [`eul:${c.sequence}`, keep(Rotation.fromMatrix(rows(i))).toEuler(c.sequence).angles];
-      case "quaternion_to_euler":
-        return [`eul:${c.sequence}`,
-          keep(Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] })).toEuler(c.sequence).angles];
-      case "euler_to_quaternion": {
-        const q = keep(Rotation.fromEuler(c.sequence, i)).toQuaternion();
-        return ["q_wxyz", [q.w, q.x, q.y, q.z]];
-      }
-      case "slerp": {
-        const a = keep(Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] }));
-        const b = keep(Rotation.fromQuaternion({ w: i[4], x: i[5], y: i[6], z: i[7] }));
-        const q = keep(a.slerp(b, i[8])).toQuaternion();
-        return ["q_wxyz", [q.w, q.x, q.y, q.z]];
-      }
+  switch (c.operation) {
+    case "quaternion_to_matrix":
+      return ["m_row", flatRows(Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] }).toMatrix())];
+    case "matrix_to_quaternion": {
+      const q = Rotation.fromMatrix(rows(i)).toQuaternion();
+      return ["q_wxyz", [q.w, q.x, q.y, q.z]];
     }
-    return NA;
-  } finally {
-    for (const r of made) r.free();
+    case "matrix_to_axis_angle": {
+      const a = Rotation.fromMatrix(rows(i)).toAxisAngle();
+      return ["aa", [...a.axis, a.angle]];
+    }
+    case "quaternion_to_axis_angle": {
+      const a = Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] }).toAxisAngle();
+      return ["aa", [...a.axis, a.angle]];
+    }
+    case "matrix_to_euler":
+      return [`eul:${c.sequence}`, Rotation.fromMatrix(rows(i)).toEuler(c.sequence).angles];
+    case "quaternion_to_euler":
+      return [`eul:${c.sequence}`,
+        Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] }).toEuler(c.sequence).angles];
+    case "euler_to_quaternion": {
+      const q = Rotation.fromEuler(c.sequence, i).toQuaternion();
+      return ["q_wxyz", [q.w, q.x, q.y, q.z]];
+    }
+    case "slerp": {
+      const a = Rotation.fromQuaternion({ w: i[0], x: i[1], y: i[2], z: i[3] });
+      const b = Rotation.fromQuaternion({ w: i[4], x: i[5], y: i[6], z: i[7] });
+      const q = a.slerp(b, i[8]).toQuaternion();
+      return ["q_wxyz", [q.w, q.x, q.y, q.z]];
+    }
   }
+  return NA;
 }
 
 // ---------------------------------------------------------------------------

@@ -138,7 +138,9 @@ const wasmArrays = (precision) => (op, d) => {
   return () => { run(); return (sink = out.array); };
 };
 
-// This package's object API, per element: create, call, free.
+// This package's object API, per element: a Rotation made from the flat input
+// and the call (nothing to free: a Rotation is a plain JS value). The per-call
+// comparison with three.js, a new object per call, is bench/speed/objects.mjs.
 function objectApi(op, d) {
   const { Rotation } = rotations;
   const { q, q2, m, v, e } = d.f64;
@@ -147,46 +149,33 @@ function objectApi(op, d) {
   const quatAt = (a, i) => Rotation.fromQuaternion([a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]]);
   switch (op) {
     case "q2m": return () => {
-      for (let i = 0; i < n; i++) { const r = quatAt(q, i); out.set(r.toMatrixArray(), 9 * i); r.free(); }
+      for (let i = 0; i < n; i++) out.set(quatAt(q, i).toMatrixArray(), 9 * i);
       return out;
     };
     case "m2q": return () => {
-      for (let i = 0; i < n; i++) {
-        const r = Rotation.fromMatrix(m.subarray(9 * i, 9 * i + 9));
-        out.set(r.toQuaternionArray(), 4 * i); r.free();
-      }
+      for (let i = 0; i < n; i++) out.set(Rotation.fromMatrix(m.subarray(9 * i, 9 * i + 9)).toQuaternionArray(), 4 * i);
       return out;
     };
     case "qmul": return () => {
-      for (let i = 0; i < n; i++) {
-        const a = quatAt(q, i), b = quatAt(q2, i), c = a.compose(b);
-        out.set(c.toQuaternionArray(), 4 * i); a.free(); b.free(); c.free();
-      }
+      for (let i = 0; i < n; i++) out.set(quatAt(q, i).compose(quatAt(q2, i)).toQuaternionArray(), 4 * i);
       return out;
     };
     case "rotate": return () => {
-      for (let i = 0; i < n; i++) {
-        const r = quatAt(q, i);
-        out.set(r.apply([v[3 * i], v[3 * i + 1], v[3 * i + 2]]), 3 * i); r.free();
-      }
+      for (let i = 0; i < n; i++) out.set(quatAt(q, i).apply([v[3 * i], v[3 * i + 1], v[3 * i + 2]]), 3 * i);
       return out;
     };
     case "slerp": return () => {
-      for (let i = 0; i < n; i++) {
-        const a = quatAt(q, i), b = quatAt(q2, i), c = a.slerp(b, T);
-        out.set(c.toQuaternionArray(), 4 * i); a.free(); b.free(); c.free();
-      }
+      for (let i = 0; i < n; i++) out.set(quatAt(q, i).slerp(quatAt(q2, i), T).toQuaternionArray(), 4 * i);
       return out;
     };
     case "e2q": return () => {
       for (let i = 0; i < n; i++) {
-        const r = Rotation.fromEuler("ZYX", [e[3 * i], e[3 * i + 1], e[3 * i + 2]]);
-        out.set(r.toQuaternionArray(), 4 * i); r.free();
+        out.set(Rotation.fromEuler("ZYX", [e[3 * i], e[3 * i + 1], e[3 * i + 2]]).toQuaternionArray(), 4 * i);
       }
       return out;
     };
     case "q2e": return () => {
-      for (let i = 0; i < n; i++) { const r = quatAt(q, i); out.set(r.toEuler("ZYX").angles, 3 * i); r.free(); }
+      for (let i = 0; i < n; i++) out.set(quatAt(q, i).toEuler("ZYX").angles, 3 * i);
       return out;
     };
   }
@@ -608,7 +597,7 @@ async function main() {
     peers = JSON.parse(readFileSync(peerPath, "utf8"));
     rmSync(peerPath);
   }
-  rotations = await import("../../pkg/node/index.js");
+  rotations = await import("../../pkg/dist/node.js");
   const agreement = check(log);
   const results = measureAll(COLUMNS.filter((c) => c.group === "rotations"));
   if (peers) {

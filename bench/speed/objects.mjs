@@ -242,13 +242,15 @@ export function measureObjects(Rotation, { reps = 61, only = null, log = () => {
     const [r, t] = times.map(median);
     const ratio = median(times[0].map((x, k) => x / times[1][k]));
     const row = { key: op.key, label: op.label, target: op.target, rotations: r, three: t, ratio,
-      met: ratio <= op.target, samples: { rotations: times[0], three: times[1] } };
+      met: ratio <= op.target, rotations_call: op.rotations, three_call: op.three,
+      samples: { rotations: times[0], three: times[1] } };
     ops.push(row);
     log(`object API ${op.label}: rotations ${r.toFixed(1)} ns, three.js ${t.toFixed(1)} ns, ` +
       `ratio ${ratio.toFixed(2)} (target ≤ ${op.target}×: ${row.met ? "met" : "not met"})`);
   }
   if (!Number.isFinite(sink)) log("(sink is not finite)");
-  return { node: process.version, three: THREE.REVISION, reps, calls_per_batch: CALLS, inputs: COUNT, ops };
+  return { node: process.version, three: THREE.REVISION, reps, calls_per_batch: CALLS,
+    batches_per_rep: BATCHES_PER_REP, inputs: COUNT, ops };
 }
 
 async function main() {

@@ -119,35 +119,36 @@ const PI_LO = 1.2246467991473532e-16;
 const A3 = -1 / 3, A5 = 1 / 5, A7 = -1 / 7, A9 = 1 / 9, A11 = -1 / 11, A13 = 1 / 13, A15 = -1 / 15;
 const A17 = 1 / 17, A19 = -1 / 19;
 
-/** atan2(n): the arguments at Y[0…n], X[0…n]; results at ATAN[k] and NEARER[k]. */
+/** The angle from the nearer axis of the last firstQuadrant (its `atan_unit`). */
+const NEARER: number[] = [0.5];
+/** toEuler's three atan2s: arguments at Y[k], X[k], results at ATAN[k]. */
 const Y: number[] = [0.5, 0.5, 0.5];
 const X: number[] = [0.5, 0.5, 0.5];
 const ATAN: number[] = [0.5, 0.5, 0.5];
-const NEARER: number[] = [0.5, 0.5, 0.5];
 
 /**
- * `atan2_lanes` of Y[k], X[k] (finite) to ATAN[k], for k < n, and the angle of
- * |Y[k]|, |X[k]| from the nearer axis to NEARER[k] (`first_quadrant_atan2_lanes`,
- * whose angle ATAN[k] also is for y, x ≥ +0).
+ * `first_quadrant_atan2_lanes`: atan2(y, x) for finite y, x ≥ +0, and the
+ * angle from the nearer axis (atan2(min, max)) to NEARER[0].
  */
-function atan2(n: number): void {
-  for (let slot = 0; slot < n; slot++) {
-    const sy = Y[slot]!, sx = X[slot]!;
-    const y = Math.abs(sy), x = Math.abs(sx);
-    const swap = y > x;
-    const z = x === 0 && y === 0 ? 0 : swap ? x / y : y / x;
-    // atan_unit: the breakpoint nearest z (the core's selects, by index)
-    const j = (z > SWITCH0 ? 1 : 0) + (z > SWITCH1 ? 1 : 0) + (z > SWITCH2 ? 1 : 0);
-    const c = ATAN_C[j]!, hi = ATAN_HI[j]!, lo = ATAN_LO[j]!;
-    const t = (z - c) / (1 + z * c);
-    const u = t * t;
-    const series = A3 + u * (A5 + u * (A7 + u * (A9 + u * (A11 + u * (A13 + u * (A15 + u * (A17 + u * A19)))))));
-    const nearer = hi + (lo + (t + t * u * series));
-    NEARER[slot] = nearer;
-    let a = swap ? FRAC_PI_2 - nearer + FRAC_PI_2_LO : nearer;
-    if (signBit(sx)) a = PI - a + PI_LO;
-    ATAN[slot] = signBit(sy) ? -a : a;
-  }
+function firstQuadrant(y: number, x: number): number {
+  const swap = y > x;
+  const z = x === 0 && y === 0 ? 0 : swap ? x / y : y / x;
+  // atan_unit: the breakpoint nearest z (the core's selects, by index)
+  const j = (z > SWITCH0 ? 1 : 0) + (z > SWITCH1 ? 1 : 0) + (z > SWITCH2 ? 1 : 0);
+  const c = ATAN_C[j]!;
+  const t = (z - c) / (1 + z * c);
+  const u = t * t;
+  const series = A3 + u * (A5 + u * (A7 + u * (A9 + u * (A11 + u * (A13 + u * (A15 + u * (A17 + u * A19)))))));
+  const nearer = ATAN_HI[j]! + (ATAN_LO[j]! + (t + t * u * series));
+  NEARER[0] = nearer;
+  return swap ? FRAC_PI_2 - nearer + FRAC_PI_2_LO : nearer;
+}
+
+/** `atan2_lanes` for finite y and x. */
+function atan2(y: number, x: number): number {
+  let a = firstQuadrant(Math.abs(y), Math.abs(x));
+  if (signBit(x)) a = PI - a + PI_LO;
+  return signBit(y) ? -a : a;
 }
 
 // ---------------------------------------------------------------------------
@@ -227,9 +228,8 @@ export function angleTo(a: number[], b: number[], degrees: number): boolean {
   else return false; // norm::norm rescales
   const aw2 = Math.abs(w);
   if (!(aw2 < Infinity && n < Infinity)) return false;
-  (Y[0] = n), (X[0] = aw2);
-  atan2(1);
-  let angle = 2 * ATAN[0]!;
+  let angle = 2 * firstQuadrant(n, aw2); // atan2 of two numbers ≥ +0
+
   if (angle > PI) angle = PI;
   out[0] = degrees === 1 ? angle * DEGREES_PER_RADIAN : angle;
   return true;
@@ -399,10 +399,16 @@ function intrinsicAngles(q: number[], i: number, j: number, k: number, zeroFirst
   }
   const outer = Math.sqrt(a * a + b * b);
   const inner = Math.sqrt(c * c + d * d);
+  // The three atan2s in one loop: one copy of atan2 for V8 to inline, no
+  // number passed to a call (the first, of two numbers ≥ +0, is
+  // first_quadrant_atan2's angle).
   (Y[0] = inner), (X[0] = outer), (Y[1] = b), (X[1] = a), (Y[2] = d), (X[2] = c);
-  atan2(3);
-  const middle = 2 * ATAN[0]!, distance = 2 * NEARER[0]!;
-  const p = ATAN[1]!, m = ATAN[2]!;
+  let distance = 0;
+  for (let slot = 0; slot < 3; slot++) {
+    ATAN[slot] = atan2(Y[slot]!, X[slot]!);
+    if (slot === 0) distance = 2 * NEARER[0]!;
+  }
+  const middle = 2 * ATAN[0]!, p = ATAN[1]!, m = ATAN[2]!;
   const nearZeroMiddle = inner <= outer;
   let first: number, third: number;
   if (distance <= LOCK) {
@@ -461,9 +467,7 @@ export function slerp(a: number[], b: number[], t: number): number[] | null {
   const sum = sx * sx + sy * sy + sz * sz + sw * sw;
   if (!(difference > SAFE_MIN && difference < SAFE_MAX && sum > SAFE_MIN && sum < SAFE_MAX)) return null;
   const d = Math.sqrt(difference), e = Math.sqrt(sum);
-  (Y[0] = d), (X[0] = e);
-  atan2(1);
-  const omega = 2 * ATAN[0]!;
+  const omega = 2 * firstQuadrant(d, e);
   const total = difference + sum;
   const sinOmega = (2 * d * e) / total;
   const cosOmega = (sum - difference) / total;

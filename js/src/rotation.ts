@@ -290,39 +290,11 @@ export class Rotation {
    * Rotation.fromMatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]); // 90° about z
    */
   static fromMatrix(matrix: Matrix3 | ArrayLike<number> | readonly (readonly number[])[], options?: MatrixOptions): Rotation {
-    const F = "fromMatrix";
-    let orthonormalize = 0, tolerance: number | undefined, layout = -1;
-    if (options !== undefined) {
-      const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
-      orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
-      tolerance = numberOption(F, o, "tolerance");
-      const layoutName = stringOption(F, o, "layout");
-      if (layoutName !== undefined) layout = layoutCode(F, "options.layout", layoutName);
+    if (options === undefined && plainRows(matrix, ROWS)) {
+      const q = formulas.fromMatrix(ROWS, formulas.DEFAULT_TOLERANCE);
+      if (q !== null) return new Rotation(KEY, q);
     }
-    if (layout < 0 && plainRows(matrix)) {
-      // three rows of three numbers, read
-    } else if (isArrayOfObjects(F, "matrix", matrix)) {
-      if (layout >= 0) {
-        throw makeError(
-          false,
-          `${F}: option "layout" does not apply here: a nested matrix is always three rows; layout is for 9 flat numbers`,
-          "inapplicable-option",
-        );
-      }
-      readRows(F, "matrix", matrix);
-    } else {
-      readFixed(F, "matrix", MATRIX_EXPECTED, matrix, 9);
-      if (layout === 1) transposeRead();
-    }
-    const q = formulas.fromMatrix(read, tolerance ?? formulas.DEFAULT_TOLERANCE);
-    if (q !== null) return new Rotation(KEY, q);
-    const status = glue.rotation_from_matrix(
-      read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, read[8]!,
-      orthonormalize,
-      tolerance,
-    );
-    if (status !== 0) throw failure(F);
-    return fromScratch();
+    return fromMatrixRead(matrix, options);
   }
 
   /**
@@ -541,9 +513,7 @@ export class Rotation {
     const F = "compose";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
     const q = formulas.compose(a.#q, b.#q);
-    if (q !== null) return new Rotation(KEY, q);
-    glue.rotation_compose(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!);
-    return fromScratch();
+    return q !== null ? new Rotation(KEY, q) : corePair(glue.rotation_compose, a.#q, b.#q);
   }
 
   /**
@@ -556,9 +526,7 @@ export class Rotation {
   inverse(): Rotation {
     const r = receiver("inverse", this);
     const q = formulas.inverse(r.#q);
-    if (q !== null) return new Rotation(KEY, q);
-    glue.rotation_inverse(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!);
-    return fromScratch();
+    return q !== null ? new Rotation(KEY, q) : coreInverse(r.#q);
   }
 
   /**
@@ -573,10 +541,7 @@ export class Rotation {
     const r = receiver(F, this);
     readVector(F, "vector", vector);
     const v = formulas.apply(r.#q, read);
-    if (v !== null) return v as Vec3;
-    if (glue.rotation_apply(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
-    const s = scratch();
-    return [s[0]!, s[1]!, s[2]!];
+    return v !== null ? (v as Vec3) : coreApply(F, r.#q);
   }
 
   /**
@@ -591,9 +556,7 @@ export class Rotation {
     const F = "difference";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
     const q = formulas.difference(a.#q, b.#q);
-    if (q !== null) return new Rotation(KEY, q);
-    glue.rotation_difference(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!);
-    return fromScratch();
+    return q !== null ? new Rotation(KEY, q) : corePair(glue.rotation_difference, a.#q, b.#q);
   }
 
   /**
@@ -606,9 +569,9 @@ export class Rotation {
   angleTo(other: Rotation, options?: AngleOptions): number {
     const F = "angleTo";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
-    const degrees = degreesFlag(F, options);
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
     if (formulas.angleTo(a.#q, b.#q, degrees)) return out[0]!;
-    return glue.rotation_angle_to(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!, degrees);
+    return coreAngle(a.#q, b.#q, degrees);
   }
 
   /**
@@ -619,6 +582,11 @@ export class Rotation {
    * Rotation.identity().slerp(Rotation.fromRotationVector([0, 0, 1]), 0.5).toRotationVector(); // [0, 0, 0.5]
    */
   slerp(other: Rotation, t: number): Rotation {
+    // The common case first (formulas.slerp), with interpolate's checks in its order.
+    if (brand(this) && brand(other) && typeof t === "number") {
+      const q = formulas.slerp(this.#q, other.#q, t);
+      if (q !== null) return new Rotation(KEY, q);
+    }
     return interpolate("slerp", this, other, t, 0);
   }
 
@@ -721,6 +689,75 @@ export class Rotation {
   }
 }
 
+/** `Rotation.fromMatrix` with every check and option, and the core's path. */
+function fromMatrixRead(matrix: unknown, options: MatrixOptions | undefined): Rotation {
+  const F = "fromMatrix";
+  let orthonormalize = 0, tolerance: number | undefined, layout = -1;
+  if (options !== undefined) {
+    const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
+    orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
+    tolerance = numberOption(F, o, "tolerance");
+    const layoutName = stringOption(F, o, "layout");
+    if (layoutName !== undefined) layout = layoutCode(F, "options.layout", layoutName);
+  }
+  if (layout < 0 && plainRows(matrix, read)) {
+    // three rows of three numbers, read
+  } else if (isArrayOfObjects(F, "matrix", matrix)) {
+    if (layout >= 0) {
+      throw makeError(
+        false,
+        `${F}: option "layout" does not apply here: a nested matrix is always three rows; layout is for 9 flat numbers`,
+        "inapplicable-option",
+      );
+    }
+    readRows(F, "matrix", matrix);
+  } else {
+    readFixed(F, "matrix", MATRIX_EXPECTED, matrix, 9);
+    if (layout === 1) transposeRead();
+  }
+  for (let k = 0; k < 9; k++) ROWS[k] = read[k]!;
+  const q = formulas.fromMatrix(ROWS, tolerance ?? formulas.DEFAULT_TOLERANCE);
+  if (q !== null) return fromArray(q);
+  const status = glue.rotation_from_matrix(
+    read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, read[8]!,
+    orthonormalize,
+    tolerance,
+  );
+  if (status !== 0) throw failure(F);
+  return fromScratch();
+}
+
+// The core's paths of the per-call methods, out of line: the methods stay small
+// enough for V8 to inline them with their formula.
+
+/** `a · b` or `a⁻¹ · b` by the core. */
+function corePair(
+  op: (ax: number, ay: number, az: number, aw: number, bx: number, by: number, bz: number, bw: number) => void,
+  a: number[],
+  b: number[],
+): Rotation {
+  op(a[0]!, a[1]!, a[2]!, a[3]!, b[0]!, b[1]!, b[2]!, b[3]!);
+  return fromScratch();
+}
+
+/** The inverse by the core. */
+function coreInverse(a: number[]): Rotation {
+  glue.rotation_inverse(a[0]!, a[1]!, a[2]!, a[3]!);
+  return fromScratch();
+}
+
+/** `R v` by the core, v in read[0…3] (its error for a bad vector). */
+function coreApply(fn: string, a: number[]): Vec3 {
+  if (glue.rotation_apply(a[0]!, a[1]!, a[2]!, a[3]!, read[0]!, read[1]!, read[2]!) !== 0) throw failure(fn);
+  const s = scratch();
+  return [s[0]!, s[1]!, s[2]!];
+}
+
+/** The core's angle between two held quaternions. */
+function coreAngle(a: number[], b: number[], degrees: number): number {
+  return glue.rotation_angle_to(a[0]!, a[1]!, a[2]!, a[3]!, b[0]!, b[1]!, b[2]!, b[3]!, degrees);
+}
+
 /** Slerp, slerpLong and nlerp: one core call, `path` 0, 1 or 2. */
 function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path: number): Rotation {
   const a = receiver(fn, self), b = rotationArgument(fn, "other", other);
@@ -735,6 +772,9 @@ function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path
   if (status !== 0) throw failure(fn);
   return fromScratch();
 }
+
+/** The common matrix argument's 9 numbers, rows (an array of doubles, not a typed array). */
+const ROWS: number[] = [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5];
 
 /** Three rows of three numbers into `read[0…9]`. */
 function readRows(fn: string, argument: string, value: unknown[]): void {
@@ -752,10 +792,10 @@ function readRows(fn: string, argument: string, value: unknown[]): void {
 
 /**
  * The common case of a matrix argument: three plain arrays of three numbers,
- * read into `read[0…9]`. False for anything else (and for a Proxy that
+ * read into `target[0…9]`. False for anything else (and for a Proxy that
  * throws), which the full readers then read with their checks and messages.
  */
-function plainRows(value: unknown): boolean {
+function plainRows(value: unknown, target: { [k: number]: number }): boolean {
   if (!Array.isArray(value)) return false;
   try {
     if (value.length !== 3) return false;
@@ -764,9 +804,9 @@ function plainRows(value: unknown): boolean {
       if (!Array.isArray(row) || row.length !== 3) return false;
       const a: unknown = row[0], b: unknown = row[1], c: unknown = row[2];
       if (typeof a !== "number" || typeof b !== "number" || typeof c !== "number") return false;
-      read[3 * r] = a;
-      read[3 * r + 1] = b;
-      read[3 * r + 2] = c;
+      target[3 * r] = a;
+      target[3 * r + 1] = b;
+      target[3 * r + 2] = c;
     }
     return true;
   } catch {
