@@ -10,10 +10,11 @@
 // for bit, on the accuracy fixtures and on random and adversarial inputs.
 //
 // A rotation is an array of 4 doubles, x, y, z, w (what a `Rotation` holds);
-// formulas take arrays and return new ones (or null: ask the core). No
-// function here takes or returns a fractional number where it may not be
-// inlined: V8 passes numbers between functions it does not inline as heap
-// objects, one allocation each, which would cost more than the arithmetic.
+// formulas take arrays and return new ones (or null: ask the core), and the
+// helpers that take numbers (firstQuadrant, atan2) are called from one place
+// per formula, for V8 to inline: between functions it does not inline, V8
+// passes fractional numbers as heap objects, an allocation each, which would
+// cost more than the arithmetic.
 
 /** Results that are not a new array (angleTo's angle, toEuler's five numbers). */
 export const out: number[] = [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5];
