@@ -1,14 +1,20 @@
 // The `Rotation` class: an immutable JS value holding its canonical unit
-// quaternion. Every operation is one call into the core with plain numbers;
-// the result is read back from the scratch area.
+// quaternion. Every operation is one call into the core with plain numbers,
+// the result read back from the scratch area; the per-call operations first
+// try the core's formula held in JS (formulas.ts, the same bits), which
+// declines wherever the core takes an unusual path (and owns the errors).
 import { glue, failure, scratch } from "./wasm.js";
-import { clip, describeInstance, exceptionMessage, makeError, wrongLength, wrongType } from "./errors.js";
+import * as formulas from "./formulas.js";
+import { out } from "./formulas.js";
+import { clip, describeInstance, exceptionMessage, isArray, makeError, wrongLength, wrongType } from "./errors.js";
 import {
   booleanOption,
   degreesFlag,
+  element,
   isArrayOfObjects,
   isNumberArray,
   isPlainObject,
+  field,
   lengthOf,
   numberOption,
   property,
@@ -42,18 +48,36 @@ const ROTATIONS_EXPECTED = "an array of Rotation objects or of numbers (x,y,z,w 
 const ORDER = ["order"] as const;
 const MATRIX_OPTIONS = ["layout", "orthonormalize", "tolerance"] as const;
 
+/** The last sequence name and its code: an app converts with one sequence, mostly. */
+let lastSequence: unknown = "ZYX";
+let lastSequenceCode = -1;
+
+/** `sequenceCode`, remembering the last name. */
+function sequenceOf(fn: string, sequence: unknown): number {
+  if (sequence === lastSequence && lastSequenceCode >= 0) return lastSequenceCode;
+  const code = sequenceCode(fn, "sequence", sequence);
+  lastSequence = sequence;
+  lastSequenceCode = code;
+  return code;
+}
+
 /** Only this module may call the constructor. */
 const KEY: unique symbol = Symbol("Rotation");
 
 let make: (x: number, y: number, z: number, w: number) => Rotation;
 let brand: (value: unknown) => value is Rotation;
 let parts: (r: Rotation, at: number) => void;
+/** The x, y, z, w array a rotation holds (never handed out: a `Rotation` is immutable). */
+let held: (r: Rotation) => number[];
 
 /** The rotation the core just wrote to the scratch area. */
 export function fromScratch(): Rotation {
   const s = scratch();
   return make(s[0]!, s[1]!, s[2]!, s[3]!);
 }
+
+/** The rotation of a formula's new array. */
+let fromArray: (q: number[]) => Rotation;
 
 /** A rotation from the canonical x, y, z, w numbers the core wrote (crate use only). */
 export function rotationOf(x: number, y: number, z: number, w: number): Rotation {
@@ -82,7 +106,7 @@ export function quaternionsOf(fn: string, argument: string, value: unknown): Flo
     const count = lengthOf(fn, argument, value);
     const flat = new Float64Array(4 * count);
     for (let i = 0; i < count; i++) {
-      const item = property(fn, `${argument}[${i}]`, value, i);
+      const item = element(fn, argument, value, i);
       if (brand(item)) {
         parts(item, 0);
       } else {
@@ -125,24 +149,30 @@ function readRotationLike(fn: string, argument: string, item: unknown): void {
  * r.apply([1, 0, 0]); // [0, 1, 0] (to rounding)
  */
 export class Rotation {
-  readonly #x: number;
-  readonly #y: number;
-  readonly #z: number;
-  readonly #w: number;
+  // The canonical unit quaternion x, y, z, w: an array of 4 doubles (stored
+  // unboxed, which 4 number fields would not be), never handed out.
+  readonly #q: number[];
 
   static {
-    make = (x, y, z, w) => new Rotation(KEY, x, y, z, w);
-    brand = (value): value is Rotation => typeof value === "object" && value !== null && #x in value;
-    parts = (r, at) => {
-      read[at] = r.#x;
-      read[at + 1] = r.#y;
-      read[at + 2] = r.#z;
-      read[at + 3] = r.#w;
+    make = (x, y, z, w) => {
+      const q = formulas.quaternion();
+      (q[0] = x), (q[1] = y), (q[2] = z), (q[3] = w);
+      return new Rotation(KEY, q);
     };
+    brand = (value): value is Rotation => typeof value === "object" && value !== null && #q in value;
+    parts = (r, at) => {
+      const q = r.#q;
+      read[at] = q[0]!;
+      read[at + 1] = q[1]!;
+      read[at + 2] = q[2]!;
+      read[at + 3] = q[3]!;
+    };
+    held = (r) => r.#q;
+    fromArray = (q) => new Rotation(KEY, q);
   }
 
   /** There is no public constructor: use `Rotation.identity()` or a `Rotation.from…` function. */
-  private constructor(key: symbol, x: number, y: number, z: number, w: number) {
+  private constructor(key: symbol, q: number[]) {
     if (key !== KEY) {
       throw makeError(
         false,
@@ -150,10 +180,7 @@ export class Rotation {
         "wrong-type",
       );
     }
-    this.#x = x;
-    this.#y = y;
-    this.#z = z;
-    this.#w = w;
+    this.#q = q;
   }
 
   /**
@@ -163,7 +190,7 @@ export class Rotation {
    * Rotation.fromAxisAngle([1, 0, 0], Math.PI).x; // 1
    */
   get x(): number {
-    return receiver("x", this).#x;
+    return receiver("x", this).#q[0]!;
   }
 
   /**
@@ -173,7 +200,7 @@ export class Rotation {
    * Rotation.fromAxisAngle([0, 1, 0], Math.PI).y; // 1
    */
   get y(): number {
-    return receiver("y", this).#y;
+    return receiver("y", this).#q[1]!;
   }
 
   /**
@@ -183,7 +210,7 @@ export class Rotation {
    * Rotation.fromAxisAngle([0, 0, 1], Math.PI).z; // 1
    */
   get z(): number {
-    return receiver("z", this).#z;
+    return receiver("z", this).#q[2]!;
   }
 
   /**
@@ -193,7 +220,7 @@ export class Rotation {
    * Rotation.identity().w; // 1
    */
   get w(): number {
-    return receiver("w", this).#w;
+    return receiver("w", this).#q[3]!;
   }
 
   /**
@@ -246,18 +273,16 @@ export class Rotation {
           "inapplicable-option",
         );
       }
-      const component = (name: string): number => {
-        const value = property(F, `quaternion.${name}`, quaternion, name);
-        if (typeof value !== "number") throw wrongType(F, `quaternion.${name}`, "a number", value);
-        return value;
-      };
-      w = component("w");
-      x = component("x");
-      y = component("y");
-      z = component("z");
+      w = field(F, "quaternion", quaternion, "w");
+      x = field(F, "quaternion", quaternion, "x");
+      y = field(F, "quaternion", quaternion, "y");
+      z = field(F, "quaternion", quaternion, "z");
     } else {
       throw wrongType(F, "quaternion", QUATERNION_EXPECTED, quaternion);
     }
+    const q = formulas.quaternion();
+    (q[0] = x), (q[1] = y), (q[2] = z), (q[3] = w);
+    if (formulas.fromQuaternion(q)) return new Rotation(KEY, q);
     if (glue.rotation_from_quaternion(x, y, z, w) !== 0) throw failure(F);
     return fromScratch();
   }
@@ -273,32 +298,11 @@ export class Rotation {
    * Rotation.fromMatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]); // 90° about z
    */
   static fromMatrix(matrix: Matrix3 | ArrayLike<number> | readonly (readonly number[])[], options?: MatrixOptions): Rotation {
-    const F = "fromMatrix";
-    const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
-    const orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
-    const tolerance = numberOption(F, o, "tolerance");
-    const layoutName = stringOption(F, o, "layout");
-    const layout = layoutName === undefined ? -1 : layoutCode(F, "options.layout", layoutName);
-    if (isArrayOfObjects(F, "matrix", matrix)) {
-      if (layout >= 0) {
-        throw makeError(
-          false,
-          `${F}: option "layout" does not apply here: a nested matrix is always three rows; layout is for 9 flat numbers`,
-          "inapplicable-option",
-        );
-      }
-      readRows(F, "matrix", matrix);
-    } else {
-      readFixed(F, "matrix", MATRIX_EXPECTED, matrix, 9);
-      if (layout === 1) transposeRead();
+    if (options === undefined && plainRows(matrix, ROWS)) {
+      const q = formulas.fromMatrix(ROWS, formulas.DEFAULT_TOLERANCE);
+      if (q !== null) return new Rotation(KEY, q);
     }
-    const status = glue.rotation_from_matrix(
-      read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, read[8]!,
-      orthonormalize,
-      tolerance,
-    );
-    if (status !== 0) throw failure(F);
-    return fromScratch();
+    return fromMatrixRead(matrix, options);
   }
 
   /**
@@ -345,9 +349,11 @@ export class Rotation {
    */
   static fromEuler(sequence: Sequence, angles: Vec3Like, options?: AngleOptions): Rotation {
     const F = "fromEuler";
-    const degrees = degreesFlag(F, options);
-    const code = sequenceCode(F, "sequence", sequence);
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
+    const code = sequenceOf(F, sequence);
     readVector(F, "angles", angles);
+    const q = formulas.fromEuler(code, read, degrees);
+    if (q !== null) return new Rotation(KEY, q);
     if (glue.rotation_from_euler(code, read[0]!, read[1]!, read[2]!, degrees) !== 0) throw failure(F);
     return fromScratch();
   }
@@ -409,7 +415,7 @@ export class Rotation {
    */
   toQuaternion(): Quaternion {
     const r = receiver("toQuaternion", this);
-    return { w: r.#w, x: r.#x, y: r.#y, z: r.#z };
+    return { w: r.#q[3]!, x: r.#q[0]!, y: r.#q[1]!, z: r.#q[2]! };
   }
 
   /**
@@ -423,7 +429,7 @@ export class Rotation {
     const F = "toQuaternionArray";
     const r = receiver(F, this);
     const code = order === undefined ? 0 : orderCode(F, "order", order);
-    return code === 1 ? [r.#w, r.#x, r.#y, r.#z] : [r.#x, r.#y, r.#z, r.#w];
+    return code === 1 ? [r.#q[3]!, r.#q[0]!, r.#q[1]!, r.#q[2]!] : [r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!];
   }
 
   /**
@@ -434,13 +440,7 @@ export class Rotation {
    */
   toMatrix(): Matrix3 {
     const r = receiver("toMatrix", this);
-    glue.rotation_to_matrix(r.#x, r.#y, r.#z, r.#w, 0);
-    const s = scratch();
-    return [
-      [s[0]!, s[1]!, s[2]!],
-      [s[3]!, s[4]!, s[5]!],
-      [s[6]!, s[7]!, s[8]!],
-    ];
+    return formulas.toRows(r.#q) as Matrix3;
   }
 
   /**
@@ -454,8 +454,10 @@ export class Rotation {
     const F = "toMatrixArray";
     const r = receiver(F, this);
     const code = layout === undefined ? 0 : layoutCode(F, "layout", layout);
-    glue.rotation_to_matrix(r.#x, r.#y, r.#z, r.#w, code);
-    return scratch().slice(0, 9);
+    formulas.toMatrix(r.#q, code);
+    const m = new Float64Array(9);
+    for (let k = 0; k < 9; k++) m[k] = out[k]!;
+    return m;
   }
 
   /**
@@ -468,7 +470,7 @@ export class Rotation {
   toAxisAngle(options?: AngleOptions): AxisAngle {
     const F = "toAxisAngle";
     const r = receiver(F, this);
-    glue.rotation_to_axis_angle(r.#x, r.#y, r.#z, r.#w, degreesFlag(F, options));
+    glue.rotation_to_axis_angle(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, degreesFlag(F, options));
     const s = scratch();
     return { axis: [s[0]!, s[1]!, s[2]!], angle: s[3]! };
   }
@@ -483,7 +485,7 @@ export class Rotation {
   toRotationVector(options?: AngleOptions): Vec3 {
     const F = "toRotationVector";
     const r = receiver(F, this);
-    glue.rotation_to_rotation_vector(r.#x, r.#y, r.#z, r.#w, degreesFlag(F, options));
+    glue.rotation_to_rotation_vector(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, degreesFlag(F, options));
     const s = scratch();
     return [s[0]!, s[1]!, s[2]!];
   }
@@ -502,11 +504,10 @@ export class Rotation {
   toEuler(sequence: Sequence, options?: AngleOptions): Euler {
     const F = "toEuler";
     const r = receiver(F, this);
-    const degrees = degreesFlag(F, options);
-    const code = sequenceCode(F, "sequence", sequence);
-    glue.rotation_to_euler(r.#x, r.#y, r.#z, r.#w, code, degrees);
-    const s = scratch();
-    return { sequence, angles: [s[0]!, s[1]!, s[2]!], gimbalLock: s[3] === 1, lockDistance: s[4]! };
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
+    const code = sequenceOf(F, sequence);
+    formulas.toEuler(r.#q, code, degrees);
+    return { sequence, angles: [out[0]!, out[1]!, out[2]!], gimbalLock: out[3] === 1, lockDistance: out[4]! };
   }
 
   /**
@@ -519,8 +520,8 @@ export class Rotation {
   compose(other: Rotation): Rotation {
     const F = "compose";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
-    glue.rotation_compose(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
-    return fromScratch();
+    const q = formulas.compose(a.#q, b.#q);
+    return q !== null ? new Rotation(KEY, q) : corePair(glue.rotation_compose, a.#q, b.#q);
   }
 
   /**
@@ -532,8 +533,8 @@ export class Rotation {
    */
   inverse(): Rotation {
     const r = receiver("inverse", this);
-    glue.rotation_inverse(r.#x, r.#y, r.#z, r.#w);
-    return fromScratch();
+    const q = formulas.inverse(r.#q);
+    return q !== null ? new Rotation(KEY, q) : coreInverse(r.#q);
   }
 
   /**
@@ -547,9 +548,8 @@ export class Rotation {
     const F = "apply";
     const r = receiver(F, this);
     readVector(F, "vector", vector);
-    if (glue.rotation_apply(r.#x, r.#y, r.#z, r.#w, read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
-    const s = scratch();
-    return [s[0]!, s[1]!, s[2]!];
+    const v = formulas.apply(r.#q, read);
+    return v !== null ? (v as Vec3) : coreApply(F, r.#q);
   }
 
   /**
@@ -563,8 +563,8 @@ export class Rotation {
   difference(other: Rotation): Rotation {
     const F = "difference";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
-    glue.rotation_difference(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w);
-    return fromScratch();
+    const q = formulas.difference(a.#q, b.#q);
+    return q !== null ? new Rotation(KEY, q) : corePair(glue.rotation_difference, a.#q, b.#q);
   }
 
   /**
@@ -577,8 +577,9 @@ export class Rotation {
   angleTo(other: Rotation, options?: AngleOptions): number {
     const F = "angleTo";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
-    const degrees = degreesFlag(F, options);
-    return glue.rotation_angle_to(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, degrees);
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
+    if (formulas.angleTo(a.#q, b.#q, degrees)) return out[0]!;
+    return coreAngle(a.#q, b.#q, degrees);
   }
 
   /**
@@ -589,6 +590,11 @@ export class Rotation {
    * Rotation.identity().slerp(Rotation.fromRotationVector([0, 0, 1]), 0.5).toRotationVector(); // [0, 0, 0.5]
    */
   slerp(other: Rotation, t: number): Rotation {
+    // The common case first (formulas.slerp), with interpolate's checks in its order.
+    if (brand(this) && brand(other) && typeof t === "number") {
+      const q = formulas.slerp(this.#q, other.#q, t);
+      if (q !== null) return new Rotation(KEY, q);
+    }
     return interpolate("slerp", this, other, t, 0);
   }
 
@@ -627,7 +633,7 @@ export class Rotation {
     const F = "pow";
     const r = receiver(F, this);
     const e = readNumber(F, "exponent", exponent);
-    if (glue.rotation_pow(r.#x, r.#y, r.#z, r.#w, e) !== 0) throw failure(F);
+    if (glue.rotation_pow(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, e) !== 0) throw failure(F);
     return fromScratch();
   }
 
@@ -642,7 +648,7 @@ export class Rotation {
     const F = "equals";
     const a = receiver(F, this), b = rotationArgument(F, "other", other);
     const t = tolerance === undefined ? undefined : readNumber(F, "tolerance", tolerance);
-    const result = glue.rotation_equals(a.#x, a.#y, a.#z, a.#w, b.#x, b.#y, b.#z, b.#w, t);
+    const result = glue.rotation_equals(a.#q[0]!, a.#q[1]!, a.#q[2]!, a.#q[3]!, b.#q[0]!, b.#q[1]!, b.#q[2]!, b.#q[3]!, t);
     if (result === 2) throw failure(F);
     return result === 1;
   }
@@ -655,7 +661,7 @@ export class Rotation {
    */
   toJSON(): Quaternion {
     const r = receiver("toJSON", this);
-    return { w: r.#w, x: r.#x, y: r.#y, z: r.#z };
+    return { w: r.#q[3]!, x: r.#q[0]!, y: r.#q[1]!, z: r.#q[2]! };
   }
 
   /**
@@ -666,7 +672,7 @@ export class Rotation {
    */
   toString(): string {
     const r = receiver("toString", this);
-    return `Rotation(w=${String(r.#w)}, x=${String(r.#x)}, y=${String(r.#y)}, z=${String(r.#z)})`;
+    return `Rotation(w=${String(r.#q[3]!)}, x=${String(r.#q[0]!)}, y=${String(r.#q[1]!)}, z=${String(r.#q[2]!)})`;
   }
 
   /**
@@ -691,10 +697,83 @@ export class Rotation {
   }
 }
 
+/** `Rotation.fromMatrix` with every check and option, and the core's path. */
+function fromMatrixRead(matrix: unknown, options: MatrixOptions | undefined): Rotation {
+  const F = "fromMatrix";
+  let orthonormalize = 0, tolerance: number | undefined, layout = -1;
+  if (options !== undefined) {
+    const o = readOptions(F, options, MATRIX_OPTIONS, "layout, orthonormalize, tolerance");
+    orthonormalize = booleanOption(F, o, "orthonormalize") === true ? 1 : 0;
+    tolerance = numberOption(F, o, "tolerance");
+    const layoutName = stringOption(F, o, "layout");
+    if (layoutName !== undefined) layout = layoutCode(F, "options.layout", layoutName);
+  }
+  if (layout < 0 && plainRows(matrix, read)) {
+    // three rows of three numbers, read
+  } else if (isArrayOfObjects(F, "matrix", matrix)) {
+    if (layout >= 0) {
+      throw makeError(
+        false,
+        `${F}: option "layout" does not apply here: a nested matrix is always three rows; layout is for 9 flat numbers`,
+        "inapplicable-option",
+      );
+    }
+    readRows(F, "matrix", matrix);
+  } else {
+    readFixed(F, "matrix", MATRIX_EXPECTED, matrix, 9);
+    if (layout === 1) transposeRead();
+  }
+  for (let k = 0; k < 9; k++) ROWS[k] = read[k]!;
+  const q = formulas.fromMatrix(ROWS, tolerance ?? formulas.DEFAULT_TOLERANCE);
+  if (q !== null) return fromArray(q);
+  const status = glue.rotation_from_matrix(
+    read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, read[8]!,
+    orthonormalize,
+    tolerance,
+  );
+  if (status !== 0) throw failure(F);
+  return fromScratch();
+}
+
+// The core's paths of the per-call methods, out of line: the methods stay small
+// enough for V8 to inline them with their formula.
+
+/** `a · b` or `a⁻¹ · b` by the core. */
+function corePair(
+  op: (ax: number, ay: number, az: number, aw: number, bx: number, by: number, bz: number, bw: number) => void,
+  a: number[],
+  b: number[],
+): Rotation {
+  op(a[0]!, a[1]!, a[2]!, a[3]!, b[0]!, b[1]!, b[2]!, b[3]!);
+  return fromScratch();
+}
+
+/** The inverse by the core. */
+function coreInverse(a: number[]): Rotation {
+  glue.rotation_inverse(a[0]!, a[1]!, a[2]!, a[3]!);
+  return fromScratch();
+}
+
+/** `R v` by the core, v in read[0…3] (its error for a bad vector). */
+function coreApply(fn: string, a: number[]): Vec3 {
+  if (glue.rotation_apply(a[0]!, a[1]!, a[2]!, a[3]!, read[0]!, read[1]!, read[2]!) !== 0) throw failure(fn);
+  const s = scratch();
+  return [s[0]!, s[1]!, s[2]!];
+}
+
+/** The core's angle between two held quaternions. */
+function coreAngle(a: number[], b: number[], degrees: number): number {
+  return glue.rotation_angle_to(a[0]!, a[1]!, a[2]!, a[3]!, b[0]!, b[1]!, b[2]!, b[3]!, degrees);
+}
+
 /** Slerp, slerpLong and nlerp: one core call, `path` 0, 1 or 2. */
 function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path: number): Rotation {
   const a = receiver(fn, self), b = rotationArgument(fn, "other", other);
   const time = readNumber(fn, "t", t);
+  if (path === 0) {
+    const q = formulas.slerp(held(a), held(b), time);
+    if (q !== null) return fromArray(q);
+  }
   parts(a, 0);
   parts(b, 4);
   const status = glue.rotation_interpolate(read[0]!, read[1]!, read[2]!, read[3]!, read[4]!, read[5]!, read[6]!, read[7]!, time, path);
@@ -702,16 +781,42 @@ function interpolate(fn: string, self: unknown, other: unknown, t: unknown, path
   return fromScratch();
 }
 
+/** The common matrix argument's 9 numbers, rows (an array of doubles, not a typed array). */
+const ROWS: number[] = [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5];
+
 /** Three rows of three numbers into `read[0…9]`. */
 function readRows(fn: string, argument: string, value: unknown[]): void {
   const rows = lengthOf(fn, argument, value);
   if (rows !== 3) throw wrongLength(fn, argument, 3, rows, "row");
   for (let r = 0; r < 3; r++) {
-    const row = property(fn, `${argument}[${r}]`, value, r);
-    const name = `${argument}[${r}]`;
-    if (!isNumberArray(row)) throw wrongType(fn, name, "an array of 3 numbers", row);
-    if (lengthOf(fn, name, row) !== 3) throw wrongType(fn, name, "a row of 3 numbers", row);
-    readFixed(fn, name, "an array of 3 numbers", row, 3, 3 * r);
+    const row = element(fn, argument, value, r);
+    if (!isNumberArray(row)) throw wrongType(fn, `${argument}[${r}]`, "an array of 3 numbers", row);
+    if (lengthOf(fn, argument, row, r) !== 3) throw wrongType(fn, `${argument}[${r}]`, "a row of 3 numbers", row);
+    readFixed(fn, argument, "an array of 3 numbers", row, 3, 3 * r, r);
+  }
+}
+
+/**
+ * The common case of a matrix argument: three plain arrays of three numbers,
+ * read into `target[0…9]`. False for anything else (and for a Proxy that
+ * throws), which the full readers then read with their checks and messages.
+ */
+function plainRows(value: unknown, target: { [k: number]: number }): boolean {
+  if (!isArray(value)) return false;
+  try {
+    if (value.length !== 3) return false;
+    for (let r = 0; r < 3; r++) {
+      const row: unknown = value[r];
+      if (!isArray(row) || row.length !== 3) return false;
+      const a: unknown = row[0], b: unknown = row[1], c: unknown = row[2];
+      if (typeof a !== "number" || typeof b !== "number" || typeof c !== "number") return false;
+      target[3 * r] = a;
+      target[3 * r + 1] = b;
+      target[3 * r + 2] = c;
+    }
+    return true;
+  } catch {
+    return false;
   }
 }
 
