@@ -192,6 +192,25 @@ pub trait Element: Copy + Default + sealed::Sealed {
     fn as_f64(values: &[Self]) -> Option<&[f64]>;
     /// The numbers as mutable `f64`, when they are.
     fn as_f64_mut(values: &mut [Self]) -> Option<&mut [f64]>;
+    /// Widens `source` into `target` (of the same length).
+    #[inline]
+    fn widen(source: &[Self], target: &mut [f64]) {
+        for (t, s) in target.iter_mut().zip(source) {
+            *t = s.to_f64();
+        }
+    }
+    /// Rounds `wide` into `target` (of the same length); true when every
+    /// rounded number is finite. Branch-free, so that it vectorises.
+    #[inline]
+    fn narrow(wide: &[f64], target: &mut [Self]) -> bool {
+        let mut finite = true;
+        for (t, w) in target.iter_mut().zip(wide) {
+            let v = Self::from_f64(*w);
+            finite &= v.is_finite();
+            *t = v;
+        }
+        finite
+    }
 }
 
 mod sealed {
@@ -245,6 +264,65 @@ impl Element for f32 {
     #[inline]
     fn from_f64(value: f64) -> Self {
         value as f32
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline]
+    fn widen(source: &[Self], target: &mut [f64]) {
+        simd::widen(source, target)
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline]
+    fn narrow(wide: &[f64], target: &mut [Self]) -> bool {
+        simd::narrow(wide, target)
+    }
+}
+
+/// `f32` ↔ `f64` four numbers at a time with WebAssembly SIMD (LLVM's own
+/// vectorisation of the plain loops converts one lane at a time).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd {
+    use core::arch::wasm32::*;
+
+    pub(super) fn widen(source: &[f32], target: &mut [f64]) {
+        let (s4, s_rest) = source.as_chunks::<4>();
+        let (t4, t_rest) = target.as_chunks_mut::<4>();
+        for (s, t) in s4.iter().zip(t4.iter_mut()) {
+            // SAFETY: `s` is 16 readable bytes, `t` 32 writable ones
+            // (unaligned access is allowed in wasm).
+            unsafe {
+                let v = v128_load(s.as_ptr().cast());
+                let high = i32x4_shuffle::<2, 3, 2, 3>(v, v);
+                v128_store(t.as_mut_ptr().cast(), f64x2_promote_low_f32x4(v));
+                v128_store(t.as_mut_ptr().add(2).cast(), f64x2_promote_low_f32x4(high));
+            }
+        }
+        for (t, s) in t_rest.iter_mut().zip(s_rest) {
+            *t = f64::from(*s);
+        }
+    }
+
+    pub(super) fn narrow(wide: &[f64], target: &mut [f32]) -> bool {
+        let (w4, w_rest) = wide.as_chunks::<4>();
+        let (t4, t_rest) = target.as_chunks_mut::<4>();
+        let infinity = f32x4_splat(f32::INFINITY);
+        let mut finite = u32x4_splat(u32::MAX);
+        for (w, t) in w4.iter().zip(t4.iter_mut()) {
+            // SAFETY: `w` is 32 readable bytes, `t` 16 writable ones.
+            unsafe {
+                let low = f32x4_demote_f64x2_zero(v128_load(w.as_ptr().cast()));
+                let high = f32x4_demote_f64x2_zero(v128_load(w.as_ptr().add(2).cast()));
+                let v = i32x4_shuffle::<0, 1, 4, 5>(low, high);
+                finite = v128_and(finite, f32x4_lt(f32x4_abs(v), infinity));
+                v128_store(t.as_mut_ptr().cast(), v);
+            }
+        }
+        let mut all = i32x4_all_true(finite);
+        for (t, w) in t_rest.iter_mut().zip(w_rest) {
+            let v = *w as f32;
+            all &= v.is_finite();
+            *t = v;
+        }
+        all
     }
 }
 
@@ -355,24 +433,25 @@ fn shift(error: Error, offset: usize) -> Error {
     }
 }
 
+/// An `f64` kernel as [`chunked`] runs it: `(a, na, b, nb, out)`.
+type WideKernel<'k> =
+    dyn FnMut(&[f64], usize, &[f64], usize, &mut [f64]) -> Result<(), Error> + 'k;
+
 /// Runs an `f64` kernel over `f32` (or any element type) data a chunk at a
 /// time. `kernel(a, na, b, nb, out)` gets the chunk's elements of each input
 /// (a single broadcast element stays single), and must write its elements in
-/// order: when it fails at element i, elements 0..i are written.
+/// order: when it fails at element i, elements 0..i are written (and are
+/// written to `output` here too). One instance serves every kernel: the
+/// kernel is called once per chunk, through a pointer.
 fn chunked<T: Element>(
     (a, sa, na): (&[T], usize, usize),
     (b, sb, nb): (&[T], usize, usize),
     (output, so, n): (&mut [T], usize, usize),
-    mut kernel: impl FnMut(&[f64], usize, &[f64], usize, &mut [f64]) -> Result<(), Error>,
+    kernel: &mut WideKernel<'_>,
 ) -> Result<(), Error> {
     let chunk = CHUNK.min(n);
     let (mut wide_a, mut wide_b, mut wide_out) =
         (buffer(chunk, sa)?, buffer(chunk, sb)?, buffer(chunk, so)?);
-    let widen = |source: &[T], target: &mut [f64]| {
-        for (t, s) in target.iter_mut().zip(source) {
-            *t = s.to_f64();
-        }
-    };
     for start in (0..n).step_by(CHUNK) {
         let count = CHUNK.min(n - start);
         let (ca, cb) = (
@@ -383,8 +462,8 @@ fn chunked<T: Element>(
             if na == 1 { 0 } else { start },
             if nb == 1 { 0 } else { start },
         );
-        widen(&a[oa * sa..(oa + ca) * sa], &mut wide_a[..ca * sa]);
-        widen(&b[ob * sb..(ob + cb) * sb], &mut wide_b[..cb * sb]);
+        T::widen(&a[oa * sa..(oa + ca) * sa], &mut wide_a[..ca * sa]);
+        T::widen(&b[ob * sb..(ob + cb) * sb], &mut wide_b[..cb * sb]);
         let result = kernel(
             &wide_a[..ca * sa],
             ca,
@@ -392,43 +471,38 @@ fn chunked<T: Element>(
             cb,
             &mut wide_out[..count * so],
         );
-        if let Err(e) = result {
-            // Kernels write their elements in order, so the results before
-            // the bad element are in `wide_out`: the first error is theirs
-            // if one of them is beyond T's range.
-            let before = e.index().unwrap_or(0).min(count);
-            narrow::<T>(&wide_out[..before * so], so, start, &mut [])?;
-            return Err(shift(e, start));
-        }
+        // Kernels write their elements in order, so after a failure the
+        // results before the bad element are in `wide_out`: the first error
+        // is theirs if one of them is beyond T's range.
+        let done = match &result {
+            Ok(()) => count,
+            Err(e) => e.index().unwrap_or(0).min(count),
+        };
         narrow(
-            &wide_out[..count * so],
+            &wide_out[..done * so],
             so,
             start,
-            &mut output[start * so..(start + count) * so],
+            &mut output[start * so..(start + done) * so],
         )?;
+        result.map_err(|e| shift(e, start))?;
     }
     Ok(())
 }
 
-/// Rounds f64 results to `T` into `output` (or only checks them when
-/// `output` is empty); a result beyond `T`'s range is an
-/// [`Error::Float32Overflow`] of its element (numbered from `start`).
+/// Rounds f64 results to `T` into `output` (of the same length); a result
+/// beyond `T`'s range is an [`Error::Float32Overflow`] of its element
+/// (numbered from `start`), and only the elements before it are kept.
 fn narrow<T: Element>(
     wide: &[f64],
     stride: usize,
     start: usize,
     output: &mut [T],
 ) -> Result<(), Error> {
-    for (k, w) in wide.iter().enumerate() {
-        let v = T::from_f64(*w);
-        if !v.is_finite() {
-            return Err(Error::Float32Overflow { argument: "result" }.at_index(start + k / stride));
-        }
-        if let Some(o) = output.get_mut(k) {
-            *o = v;
-        }
+    if T::narrow(wide, output) {
+        return Ok(());
     }
-    Ok(())
+    let k = output.iter().position(|v| !v.is_finite()).unwrap_or(0);
+    Err(Error::Float32Overflow { argument: "result" }.at_index(start + k / stride))
 }
 
 /// Converts N rotations from one format to another, into `output` (which
@@ -450,17 +524,16 @@ pub fn convert_into<T: Element>(
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
         return convert_f64(i, from, to, options, rounding, o);
     }
-    // The tight kernels read and write `T` themselves (widening to f64 in
-    // registers); their outputs (quaternions, matrices, angles) are bounded,
-    // so no result can overflow `T`.
-    if let Some(result) = crate::kernels::convert_fast(input, from, to, options, rounding, output) {
+    // Quaternion → matrix reads and writes `T` itself (its output is
+    // bounded, so nothing overflows `T`); the rest widens a chunk at a time.
+    if let Some(result) = crate::kernels::convert_direct(input, from, to, output) {
         return result;
     }
     chunked(
         (input, in_stride, n),
         (&[], 0, 0),
         (output, out_stride, n),
-        |i, _, _, _, o| convert_f64(i, from, to, options, rounding, o),
+        &mut |i, _, _, _, o| convert_f64(i, from, to, options, rounding, o),
     )
 }
 
@@ -477,22 +550,13 @@ fn convert_f64(
     if let Some(result) = crate::kernels::convert_fast(input, from, to, options, rounding, output) {
         return result;
     }
-    match (from.stride(), to.stride()) {
-        (3, 3) => convert_loop::<3, 3>(input, from, to, options, rounding, output),
-        (3, 4) => convert_loop::<3, 4>(input, from, to, options, rounding, output),
-        (3, 9) => convert_loop::<3, 9>(input, from, to, options, rounding, output),
-        (4, 3) => convert_loop::<4, 3>(input, from, to, options, rounding, output),
-        (4, 4) => convert_loop::<4, 4>(input, from, to, options, rounding, output),
-        (4, 9) => convert_loop::<4, 9>(input, from, to, options, rounding, output),
-        (9, 3) => convert_loop::<9, 3>(input, from, to, options, rounding, output),
-        (9, 4) => convert_loop::<9, 4>(input, from, to, options, rounding, output),
-        _ => convert_loop::<9, 9>(input, from, to, options, rounding, output),
-    }
+    convert_loop(input, from, to, options, rounding, output)
 }
 
-/// The conversion loop for fixed strides `I` in and `O` out (compile-time
-/// sizes, so the per-element copies are plain moves).
-fn convert_loop<const I: usize, const O: usize>(
+/// The conversion loop of the formats without a tight kernel: each element
+/// read into the scalar core and written out (one instance for all
+/// strides; the reads and writes are calls, which dominate its time).
+fn convert_loop(
     input: &[f64],
     from: Format,
     to: Format,
@@ -500,13 +564,10 @@ fn convert_loop<const I: usize, const O: usize>(
     rounding: f64,
     output: &mut [f64],
 ) -> Result<(), Error> {
-    for (i, (source, target)) in input
-        .as_chunks::<I>()
-        .0
-        .iter()
-        .zip(output.as_chunks_mut::<O>().0)
-        .enumerate()
-    {
+    let elements = input
+        .chunks_exact(from.stride())
+        .zip(output.chunks_exact_mut(to.stride()));
+    for (i, (source, target)) in elements.enumerate() {
         let rotation = from
             .read_rounded(source, options, rounding)
             .map_err(|e| e.at_index(i))?;
@@ -577,28 +638,30 @@ pub fn rotate_vectors_into<T: Element>(
 ) -> Result<(), Error> {
     let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
     check_output_length(output.len(), 3 * n)?;
-    let kernel = |q: &[f64], nq, v: &[f64], nv, o: &mut [f64]| {
-        crate::kernels::rotate_loop(
-            q.as_chunks().0,
-            nq,
-            v.as_chunks().0,
-            nv,
-            o.as_chunks_mut().0,
-        )
-    };
     if let (Some(q64), Some(v64), Some(o64)) = (
         T::as_f64(quaternions),
         T::as_f64(vectors),
         T::as_f64_mut(output),
     ) {
-        return kernel(q64, nq, v64, nv, o64);
+        return rotate_f64(q64, nq, v64, nv, o64);
     }
     // Vectors are 3 per element: give them the larger buffer.
     chunked(
         (vectors, 3, nv),
         (quaternions, 4, nq),
         (output, 3, n),
-        |v, nv, q, nq, o| kernel(q, nq, v, nv, o),
+        &mut |v, nv, q, nq, o| rotate_f64(q, nq, v, nv, o),
+    )
+}
+
+/// The rotation kernel on `f64` numbers (one instance for every `T`).
+fn rotate_f64(q: &[f64], nq: usize, v: &[f64], nv: usize, o: &mut [f64]) -> Result<(), Error> {
+    crate::kernels::rotate_loop(
+        q.as_chunks().0,
+        nq,
+        v.as_chunks().0,
+        nv,
+        o.as_chunks_mut().0,
     )
 }
 
@@ -642,7 +705,7 @@ fn quaternion_pairs_into<T: Element>(
 ) -> Result<(), Error> {
     let (na, nb, n) = quaternion_pair_counts(a, b)?;
     check_output_length(output.len(), 4 * n)?;
-    let kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
+    let mut kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
         kernel(
             a.as_chunks().0,
             na,
@@ -654,7 +717,7 @@ fn quaternion_pairs_into<T: Element>(
     if let (Some(a64), Some(b64), Some(o64)) = (T::as_f64(a), T::as_f64(b), T::as_f64_mut(output)) {
         return kernel(a64, na, b64, nb, o64);
     }
-    chunked((a, 4, na), (b, 4, nb), (output, 4, n), kernel)
+    chunked((a, 4, na), (b, 4, nb), (output, 4, n), &mut kernel)
 }
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t`, shortest path.

@@ -4,6 +4,11 @@
 //! inputs go to a cold path), with fixed-size reads and writes and the
 //! order and layout fixed per loop, so the loop body is straight-line code.
 //! Results and errors are exactly those of [`batch::convert_into`](crate::batch::convert_into).
+//!
+//! Each loop exists once, for `f64` (each instance is kilobytes of wasm);
+//! other element types reach them a chunk at a time through
+//! `batch::chunked`, except quaternion → matrix, which also runs on `f32`
+//! directly ([`convert_direct`]).
 
 use glam::{DQuat, DVec3};
 
@@ -501,15 +506,37 @@ pub(crate) fn slerp_loop<T: Element>(
     )
 }
 
+/// Runs the tight loop for `from → to` on `T` data directly, if there is
+/// one: only quaternion → matrix, whose nine numbers out per four in make
+/// widening a chunk at a time cost the most (about 1.4× its time); the
+/// other kernels exist once, for `f64`, and get other data through
+/// [`chunked`](crate::batch). Lengths must have been checked.
+pub(crate) fn convert_direct<T: Element>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    output: &mut [T],
+) -> Option<Result<(), Error>> {
+    match (from, to) {
+        (Format::Quaternion(order), Format::Matrix(layout)) => Some(quaternions_to_matrices(
+            input.as_chunks().0,
+            output.as_chunks_mut().0,
+            order,
+            layout == MatrixLayout::ColumnMajor,
+        )),
+        _ => None,
+    }
+}
+
 /// Runs the tight loop for `from → to` if there is one. Lengths must have
 /// been checked (whole elements, output of the right size).
-pub(crate) fn convert_fast<T: Element>(
-    input: &[T],
+pub(crate) fn convert_fast(
+    input: &[f64],
     from: Format,
     to: Format,
     options: &ConvertOptions,
     rounding: f64,
-    output: &mut [T],
+    output: &mut [f64],
 ) -> Option<Result<(), Error>> {
     let column_major = |layout| layout == MatrixLayout::ColumnMajor;
     Some(match (from, to) {
