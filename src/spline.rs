@@ -46,20 +46,66 @@ fn series_or(theta: f64, series: impl Fn(f64) -> f64, closed: impl Fn(f64) -> f6
     }
 }
 
-/// `Σ_{k≥0} sign^k · coefficient(k) · x^k` for `x = θ²`, terms to k = 10.
-fn power_series(x: f64, coefficient: impl Fn(u32) -> f64) -> f64 {
+/// `Σ_k coefficients[k] · x^k` for `x = θ²`, terms to k = 10.
+fn power_series(x: f64, coefficients: &[f64; TERMS]) -> f64 {
     let mut sum = 0.0;
     let mut power = 1.0;
-    for k in 0..=10 {
-        sum += coefficient(k) * power;
+    for c in coefficients {
+        sum += c * power;
         power *= x;
     }
     sum
 }
 
-fn factorial(n: u32) -> f64 {
-    (1..=n).map(f64::from).product()
+const TERMS: usize = 11;
+
+/// `n!` as the product `1 · 2 · … · n` rounded step by step.
+const fn factorial(n: u32) -> f64 {
+    let mut product = 1.0;
+    let mut i = 1;
+    while i <= n {
+        product *= i as f64;
+        i += 1;
+    }
+    product
 }
+
+/// `(−1)^k`.
+const fn sign(k: u32) -> f64 {
+    if k % 2 == 0 {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+/// The series coefficients, k = 0 … 10, evaluated at compile time (the
+/// same IEEE operations as at run time, so the same bits): `(−1)^j · j' /
+/// (2j + offset)!` with `j = k + shift` and `j' = 2j` when `shift` is 1
+/// (the derivatives' series), else 1.
+const fn series(shift: u32, offset: u32) -> [f64; TERMS] {
+    let mut c = [0.0; TERMS];
+    let mut k = 0;
+    while k < TERMS {
+        let j = k as u32 + shift;
+        c[k] = if shift == 0 {
+            sign(j) / factorial(2 * j + offset)
+        } else {
+            sign(j) * (2 * j) as f64 / factorial(2 * j + offset)
+        };
+        k += 1;
+    }
+    c
+}
+
+/// Of [`a`]: `(−1)^k / (2k+2)!`.
+const A_SERIES: [f64; TERMS] = series(0, 2);
+/// Of [`b`]: `(−1)^k / (2k+3)!`.
+const B_SERIES: [f64; TERMS] = series(0, 3);
+/// Of [`a_prime_over_theta`]: `(−1)^j 2j / (2j+2)!`, j = k + 1.
+const A_PRIME_SERIES: [f64; TERMS] = series(1, 2);
+/// Of [`b_prime_over_theta`]: `(−1)^j 2j / (2j+3)!`, j = k + 1.
+const B_PRIME_SERIES: [f64; TERMS] = series(1, 3);
 
 fn one_minus_cos(theta: f64) -> f64 {
     let s = (0.5 * theta).sin();
@@ -70,7 +116,7 @@ fn one_minus_cos(theta: f64) -> f64 {
 fn a(theta: f64) -> f64 {
     series_or(
         theta,
-        |x| power_series(x, |k| (-1f64).powi(k as i32) / factorial(2 * k + 2)),
+        |x| power_series(x, &A_SERIES),
         |t| one_minus_cos(t) / (t * t),
     )
 }
@@ -79,7 +125,7 @@ fn a(theta: f64) -> f64 {
 fn b(theta: f64) -> f64 {
     series_or(
         theta,
-        |x| power_series(x, |k| (-1f64).powi(k as i32) / factorial(2 * k + 3)),
+        |x| power_series(x, &B_SERIES),
         |t| (t - t.sin()) / (t * t * t),
     )
 }
@@ -103,12 +149,7 @@ fn c(theta: f64) -> f64 {
 fn a_prime_over_theta(theta: f64) -> f64 {
     series_or(
         theta,
-        |x| {
-            power_series(x, |k| {
-                let k = k + 1;
-                (-1f64).powi(k as i32) * f64::from(2 * k) / factorial(2 * k + 2)
-            })
-        },
+        |x| power_series(x, &A_PRIME_SERIES),
         |t| t.sin() / (t * t * t) - 2.0 * one_minus_cos(t) / (t * t * t * t),
     )
 }
@@ -117,17 +158,13 @@ fn a_prime_over_theta(theta: f64) -> f64 {
 fn b_prime_over_theta(theta: f64) -> f64 {
     series_or(
         theta,
-        |x| {
-            power_series(x, |k| {
-                let k = k + 1;
-                (-1f64).powi(k as i32) * f64::from(2 * k) / factorial(2 * k + 3)
-            })
-        },
+        |x| power_series(x, &B_PRIME_SERIES),
         |t| one_minus_cos(t) / (t * t * t * t) - 3.0 * (t - t.sin()) / (t * t * t * t * t),
     )
 }
 
 /// `J(θ) v`: the right Jacobian of SO(3) applied to `v`.
+#[inline(never)]
 fn jacobian(theta: DVec3, v: DVec3) -> DVec3 {
     let n = theta.length();
     let tv = theta.cross(v);
@@ -135,6 +172,7 @@ fn jacobian(theta: DVec3, v: DVec3) -> DVec3 {
 }
 
 /// `J(θ)⁻¹ v`.
+#[inline(never)]
 fn jacobian_inverse(theta: DVec3, v: DVec3) -> DVec3 {
     let n = theta.length();
     let tv = theta.cross(v);
@@ -143,11 +181,31 @@ fn jacobian_inverse(theta: DVec3, v: DVec3) -> DVec3 {
 
 /// `(d/dε) J(θ + ε v) · v`, the part of the angular acceleration that is
 /// quadratic in the rate.
+#[inline(never)]
 fn jacobian_rate_term(theta: DVec3, v: DVec3) -> DVec3 {
     let n = theta.length();
     let tv = theta.cross(v);
     (tv * -a_prime_over_theta(n) + theta.cross(tv) * b_prime_over_theta(n)) * theta.dot(v)
         + v.cross(tv) * b(n)
+}
+
+/// `m⁻¹` (out of line: the spline is built once, and each inlined copy of
+/// glam's inverse is about 300 bytes of wasm).
+#[inline(never)]
+fn inverse(m: DMat3) -> DMat3 {
+    m.inverse()
+}
+
+/// `a b`, out of line.
+#[inline(never)]
+fn product(a: DMat3, b: DMat3) -> DMat3 {
+    a * b
+}
+
+/// `m v`, out of line.
+#[inline(never)]
+fn apply(m: DMat3, v: DVec3) -> DVec3 {
+    m * v
 }
 
 /// A linear map given by how it acts on vectors, as a matrix.
@@ -427,6 +485,7 @@ impl RateEquations<'_> {
     /// The Newton step `δ` with `F'(ω) δ = −F`, by block elimination (the
     /// diagonal blocks dominate, so no pivoting is needed). The derivative of
     /// the quadratic term is exact: `f(v + u) − f(v) − f(u)` for quadratic `f`.
+    #[inline(never)]
     fn newton_step(&self, omega: &[DVec3], residual: &[DVec3]) -> Vec<DVec3> {
         let n = self.segments();
         let diagonal_block = |k: usize| {
@@ -447,14 +506,14 @@ impl RateEquations<'_> {
         d.push(diagonal_block(0));
         r.push(-residual[0]);
         for k in 1..=n {
-            let m = self.lower(k) * d[k - 1].inverse();
-            d.push(diagonal_block(k) - m * self.upper(k - 1));
-            r.push(-residual[k] - m * r[k - 1]);
+            let m = product(self.lower(k), inverse(d[k - 1]));
+            d.push(diagonal_block(k) - product(m, self.upper(k - 1)));
+            r.push(-residual[k] - apply(m, r[k - 1]));
         }
         let mut step = vec![DVec3::ZERO; n + 1];
-        step[n] = d[n].inverse() * r[n];
+        step[n] = apply(inverse(d[n]), r[n]);
         for k in (0..n).rev() {
-            step[k] = d[k].inverse() * (r[k] - self.upper(k) * step[k + 1]);
+            step[k] = apply(inverse(d[k]), r[k] - apply(self.upper(k), step[k + 1]));
         }
         step
     }
@@ -521,6 +580,37 @@ mod tests {
             (c(std::f64::consts::PI) - 1.0 / (std::f64::consts::PI * std::f64::consts::PI)).abs()
                 < 1e-16
         );
+    }
+
+    #[test]
+    fn series_tables_are_the_run_time_formulas() {
+        let run_time = |k: u32, n: u32, extra: bool| {
+            let fact: f64 = (1..=n).map(f64::from).product();
+            if extra {
+                (-1f64).powi(k as i32) * f64::from(2 * k) / fact
+            } else {
+                (-1f64).powi(k as i32) / fact
+            }
+        };
+        for k in 0..TERMS as u32 {
+            assert_eq!(
+                A_SERIES[k as usize].to_bits(),
+                run_time(k, 2 * k + 2, false).to_bits()
+            );
+            assert_eq!(
+                B_SERIES[k as usize].to_bits(),
+                run_time(k, 2 * k + 3, false).to_bits()
+            );
+            let j = k + 1;
+            assert_eq!(
+                A_PRIME_SERIES[k as usize].to_bits(),
+                run_time(j, 2 * j + 2, true).to_bits()
+            );
+            assert_eq!(
+                B_PRIME_SERIES[k as usize].to_bits(),
+                run_time(j, 2 * j + 3, true).to_bits()
+            );
+        }
     }
 
     #[test]
