@@ -434,8 +434,7 @@ fn shift(error: Error, offset: usize) -> Error {
 }
 
 /// An `f64` kernel as [`chunked`] runs it: `(a, na, b, nb, out)`.
-type WideKernel<'k> =
-    dyn FnMut(&[f64], usize, &[f64], usize, &mut [f64]) -> Result<(), Error> + 'k;
+type WideKernel<'k> = dyn FnMut(&[f64], usize, &[f64], usize, &mut [f64]) -> Result<(), Error> + 'k;
 
 /// Runs an `f64` kernel over `f32` (or any element type) data a chunk at a
 /// time. `kernel(a, na, b, nb, out)` gets the chunk's elements of each input

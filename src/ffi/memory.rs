@@ -185,7 +185,10 @@ mod heap {
         let size = layout.size().max(layout.align()).max(MIN);
         if size <= SMALL_MAX && layout.align() <= MIN {
             let rounded = size.next_power_of_two();
-            (rounded, Some(rounded.trailing_zeros() as usize - MIN.trailing_zeros() as usize))
+            (
+                rounded,
+                Some(rounded.trailing_zeros() as usize - MIN.trailing_zeros() as usize),
+            )
         } else {
             (size.div_ceil(GRANULE).saturating_mul(GRANULE), None)
         }
