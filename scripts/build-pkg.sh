@@ -31,8 +31,10 @@ if ! cmp -s target/glue/rotations.js target/glue-baseline/rotations.js; then
   exit 1
 fi
 mkdir -p pkg/dist
-node_modules/.bin/wasm-opt -O3 target/glue/rotations_bg.wasm -o pkg/dist/rotations_bg.wasm
-node_modules/.bin/wasm-opt -O3 target/glue-baseline/rotations_bg.wasm -o pkg/dist/rotations_nosimd_bg.wasm
+# -Oz: 1.8 KB (0.26 KB gzipped) smaller than -O3 and the same batch speed
+# (measured: every WasmArray column within 2%).
+node_modules/.bin/wasm-opt -Oz target/glue/rotations_bg.wasm -o pkg/dist/rotations_bg.wasm
+node_modules/.bin/wasm-opt -Oz target/glue-baseline/rotations_bg.wasm -o pkg/dist/rotations_nosimd_bg.wasm
 cp target/glue/rotations.js target/glue/rotations.d.ts pkg/dist/
 
 # The inline entry's copy of the SIMD wasm.
