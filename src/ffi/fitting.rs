@@ -3,7 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::memory::put_numbers;
+use super::memory::put_groups;
 use super::rotation::{put, put_result};
 use super::scratch::write;
 use super::status::{fail, DONE};
@@ -85,11 +85,9 @@ pub fn rotation_align_vectors(a: &[f64], b: &[f64], weights: &[f64], weighted: u
 pub fn random_quaternions(count: f64, seed: f64) -> u32 {
     let checked = whole_number("count", count, 16777216.0).and_then(|n| Ok((n, seed_of(seed)?)));
     match checked {
-        Ok((n, seed)) => put_numbers(
-            4 * n as usize,
-            RandomRotations::new(seed)
-                .take(n as usize)
-                .flat_map(|r| r.to_quaternion_array(QuaternionOrder::Xyzw)),
+        Ok((n, seed)) => put_groups(
+            n as usize,
+            RandomRotations::new(seed).map(|r| r.to_quaternion_array(QuaternionOrder::Xyzw)),
         ),
         Err(e) => fail(e),
     }

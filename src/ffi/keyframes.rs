@@ -5,7 +5,7 @@
 use wasm_bindgen::prelude::*;
 
 use super::fitting::rotations_of;
-use super::memory::put_numbers;
+use super::memory::put_groups;
 use super::rotation::put_result;
 use super::scratch::write;
 use super::status::{fail, DONE};
@@ -20,10 +20,10 @@ fn failed<T>(error: Error) -> Option<T> {
 /// Rotations as x,y,z,w numbers to the result buffer.
 fn put_rotations(result: Result<Vec<Rotation>, Error>) -> u32 {
     match result {
-        Ok(r) => put_numbers(
-            4 * r.len(),
+        Ok(r) => put_groups(
+            r.len(),
             r.iter()
-                .flat_map(|r| r.to_quaternion_array(QuaternionOrder::Xyzw)),
+                .map(|r| r.to_quaternion_array(QuaternionOrder::Xyzw)),
         ),
         Err(e) => fail(e),
     }
@@ -107,7 +107,7 @@ impl SplineTrack {
     /// The angular velocities at `times` (3 numbers each) to the result buffer.
     pub fn angular_velocities(&self, times: &[f64]) -> u32 {
         match self.inner.angular_velocities(times) {
-            Ok(v) => put_numbers(3 * v.len(), v.into_iter().flatten()),
+            Ok(v) => put_groups(v.len(), v.into_iter()),
             Err(e) => fail(e),
         }
     }

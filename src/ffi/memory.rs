@@ -94,17 +94,21 @@ pub unsafe fn numbers_mut<'a, T>(address: usize, length: usize) -> &'a mut [T] {
     std::slice::from_raw_parts_mut(address as *mut T, length)
 }
 
-/// Keeps the `length` numbers of `values` in the result buffer and writes
-/// its address and length to the scratch area (JS copies them out before
-/// its next call).
-pub fn put_numbers(length: usize, values: impl IntoIterator<Item = f64>) -> u32 {
+/// Keeps `count` groups of `N` numbers from `groups` in the result buffer
+/// and writes its address and length (in numbers) to the scratch area (JS
+/// copies them out before its next call). Groups are copied whole, with no
+/// flattening iterator: that machinery cost about 1 KB of wasm per caller.
+pub fn put_groups<const N: usize>(count: usize, groups: impl Iterator<Item = [f64; N]>) -> u32 {
     RESULT.with(|r| {
         let mut r = r.borrow_mut();
         r.clear();
+        let length = count.saturating_mul(N);
         if r.try_reserve(length).is_err() {
             return fail(out_of_memory(length.saturating_mul(8)));
         }
-        r.extend(values.into_iter().take(length));
+        for group in groups.take(count) {
+            r.extend_from_slice(&group);
+        }
         write(&[r.as_ptr() as usize as f64, r.len() as f64]);
         DONE
     })
