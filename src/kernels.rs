@@ -7,8 +7,8 @@
 //!
 //! Each loop exists once, for `f64` (each instance is kilobytes of wasm);
 //! other element types reach them a chunk at a time through
-//! `batch::chunked`, except quaternion → matrix, which also runs on `f32`
-//! directly ([`convert_direct`]).
+//! `batch::chunked`, except quaternion → matrix and Euler angles →
+//! quaternion, which also run on `f32` directly ([`convert_direct`]).
 
 use glam::{DQuat, DVec3};
 
@@ -507,14 +507,16 @@ pub(crate) fn slerp_loop<T: Element>(
 }
 
 /// Runs the tight loop for `from → to` on `T` data directly, if there is
-/// one: only quaternion → matrix, whose nine numbers out per four in make
-/// widening a chunk at a time cost the most (about 1.4× its time); the
-/// other kernels exist once, for `f64`, and get other data through
-/// [`chunked`](crate::batch). Lengths must have been checked.
+/// one: quaternion → matrix, whose nine numbers out per four in make
+/// widening a chunk at a time cost the most (about 1.4× its time), and
+/// Euler angles → quaternion (1.08×); the other kernels exist once, for
+/// `f64`, and get other data through [`chunked`](crate::batch) (within 3%
+/// of their own `f32` instances, or faster). Lengths must have been checked.
 pub(crate) fn convert_direct<T: Element>(
     input: &[T],
     from: Format,
     to: Format,
+    options: &ConvertOptions,
     output: &mut [T],
 ) -> Option<Result<(), Error>> {
     match (from, to) {
@@ -523,6 +525,13 @@ pub(crate) fn convert_direct<T: Element>(
             output.as_chunks_mut().0,
             order,
             layout == MatrixLayout::ColumnMajor,
+        )),
+        (Format::Euler(sequence), Format::Quaternion(order)) => Some(eulers_to_quaternions(
+            input.as_chunks().0,
+            sequence,
+            options,
+            output.as_chunks_mut().0,
+            order,
         )),
         _ => None,
     }
