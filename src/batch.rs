@@ -417,7 +417,7 @@ pub(crate) fn reserved<T>(length: usize) -> Result<Vec<T>, Error> {
     let mut v = Vec::new();
     v.try_reserve_exact(length)
         .map_err(|_| Error::OutOfMemory {
-            bytes: length.saturating_mul(std::mem::size_of::<T>()),
+            bytes: (length as u64).saturating_mul(std::mem::size_of::<T>() as u64),
         })?;
     Ok(v)
 }

@@ -213,8 +213,9 @@ pub enum Error {
     },
     /// More memory than can be had (wasm32 has at most 4 GiB).
     OutOfMemory {
-        /// The bytes that could not be allocated.
-        bytes: usize,
+        /// The bytes that could not be allocated (a `u64`: a request beyond
+        /// wasm32's address space is still reported with its size).
+        bytes: u64,
     },
     /// An error in one element of a batch.
     AtIndex {

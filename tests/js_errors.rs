@@ -360,6 +360,12 @@ fn allocation_errors() {
             index: None
         }
     );
+    // Beyond wasm32's 4 GiB (what JS finds before any call): still its size.
+    assert_eq!(out_of_memory_error(8_589_934_592.0), 0);
+    assert_eq!(
+        error_message(),
+        "8589.9 MB could not be allocated; convert fewer rotations at a time"
+    );
     assert_eq!(wasm_array_allocate(-1.0, 0), 0);
     assert_eq!(
         error_message(),

@@ -8,7 +8,7 @@ mod js_common;
 
 use js_common::*;
 use rotations::ffi::fitting::random_quaternions;
-use rotations::ffi::memory::{allocate, put_numbers, release, wasm_array_allocate, workspace};
+use rotations::ffi::memory::{allocate, put_groups, release, wasm_array_allocate, workspace};
 use rotations::ffi::status::error_code;
 use rotations::{QuaternionOrder, RandomRotations};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -106,11 +106,20 @@ fn the_result_buffer_holds_variable_size_results() {
     assert_eq!(first, expected);
     done(random_quaternions(0.0, 1.0));
     assert_eq!(result(), Vec::<f64>::new());
-    done(put_numbers(5, (0..100).map(f64::from)));
+    done(put_groups(5, (0..100).map(|i| [f64::from(i)])));
     assert_eq!(
         result(),
         [0.0, 1.0, 2.0, 3.0, 4.0],
-        "exactly `length` numbers"
+        "exactly `count` groups"
+    );
+    done(put_groups(
+        2,
+        [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]].into_iter(),
+    ));
+    assert_eq!(
+        result(),
+        [1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+        "groups copied whole, in order"
     );
     done(random_quaternions(1000.0, 7.0));
     let many = result();
