@@ -19,10 +19,7 @@ use crate::{AngleUnit, Error, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 /// # Safety
 /// As [`numbers`] and [`numbers_mut`]: JS passes valid, disjoint blocks.
 unsafe fn one<'a, T>(input: (usize, usize), output: (usize, usize)) -> (&'a [T], &'a mut [T]) {
-    (
-        numbers(input.0, input.1),
-        numbers_mut(output.0, output.1),
-    )
+    (numbers(input.0, input.1), numbers_mut(output.0, output.1))
 }
 
 macro_rules! typed_exports {
@@ -51,7 +48,13 @@ macro_rules! typed_exports {
             };
             // SAFETY: see the module documentation.
             let (i, o) = unsafe { one::<$t>((input, input_length), (output, output_length)) };
-            status(batch::convert_into(i, format(from), format(to), &options, o))
+            status(batch::convert_into(
+                i,
+                format(from),
+                format(to),
+                &options,
+                o,
+            ))
         }
 
         /// `composeQuaternions`: `a[i] · b[i]` into `output`.

@@ -56,9 +56,10 @@ fn vectors_of<'a>(argument: &'static str, flat: &'a [f64]) -> Result<&'a [[f64; 
 /// Markley's weighted mean of flat x,y,z,w rotations.
 #[wasm_bindgen]
 pub fn rotation_mean(rotations: &[f64], weights: &[f64], weighted: u32) -> u32 {
-    put_result(rotations_of("rotations", rotations).and_then(|r| {
-        Rotation::mean(&r, (weighted != 0).then_some(weights))
-    }))
+    put_result(
+        rotations_of("rotations", rotations)
+            .and_then(|r| Rotation::mean(&r, (weighted != 0).then_some(weights))),
+    )
 }
 
 /// The best rotation mapping vectors `a` onto `b`: its quaternion, then the

@@ -157,16 +157,7 @@ pub fn rotation_compose(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz
 /// `a⁻¹ · b`.
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
-pub fn rotation_difference(
-    ax: f64,
-    ay: f64,
-    az: f64,
-    aw: f64,
-    bx: f64,
-    by: f64,
-    bz: f64,
-    bw: f64,
-) {
+pub fn rotation_difference(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64) {
     put(&held(ax, ay, az, aw).difference(&held(bx, by, bz, bw)));
 }
 
