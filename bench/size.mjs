@@ -9,20 +9,18 @@
 //   gl-matrix  the same app with quat, mat3, mat4 and vec3, tree-shaken
 //
 //   node bench/size.mjs [OUT.json]
-import { build } from "esbuild";
 import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 import { fileURLToPath } from "node:url";
-import { sizes as ours } from "../scripts/bundle-size.mjs";
+import { minified, sizes as ours } from "../scripts/bundle-size.mjs";
 
 const root = fileURLToPath(new URL("..", import.meta.url));
 const work = `${root}bench/out/size-apps/`;
 mkdirSync(work, { recursive: true });
 const version = (name) => JSON.parse(readFileSync(`${root}node_modules/${name}/package.json`, "utf8")).version;
 
-const APPS = {
-  three: `
-import { Euler, Matrix4, Quaternion, Vector3 } from "three";
+/** The three.js app after its imports: every operation of the per-call table. */
+const THREE_APP = `
 const q = new Quaternion().setFromEuler(new Euler(0.1, 0.2, 0.3, "ZYX"));
 const e = new Euler().setFromQuaternion(q, "ZYX");
 const m = new Matrix4().makeRotationFromQuaternion(q);
@@ -31,21 +29,18 @@ const c = new Quaternion().multiplyQuaternions(q, p);
 const v = new Vector3(1, 2, 3).applyQuaternion(c);
 const s = new Quaternion().slerpQuaternions(q, c, 0.3);
 document.body.textContent = [e.x, v.x, s.w, q.angleTo(p), q.clone().invert().w].join(" ");
-`,
+`;
+
+const APPS = {
+  three: `
+import { Euler, Matrix4, Quaternion, Vector3 } from "three";
+${THREE_APP}`,
   "three (src/math modules)": `
 import { Euler } from "three/src/math/Euler.js";
 import { Matrix4 } from "three/src/math/Matrix4.js";
 import { Quaternion } from "three/src/math/Quaternion.js";
 import { Vector3 } from "three/src/math/Vector3.js";
-const q = new Quaternion().setFromEuler(new Euler(0.1, 0.2, 0.3, "ZYX"));
-const e = new Euler().setFromQuaternion(q, "ZYX");
-const m = new Matrix4().makeRotationFromQuaternion(q);
-const p = new Quaternion().setFromRotationMatrix(m);
-const c = new Quaternion().multiplyQuaternions(q, p);
-const v = new Vector3(1, 2, 3).applyQuaternion(c);
-const s = new Quaternion().slerpQuaternions(q, c, 0.3);
-document.body.textContent = [e.x, v.x, s.w, q.angleTo(p), q.clone().invert().w].join(" ");
-`,
+${THREE_APP}`,
   "gl-matrix": `
 import { mat3, mat4, quat, vec3 } from "gl-matrix";
 const q = quat.fromEuler(quat.create(), 10, 20, 30, "zyx");
@@ -61,18 +56,7 @@ document.body.textContent = [v[0], s[3], quat.getAngle(q, p), quat.invert(quat.c
 async function bundle(name, source) {
   const entry = `${work}${name.replace(/[^a-z-]+/g, "-")}.js`;
   writeFileSync(entry, source);
-  const result = await build({
-    entryPoints: [entry],
-    bundle: true,
-    minify: true,
-    format: "esm",
-    platform: "browser",
-    target: "es2022",
-    write: false,
-    logLevel: "silent",
-    nodePaths: [`${root}node_modules`],
-  });
-  const js = result.outputFiles[0].contents;
+  const js = await minified(entry, { nodePaths: [`${root}node_modules`] });
   return { raw: js.length, gzip: gzipSync(js, { level: 9 }).length };
 }
 

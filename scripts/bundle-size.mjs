@@ -7,19 +7,26 @@ import { gzipSync } from "node:zlib";
 import { fileURLToPath } from "node:url";
 
 const root = fileURLToPath(new URL("..", import.meta.url));
-const result = await build({
-  entryPoints: [`${root}pkg/dist/index.js`],
-  bundle: true,
-  minify: true,
-  format: "esm",
-  platform: "browser",
-  target: "es2022",
-  write: false,
-  logLevel: "silent",
-});
-const js = result.outputFiles[0].contents;
-const wasm = readFileSync(`${root}pkg/dist/rotations_bg.wasm`);
 const gz = (bytes) => gzipSync(bytes, { level: 9 }).length;
+
+/** An entry bundled and minified as a bundler ships it for browsers (esbuild, ESM): its bytes. */
+export async function minified(entry, options = {}) {
+  const result = await build({
+    entryPoints: [entry],
+    bundle: true,
+    minify: true,
+    format: "esm",
+    platform: "browser",
+    target: "es2022",
+    write: false,
+    logLevel: "silent",
+    ...options,
+  });
+  return result.outputFiles[0].contents;
+}
+
+const js = await minified(`${root}pkg/dist/index.js`);
+const wasm = readFileSync(`${root}pkg/dist/rotations_bg.wasm`);
 export const sizes = {
   js: { raw: js.length, gzip: gz(js) },
   wasm: { raw: wasm.length, gzip: gz(wasm) },

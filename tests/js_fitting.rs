@@ -13,16 +13,6 @@ use rotations::ffi::rotation::rotation_random;
 use rotations::{QuaternionOrder, RandomRotations, Rotation};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-fn xyzw(r: &Rotation) -> [f64; 4] {
-    r.to_quaternion_array(QuaternionOrder::Xyzw)
-}
-
-fn rotation_vector_of(q: &[f64]) -> [f64; 3] {
-    Rotation::from_quaternion_array([q[0], q[1], q[2], q[3]], QuaternionOrder::Xyzw)
-        .unwrap()
-        .to_rotation_vector()
-}
-
 #[wasm_bindgen_test]
 fn mean_of_flat_quaternions_with_and_without_weights() {
     let rs = [

@@ -12,16 +12,6 @@ use rotations::{KeyframeSlerp, QuaternionOrder, Rotation, RotationSpline};
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_4};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-fn xyzw(r: &Rotation) -> [f64; 4] {
-    r.to_quaternion_array(QuaternionOrder::Xyzw)
-}
-
-fn rotation_vector_of(q: &[f64]) -> [f64; 3] {
-    Rotation::from_quaternion_array([q[0], q[1], q[2], q[3]], QuaternionOrder::Xyzw)
-        .unwrap()
-        .to_rotation_vector()
-}
-
 #[wasm_bindgen_test]
 fn slerp_keyframes_interpolate_piecewise() {
     // identity at t=0, 90° about z at t=1, 90° about z then 90° about x at t=3

@@ -20,6 +20,7 @@ import { loadavg, tmpdir } from "node:os";
 import { join } from "node:path";
 import * as THREE from "three";
 import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
+import { splitmix } from "./random.mjs";
 
 glMatrix.setMatrixArrayType(Array); // float64
 
@@ -43,18 +44,6 @@ const T = 0.3; // slerp parameter
 // ---------------------------------------------------------------------------
 // data: N random rotations (deterministic), in every layout a column may want
 
-function splitmix(seed) {
-  let s = BigInt(seed);
-  const mask = (1n << 64n) - 1n;
-  return () => {
-    s = (s + 0x9e3779b97f4a7c15n) & mask;
-    let z = s;
-    z = ((z ^ (z >> 30n)) * 0xbf58476d1ce4e5b9n) & mask;
-    z = ((z ^ (z >> 27n)) * 0x94d049bb133111ebn) & mask;
-    z ^= z >> 31n;
-    return Number(z >> 11n) / 2 ** 53;
-  };
-}
 
 export function makeData(n) {
   const rnd = splitmix(0x5eed0006);

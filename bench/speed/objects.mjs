@@ -13,6 +13,7 @@
 import { writeFileSync } from "node:fs";
 import { loadavg } from "node:os";
 import * as THREE from "three";
+import { splitmix } from "./random.mjs";
 
 export const OBJECT_OPS = [
   { key: "e2q", label: "Euler ZYX → quaternion", target: 1,
@@ -41,18 +42,6 @@ const MASK = COUNT - 1;
 const T = 0.3;
 const CALLS = 2048; // calls per timed batch: COUNT·2, each input twice
 
-function splitmix(seed) {
-  let s = BigInt(seed);
-  const mask = (1n << 64n) - 1n;
-  return () => {
-    s = (s + 0x9e3779b97f4a7c15n) & mask;
-    let z = s;
-    z = ((z ^ (z >> 30n)) * 0xbf58476d1ce4e5b9n) & mask;
-    z = ((z ^ (z >> 27n)) * 0x94d049bb133111ebn) & mask;
-    z ^= z >> 31n;
-    return Number(z >> 11n) / 2 ** 53;
-  };
-}
 
 /** The inputs both libraries start from, each in its own objects. */
 function inputs(Rotation) {

@@ -22,6 +22,22 @@ unsafe fn one<'a, T>(input: (usize, usize), output: (usize, usize)) -> (&'a [T],
     (numbers(input.0, input.1), numbers_mut(output.0, output.1))
 }
 
+/// The blocks of a two-input kernel.
+///
+/// # Safety
+/// As [`one`].
+unsafe fn two<'a, T>(
+    a: (usize, usize),
+    b: (usize, usize),
+    output: (usize, usize),
+) -> (&'a [T], &'a [T], &'a mut [T]) {
+    (
+        numbers(a.0, a.1),
+        numbers(b.0, b.1),
+        numbers_mut(output.0, output.1),
+    )
+}
+
 macro_rules! typed_exports {
     ($t:ty, $convert:ident, $compose:ident, $rotate:ident, $slerp:ident, $continuous:ident, $unwrap:ident) => {
         /// `convert` from format code `from` to `to` over the block at
@@ -68,13 +84,8 @@ macro_rules! typed_exports {
             output_length: usize,
         ) -> u32 {
             // SAFETY: see the module documentation.
-            let (a, b, o) = unsafe {
-                (
-                    numbers::<$t>(a, a_length),
-                    numbers::<$t>(b, b_length),
-                    numbers_mut::<$t>(output, output_length),
-                )
-            };
+            let (a, b, o) =
+                unsafe { two::<$t>((a, a_length), (b, b_length), (output, output_length)) };
             status(batch::compose_quaternions_into(a, b, o))
         }
 
@@ -90,10 +101,10 @@ macro_rules! typed_exports {
         ) -> u32 {
             // SAFETY: see the module documentation.
             let (q, v, o) = unsafe {
-                (
-                    numbers::<$t>(quaternions, quaternions_length),
-                    numbers::<$t>(vectors, vectors_length),
-                    numbers_mut::<$t>(output, output_length),
+                two::<$t>(
+                    (quaternions, quaternions_length),
+                    (vectors, vectors_length),
+                    (output, output_length),
                 )
             };
             status(batch::rotate_vectors_into(q, v, o))
@@ -112,13 +123,8 @@ macro_rules! typed_exports {
             output_length: usize,
         ) -> u32 {
             // SAFETY: see the module documentation.
-            let (a, b, o) = unsafe {
-                (
-                    numbers::<$t>(a, a_length),
-                    numbers::<$t>(b, b_length),
-                    numbers_mut::<$t>(output, output_length),
-                )
-            };
+            let (a, b, o) =
+                unsafe { two::<$t>((a, a_length), (b, b_length), (output, output_length)) };
             status(batch::slerp_quaternions_into(a, b, t, o))
         }
 

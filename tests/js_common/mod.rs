@@ -183,3 +183,18 @@ pub fn read<T: Number>(address: usize, length: usize) -> Vec<T> {
     // SAFETY: tests read only blocks they got from the core.
     unsafe { std::slice::from_raw_parts(address as *const T, length) }.to_vec()
 }
+
+/// The canonical x, y, z, w of a core rotation.
+pub fn xyzw(r: &rotations::Rotation) -> [f64; 4] {
+    r.to_quaternion_array(rotations::QuaternionOrder::Xyzw)
+}
+
+/// The rotation vector of 4 numbers x, y, z, w.
+pub fn rotation_vector_of(q: &[f64]) -> [f64; 3] {
+    rotations::Rotation::from_quaternion_array(
+        [q[0], q[1], q[2], q[3]],
+        rotations::QuaternionOrder::Xyzw,
+    )
+    .unwrap()
+    .to_rotation_vector()
+}
