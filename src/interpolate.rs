@@ -292,7 +292,7 @@ pub(crate) fn at_each<T>(
     times: &[f64],
     f: impl Fn(f64) -> Result<T, Error>,
 ) -> Result<Vec<T>, Error> {
-    let mut out = crate::batch::reserved(times.len())?;
+    let mut out = crate::allocation::reserved(times.len())?;
     for (i, &t) in times.iter().enumerate() {
         out.push(f(t).map_err(|e| e.at_index(i))?);
     }

@@ -15,10 +15,10 @@ use glam::{DQuat, DVec3};
 use wide::f64x2;
 
 use crate::angle::AngleUnit;
-use crate::batch::{ConvertOptions, Element, Format};
 use crate::error::Error;
 use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
 use crate::fastmath::{sin_cos_applies, sin_cos_lanes};
+use crate::format::{ConvertOptions, Element, Format};
 use crate::interpolate::{shortest_slerp_lanes, slerp_unit, SlerpPath};
 use crate::lanes::{lanes, pair, Quat, Real};
 use crate::matrix::MatrixLayout;

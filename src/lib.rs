@@ -32,6 +32,7 @@
 #![warn(missing_docs)]
 
 mod align;
+mod allocation;
 mod angle;
 mod axis_angle;
 pub mod batch;
@@ -39,6 +40,7 @@ mod eigen;
 mod error;
 mod euler;
 mod fastmath;
+mod format;
 mod interpolate;
 mod kernels;
 mod lanes;

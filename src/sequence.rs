@@ -1,8 +1,8 @@
 //! Helpers for recorded sequences of rotations.
 
 use crate::angle::AngleUnit;
-use crate::batch::element_count;
 use crate::error::{finite, Error};
+use crate::format::element_count;
 
 /// Makes a sequence of x,y,z,w quaternions sign-continuous in place: each
 /// quaternion is negated when its dot product with the previous (already

@@ -7,8 +7,9 @@ mod js_common;
 
 use js_common::*;
 use rotations::ffi::fitting::{
-    random_quaternions, rotation_align_vectors, rotation_mean, rotations_of, seed_of, whole_number,
+    random_quaternions, rotation_align_vectors, rotation_mean, rotations_of,
 };
+use rotations::ffi::numbers::{seed_of, whole_number};
 use rotations::ffi::rotation::rotation_random;
 use rotations::{QuaternionOrder, RandomRotations, Rotation};
 use wasm_bindgen_test::wasm_bindgen_test;

@@ -4,32 +4,12 @@
 use wasm_bindgen::prelude::*;
 
 use super::memory::put_groups;
+use super::numbers::{seed_of, whole_number};
 use super::rotation::{put, put_result};
 use super::scratch::write;
 use super::status::{fail, DONE};
-use crate::batch::element_count;
+use crate::format::element_count;
 use crate::{Error, QuaternionOrder, RandomRotations, Rotation};
-
-/// A JS number that must be a whole number in `[0, max]`.
-pub fn whole_number(argument: &'static str, value: f64, max: f64) -> Result<f64, Error> {
-    if value.is_finite() && value.fract() != 0.0 {
-        return Err(Error::NotWholeNumber { argument, value });
-    }
-    if !(0.0..=max).contains(&value) {
-        return Err(Error::OutOfRange {
-            argument: argument.to_owned(),
-            value,
-            min: 0.0,
-            max,
-        });
-    }
-    Ok(value)
-}
-
-/// A seed: a whole number in [0, 2⁵³).
-pub fn seed_of(seed: f64) -> Result<u64, Error> {
-    Ok(whole_number("seed", seed, 9007199254740991.0)? as u64)
-}
 
 /// Rotations given as flat x,y,z,w numbers (4 per rotation), each
 /// normalised; errors name the element.
@@ -37,7 +17,7 @@ pub fn rotations_of(argument: &'static str, flat: &[f64]) -> Result<Vec<Rotation
     let count = element_count(argument, flat.len(), 4, || {
         "a quaternion (x,y,z,w)".to_owned()
     })?;
-    let mut rotations = crate::batch::reserved(count)?;
+    let mut rotations = crate::allocation::reserved(count)?;
     for (i, q) in flat.as_chunks::<4>().0.iter().enumerate() {
         rotations.push(
             Rotation::from_quaternion_array(*q, QuaternionOrder::Xyzw)

@@ -131,7 +131,7 @@ pub fn out_of_memory_error(bytes: f64) -> usize {
 /// [0, 2²⁸]) of 8 bytes (`single` 0) or 4 bytes (`single` 1), or 0 (error kept).
 #[wasm_bindgen]
 pub fn wasm_array_allocate(length: f64, single: u32) -> usize {
-    match super::fitting::whole_number("length", length, 268435456.0) {
+    match super::numbers::whole_number("length", length, 268435456.0) {
         Ok(n) => allocate(n as usize * if single != 0 { 4 } else { 8 }),
         Err(e) => {
             fail(e);

@@ -14,6 +14,7 @@ pub mod codes;
 pub mod fitting;
 pub mod keyframes;
 pub mod memory;
+pub mod numbers;
 pub mod rotation;
 pub mod scratch;
 pub mod status;

@@ -255,7 +255,7 @@ pub fn rotation_equals(
 /// A uniformly random rotation for a seed (a whole number in [0, 2⁵³)).
 #[wasm_bindgen]
 pub fn rotation_random(seed: f64) -> u32 {
-    match super::fitting::seed_of(seed) {
+    match super::numbers::seed_of(seed) {
         Ok(s) => {
             put(&Rotation::random(s));
             DONE
