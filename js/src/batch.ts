@@ -82,7 +82,7 @@ function sameType(
 }
 
 /** The element count of a pairwise batch: equal counts, or one side of one element. */
-export function pairedCount(a: number, b: number): number {
+function pairedCount(a: number, b: number): number {
   return a === b || b === 1 ? a : a === 1 ? b : a;
 }
 

@@ -160,9 +160,12 @@ export function fromQuaternion(q: number[]): boolean {
   return finish(q, true);
 }
 
-/** `a · b` (glam's product, renormalised, canonical). */
-export function compose(a: number[], b: number[]): number[] | null {
-  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+/**
+ * `a · b` (glam's product, renormalised, canonical), with a's vector part
+ * times `sign` first: 1 for compose, −1 (the conjugate: exact) for difference.
+ */
+function product(a: number[], b: number[], sign: number): number[] | null {
+  const ax = a[0]! * sign, ay = a[1]! * sign, az = a[2]! * sign, aw = a[3]!;
   const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
   const q = quaternion();
   q[0] = aw * bx + ax * bw + ay * bz - az * by;
@@ -172,16 +175,14 @@ export function compose(a: number[], b: number[]): number[] | null {
   return finish(q, true) ? q : null;
 }
 
+/** `a · b`. */
+export function compose(a: number[], b: number[]): number[] | null {
+  return product(a, b, 1);
+}
+
 /** `a⁻¹ · b`: the conjugate of a times b. */
 export function difference(a: number[], b: number[]): number[] | null {
-  const ax = -a[0]!, ay = -a[1]!, az = -a[2]!, aw = a[3]!;
-  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
-  const q = quaternion();
-  q[0] = aw * bx + ax * bw + ay * bz - az * by;
-  q[1] = aw * by - ax * bz + ay * bw + az * bx;
-  q[2] = aw * bz + ax * by - ay * bx + az * bw;
-  q[3] = aw * bw - ax * bx - ay * by - az * bz;
-  return finish(q, true) ? q : null;
+  return product(a, b, -1);
 }
 
 /** The inverse: the conjugate, canonical. */
@@ -327,7 +328,7 @@ for (let code = 0; code < 24; code++) {
   AXIS_C.push(axes[2]!);
 }
 /** Per axis, the next axis and the one after it, cyclically (no `%` on the way). */
-const NEXT = [1, 2, 0], AFTER_NEXT = [2, 0, 1];
+const NEXT = [1, 2, 0];
 
 /**
  * `Rotation::from_euler` of the angles[0…3] (in the sequence's order; degrees

@@ -2,7 +2,7 @@
 // arrays and options objects, with errors that name the argument and say
 // what it should have been. No arithmetic on the numbers read: they go to
 // the core as they are.
-import { clip, describe, isArray, makeError, unreadable, wrongLength, wrongType } from "./errors.js";
+import { clip, isArray, makeError, unreadable, wrongLength, wrongType } from "./errors.js";
 import { viewsWasmMemory } from "./wasm.js";
 
 /** Numbers read by the fixed-size readers below, for the caller to pass on. */
@@ -262,6 +262,3 @@ export function degreesFlag(fn: string, options: unknown): number {
   const o = readOptions(fn, options, DEGREES, "degrees");
   return booleanOption(fn, o, "degrees") === true ? 1 : 0;
 }
-
-/** `describe` for callers that build their own messages. */
-export { describe };

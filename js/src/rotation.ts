@@ -84,11 +84,6 @@ export function rotationOf(x: number, y: number, z: number, w: number): Rotation
   return make(x, y, z, w);
 }
 
-/** True for a `Rotation` made by this library. */
-export function isRotation(value: unknown): value is Rotation {
-  return brand(value);
-}
-
 /** `value` as a `Rotation` argument, or the library's TypeError. */
 function rotationArgument(fn: string, argument: string, value: unknown): Rotation {
   if (brand(value)) return value;

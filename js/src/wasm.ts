@@ -18,11 +18,6 @@ let scratchView = new Float64Array(0);
 let heap64View = new Float64Array(0);
 let heap32View = new Float32Array(0);
 
-/** True once an entry point has instantiated the module. */
-export function isBound(): boolean {
-  return memory !== undefined;
-}
-
 /** Records the instance (idempotent: the glue instantiates once). */
 export function bind(instance: Instance): void {
   if (memory !== undefined) return;

@@ -48,8 +48,7 @@ pub fn workspace(bytes: usize) -> usize {
 
 /// A zeroed block of `bytes` bytes for a `WasmArray`, or 0 when memory
 /// cannot hold it (error kept). An empty block has a non-zero address and
-/// owns nothing.
-#[wasm_bindgen]
+/// owns nothing. (JS reaches it through [`wasm_array_allocate`].)
 pub fn allocate(bytes: usize) -> usize {
     if bytes == 0 {
         return ALIGN;
