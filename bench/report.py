@@ -27,6 +27,10 @@ import sys
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_format import fastest_peer, ns, number, ratio, sci, table  # noqa: E402
+import report_batch  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 COMMAND = "make bench"
 ACCURACY_TARGET = 2e-15  # rad, issue 6
@@ -79,39 +83,6 @@ ADAPTERS = [
 
 # ---------------------------------------------------------------------------
 # formatting
-
-
-def sci(x):
-    if x is None:
-        return "–"
-    if x == 0:
-        return "0"
-    return f"{x:.1e}"
-
-
-def ns(x):
-    if x is None:
-        return "n/a"
-    if isinstance(x, dict):
-        return "error"
-    if x >= 100:
-        return f"{x:,.0f}"
-    return f"{x:.1f}" if x >= 10 else f"{x:.2f}"
-
-
-def ratio(x):
-    return "–" if x is None else f"{x:.2f}×"
-
-
-def table(header, rows, align=None):
-    align = align or ["---"] * len(header)
-    out = ["| " + " | ".join(header) + " |", "| " + " | ".join(align) + " |"]
-    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return "\n".join(out)
-
-
-def number(x):
-    return x if isinstance(x, (int, float)) else None
 
 
 # ---------------------------------------------------------------------------
@@ -286,15 +257,6 @@ def accuracy_section(acc):
     return "\n".join(lines)
 
 
-def fastest_peer(cells, peers):
-    best = None
-    for p in peers:
-        v = number(cells.get(p))
-        if v is not None and (best is None or v < best[1]):
-            best = (p, v)
-    return best
-
-
 def load_note(speed, what):
     la = speed.get("loadavg") if speed else None
     if not la or not la.get("before") or not la.get("after"):
@@ -318,27 +280,19 @@ def node_section(speed_node, speed_native):
         for op in speed_node["ops"]:
             cells = size["ops"][op["key"]]["ns"]
             best = fastest_peer(cells, peers)
-            b64, b32 = number(cells.get(BATCH_COLUMN)), number(cells.get(BATCH_COLUMN_F32))
-            t64 = number(cells.get("rotations batch f64"))
-            rows.append([op["label"]] + [ns(cells.get(c)) for c in cols] + [
-                f"{best[0]} {ns(best[1])}" if best else "–",
-                ratio(best[1] / b64) if best and b64 else "–",
-                ratio(best[1] / b32) if best and b32 else "–",
-                ratio(best[1] / t64) if best and t64 else "–",
-            ])
-        lines.append(table(["operation"] + cols + ["fastest JS peer", "WasmArray f64 speed-up",
-                                                   "WasmArray f32 speed-up", "typed-array f64 speed-up"],
-                           rows))
+            rows.append([op["label"]] + [ns(cells.get(c)) for c in cols]
+                        + [f"{best[0]} {ns(best[1])}" if best else "–"])
+        lines.append(table(["operation"] + cols + ["fastest JS peer (f64)"], rows))
     lines.append("")
-    lines.append("Speed-up: the fastest JS peer's time over this package's (above 1: this package is faster). "
-                 "`WasmArray`: the zero-copy batch API (inputs and outputs live in wasm memory; `convertInto` "
+    lines.append("`WasmArray`: the zero-copy batch API (inputs and outputs live in wasm memory; `convertInto` "
                  "& co. run the kernel and nothing else). `batch` (typed arrays): `convert` & co., whose "
-                 "times include what their callers pay: copying the typed array into wasm memory, "
-                 "allocating the result, copying it back. The object API creates a `Rotation` per "
-                 "element, calls it and frees it. Plain JS, gl-matrix (float64: `setMatrixArrayType(Array)`) "
+                 "times include what their callers pay: copying the typed arrays into wasm memory and the "
+                 "results back, and without `{ out }` allocating the result array. The object API creates a `Rotation` per "
+                 "element and calls it. Plain JS, gl-matrix (float64: `setMatrixArrayType(Array)`) "
                  "and three.js loop over the same Float64Array inputs with scratch objects "
                  "(`fromArray`/`toArray` for three.js) into a preallocated Float64Array, each loop a top-level "
-                 "function of its arrays, as a user would write it.")
+                 "function of its arrays, as a user would write it; plain JS f32 runs the same loops over "
+                 "Float32Arrays into a Float32Array. Memory floor: see below.")
     return "\n".join(lines)
 
 
@@ -475,7 +429,7 @@ def targets(acc, speed_node, speed_native):
     return out
 
 
-def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, objects=None):
+def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, objects=None, goals12=()):
     lines = [f"Measured by `{COMMAND}` on {date}; the full tables, the machine and the method are in "
              "[BENCHMARKS.md](BENCHMARKS.md) (rewritten, with this section, by every run).", ""]
     if objects:
@@ -488,6 +442,12 @@ def readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, obje
         lines.append("What a browser downloads (bytes):")
         lines.append("")
         lines.append(table(["what", "raw", "gzip -9"], [[n, f"{r:,}", f"{g:,}"] for n, r, g in bundle_rows]))
+        lines.append("")
+    if goals12:
+        lines.append("Issue 12's targets (the batch API against plain JavaScript):")
+        lines.append("")
+        lines.append(table(["target", "measured", "status"],
+                           [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals12]))
         lines.append("")
     lines.append("Issue 6's targets:")
     lines.append("")
@@ -559,6 +519,7 @@ def main(argv=None):
     bundle_rows = bundle(sizes)
     goals = targets(acc, speed_node, speed_native)
     goals11 = object_targets(objects)
+    goals12 = report_batch.targets(speed_node) + [g for g in goals if g[0].startswith("accuracy")]
 
     doc = ["# Benchmarks", "",
            f"Written by `{COMMAND}` (bench/run.sh) on {date}"
@@ -575,6 +536,9 @@ def main(argv=None):
                                        if k in vers)],
                ["ground truth", f"mpmath {vers.get('mpmath', '?')}"],
            ]), "",
+           "## Issue 12 targets", "",
+           table(["target", "measured", "status"], [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals12])
+           if goals12 else "(no Node speed measurement: bench/out/speed-node.json is missing)", "",
            "## Issue 11 targets", "",
            table(["target", "measured", "status"], [[t, m, "met" if ok else "**not met**"] for t, m, ok in goals11])
            if goals11 else "(no per-call measurement: bench/out/speed-objects.json is missing)", "",
@@ -610,7 +574,11 @@ def main(argv=None):
                            if isinstance(v, (int, float)) and "f32" not in k), default=0))
                 + " for the f64 columns).", "",
                 load_note(speed_node, "Node"), "",
-                node_section(speed_node, speed_native), ""]
+                node_section(speed_node, speed_native), "",
+                "### The batch API against plain JavaScript", "",
+                report_batch.speedup_section(speed_node), "",
+                "### The memory floor", "",
+                report_batch.floor_section(speed_node), ""]
     if speed_native:
         doc += ["## Speed natively (Rust, release, LTO)", "",
                 "bench/native: the same operations, interleaved and timed the same way "
@@ -638,13 +606,13 @@ def main(argv=None):
         if begin in text and end in text:
             head, rest = text.split(begin, 1)
             _, tail = rest.split(end, 1)
-            section = readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, objects)
+            section = readme_section(acc, speed_node, speed_native, bundle_rows, goals, date, objects, goals12)
             readme.write_text(head + begin + "\n" + section + "\n" + end + tail, encoding="utf-8")
 
     # the short summary
     print()
     print(f"== make bench: {date}" + (f", {elapsed / 60:.1f} min" if elapsed else "") + " ==")
-    for t, m, ok in goals11 + goals:
+    for t, m, ok in goals12 + goals11 + goals:
         print(f"[{'met' if ok else 'NOT MET'}] {t}\n    {m}")
     if acc:
         for lib in [l["name"] for l in acc["libraries"]]:

@@ -21,6 +21,8 @@ import { join } from "node:path";
 import * as THREE from "three";
 import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
 import { splitmix } from "./random.mjs";
+import * as plain64 from "./plain.mjs?f64";
+import * as plain32 from "./plain.mjs?f32";
 
 glMatrix.setMatrixArrayType(Array); // float64
 
@@ -31,15 +33,15 @@ glMatrix.setMatrixArrayType(Array); // float64
 let rotations = null;
 
 export const OPS = [
-  { key: "q2m", label: "quaternion → matrix", out: 9 },
-  { key: "m2q", label: "matrix → quaternion", out: 4 },
-  { key: "qmul", label: "quaternion · quaternion", out: 4 },
-  { key: "rotate", label: "rotate a vector", out: 3 },
-  { key: "slerp", label: "slerp", out: 4 },
-  { key: "e2q", label: "Euler ZYX → quaternion", out: 4 },
-  { key: "q2e", label: "quaternion → Euler ZYX", out: 3 },
+  { key: "q2m", in: 4, label: "quaternion → matrix", out: 9 },
+  { key: "m2q", in: 9, label: "matrix → quaternion", out: 4 },
+  { key: "qmul", in: 8, label: "quaternion · quaternion", out: 4 },
+  { key: "rotate", in: 7, label: "rotate a vector", out: 3 },
+  { key: "slerp", in: 8, label: "slerp", out: 4 },
+  { key: "e2q", in: 3, label: "Euler ZYX → quaternion", out: 4 },
+  { key: "q2e", in: 4, label: "quaternion → Euler ZYX", out: 3 },
 ];
-const T = 0.3; // slerp parameter
+const T = plain64.T; // slerp parameter
 
 // ---------------------------------------------------------------------------
 // data: N random rotations (deterministic), in every layout a column may want
@@ -81,7 +83,8 @@ export function makeData(n) {
   const f64 = { q, q2, m, mc, v, e };
   const f32 = Object.fromEntries(Object.entries(f64).map(([k, a]) => [k, Float32Array.from(a)]));
   const out = { 3: new Float64Array(3 * n), 4: new Float64Array(4 * n), 9: new Float64Array(9 * n) };
-  return { n, f64, f32, eDeg, out };
+  const out32 = { 3: new Float32Array(3 * n), 4: new Float32Array(4 * n), 9: new Float32Array(9 * n) };
+  return { n, f64, f32, eDeg, out, out32 };
 }
 
 // ---------------------------------------------------------------------------
@@ -89,19 +92,21 @@ export function makeData(n) {
 
 let sink; // keeps results alive, so no call can be optimised away
 
-// This package's batch API: one call for all N elements (allocation of the
-// result and the copies across the wasm boundary included: that is the API).
-const batch = (precision) => (op, d) => {
+// This package's batch API: one call for all N elements (the copies across the
+// wasm boundary included: that is the API). Without `out` the call allocates its
+// result; with `out` (preallocated here, once) it allocates nothing.
+const batch = (precision, withOut) => (op, d) => {
   const a = d[precision];
   const { convert, composeQuaternions, rotateVectors, slerpQuaternions } = rotations;
+  const into = withOut ? { out: (precision === "f64" ? d.out : d.out32)[OPS.find((o) => o.key === op).out] } : undefined;
   switch (op) {
-    case "q2m": return () => (sink = convert(a.q, "quaternion", "matrix"));
-    case "m2q": return () => (sink = convert(a.m, "matrix", "quaternion"));
-    case "qmul": return () => (sink = composeQuaternions(a.q, a.q2));
-    case "rotate": return () => (sink = rotateVectors(a.q, a.v));
-    case "slerp": return () => (sink = slerpQuaternions(a.q, a.q2, T));
-    case "e2q": return () => (sink = convert(a.e, "euler-ZYX", "quaternion"));
-    case "q2e": return () => (sink = convert(a.q, "quaternion", "euler-ZYX"));
+    case "q2m": return () => (sink = convert(a.q, "quaternion", "matrix", into));
+    case "m2q": return () => (sink = convert(a.m, "matrix", "quaternion", into));
+    case "qmul": return () => (sink = composeQuaternions(a.q, a.q2, into));
+    case "rotate": return () => (sink = rotateVectors(a.q, a.v, into));
+    case "slerp": return () => (sink = slerpQuaternions(a.q, a.q2, T, into));
+    case "e2q": return () => (sink = convert(a.e, "euler-ZYX", "quaternion", into));
+    case "q2e": return () => (sink = convert(a.q, "quaternion", "euler-ZYX", into));
   }
   return null;
 };
@@ -171,129 +176,25 @@ function objectApi(op, d) {
   return null;
 }
 
-// A hand-written loop over Float64Array: the straightforward correct formulas
-// (unit quaternions in; Shepperd's branch for matrix -> quaternion; slerp with the
-// shortest-path flip and a lerp fallback when nearly equal; asin for the pitch).
-// Each loop is a top-level function of its arrays, as a user would write it. The
-// loops used to be closures over the arrays, created again for every size; V8
-// then stops specialising on the closure's context, and quaternion -> matrix ran
-// at 8.2 ns instead of 4.1 in a standalone run: a handicap for the peers.
-function plainQuaternionsToMatrices(q, o, n) {
-  for (let i = 0; i < n; i++) {
-    const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3], j = 9 * i;
-    const x2 = x + x, y2 = y + y, z2 = z + z;
-    const xx = x * x2, xy = x * y2, xz = x * z2, yy = y * y2, yz = y * z2, zz = z * z2;
-    const wx = w * x2, wy = w * y2, wz = w * z2;
-    o[j] = 1 - (yy + zz); o[j + 1] = xy - wz; o[j + 2] = xz + wy;
-    o[j + 3] = xy + wz; o[j + 4] = 1 - (xx + zz); o[j + 5] = yz - wx;
-    o[j + 6] = xz - wy; o[j + 7] = yz + wx; o[j + 8] = 1 - (xx + yy);
-  }
-  return o;
-}
-function plainMatricesToQuaternions(m, o, n) {
-  for (let i = 0; i < n; i++) {
-    const j = 9 * i;
-    const m00 = m[j], m01 = m[j + 1], m02 = m[j + 2], m10 = m[j + 3], m11 = m[j + 4];
-    const m12 = m[j + 5], m20 = m[j + 6], m21 = m[j + 7], m22 = m[j + 8];
-    const tr = m00 + m11 + m22;
-    let x, y, z, w;
-    if (tr > 0) {
-      const s = 0.5 / Math.sqrt(tr + 1);
-      w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
-    } else if (m00 > m11 && m00 > m22) {
-      const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
-      w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
-    } else if (m11 > m22) {
-      const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
-      w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
-    } else {
-      const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
-      w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
-    }
-    o[4 * i] = x; o[4 * i + 1] = y; o[4 * i + 2] = z; o[4 * i + 3] = w;
-  }
-  return o;
-}
-function plainCompose(q, q2, o, n) {
-  for (let i = 0; i < n; i++) {
-    const j = 4 * i;
-    const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
-    const bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
-    o[j] = aw * bx + ax * bw + ay * bz - az * by;
-    o[j + 1] = aw * by - ax * bz + ay * bw + az * bx;
-    o[j + 2] = aw * bz + ax * by - ay * bx + az * bw;
-    o[j + 3] = aw * bw - ax * bx - ay * by - az * bz;
-  }
-  return o;
-}
-function plainRotate(q, v, o, n) {
-  for (let i = 0; i < n; i++) {
-    const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
-    const vx = v[3 * i], vy = v[3 * i + 1], vz = v[3 * i + 2];
-    const tx = 2 * (y * vz - z * vy), ty = 2 * (z * vx - x * vz), tz = 2 * (x * vy - y * vx);
-    o[3 * i] = vx + w * tx + (y * tz - z * ty);
-    o[3 * i + 1] = vy + w * ty + (z * tx - x * tz);
-    o[3 * i + 2] = vz + w * tz + (x * ty - y * tx);
-  }
-  return o;
-}
-function plainSlerp(q, q2, o, n) {
-  for (let i = 0; i < n; i++) {
-    const j = 4 * i;
-    const ax = q[j], ay = q[j + 1], az = q[j + 2], aw = q[j + 3];
-    let bx = q2[j], by = q2[j + 1], bz = q2[j + 2], bw = q2[j + 3];
-    let dot = ax * bx + ay * by + az * bz + aw * bw;
-    if (dot < 0) { dot = -dot; bx = -bx; by = -by; bz = -bz; bw = -bw; }
-    let s0, s1;
-    if (dot > 0.9995) {
-      s0 = 1 - T; s1 = T;
-    } else {
-      const omega = Math.acos(dot), sin = Math.sin(omega);
-      s0 = Math.sin((1 - T) * omega) / sin; s1 = Math.sin(T * omega) / sin;
-    }
-    let x = s0 * ax + s1 * bx, y = s0 * ay + s1 * by, z = s0 * az + s1 * bz, w = s0 * aw + s1 * bw;
-    const inv = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
-    o[j] = x * inv; o[j + 1] = y * inv; o[j + 2] = z * inv; o[j + 3] = w * inv;
-  }
-  return o;
-}
-function plainEulerToQuaternions(e, o, n) {
-  for (let i = 0; i < n; i++) {
-    const a = 0.5 * e[3 * i], b = 0.5 * e[3 * i + 1], c = 0.5 * e[3 * i + 2];
-    const ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b);
-    const cc = Math.cos(c), sc = Math.sin(c);
-    // qz(a) qy(b) qx(c)
-    o[4 * i] = ca * cb * sc - sa * sb * cc;
-    o[4 * i + 1] = ca * sb * cc + sa * cb * sc;
-    o[4 * i + 2] = sa * cb * cc - ca * sb * sc;
-    o[4 * i + 3] = ca * cb * cc + sa * sb * sc;
-  }
-  return o;
-}
-function plainQuaternionsToEuler(q, o, n) {
-  for (let i = 0; i < n; i++) {
-    const x = q[4 * i], y = q[4 * i + 1], z = q[4 * i + 2], w = q[4 * i + 3];
-    const sinb = 2 * (w * y - x * z);
-    o[3 * i] = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-    o[3 * i + 1] = Math.asin(sinb > 1 ? 1 : sinb < -1 ? -1 : sinb);
-    o[3 * i + 2] = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  }
-  return o;
-}
-function plainJs(op, d) {
-  const { q, q2, m, v, e } = d.f64;
+// The plain loops of one precision (a module instance of plain.mjs per array
+// type), over d.f64 or d.f32 into the preallocated outputs of that type.
+const plainLoops = { f64: plain64, f32: plain32 };
+const plainJs = (precision) => (op, d) => {
+  const p = plainLoops[precision];
+  const { q, q2, m, v, e } = d[precision];
+  const out = precision === "f64" ? d.out : d.out32;
   const n = d.n;
   switch (op) {
-    case "q2m": { const o = d.out[9]; return () => plainQuaternionsToMatrices(q, o, n); }
-    case "m2q": { const o = d.out[4]; return () => plainMatricesToQuaternions(m, o, n); }
-    case "qmul": { const o = d.out[4]; return () => plainCompose(q, q2, o, n); }
-    case "rotate": { const o = d.out[3]; return () => plainRotate(q, v, o, n); }
-    case "slerp": { const o = d.out[4]; return () => plainSlerp(q, q2, o, n); }
-    case "e2q": { const o = d.out[4]; return () => plainEulerToQuaternions(e, o, n); }
-    case "q2e": { const o = d.out[3]; return () => plainQuaternionsToEuler(q, o, n); }
+    case "q2m": { const o = out[9]; return () => p.plainQuaternionsToMatrices(q, o, n); }
+    case "m2q": { const o = out[4]; return () => p.plainMatricesToQuaternions(m, o, n); }
+    case "qmul": { const o = out[4]; return () => p.plainCompose(q, q2, o, n); }
+    case "rotate": { const o = out[3]; return () => p.plainRotate(q, v, o, n); }
+    case "slerp": { const o = out[4]; return () => p.plainSlerp(q, q2, o, n); }
+    case "e2q": { const o = out[4]; return () => p.plainEulerToQuaternions(e, o, n); }
+    case "q2e": { const o = out[3]; return () => p.plainQuaternionsToEuler(q, o, n); }
   }
   return null;
-}
+};
 
 // gl-matrix (float64 mode): scratch objects filled from the flat arrays, the
 // library call, the result copied out. It has no quaternion -> Euler. Top-level
@@ -416,15 +317,38 @@ function threeColumn(op, d) {
   return null;
 }
 
+// The memory floor of an op: a copy (`TypedArray.prototype.set`, a memmove) that
+// reads and writes as many bytes in total as the op does, (in + out) / 2 numbers
+// per element, between two preallocated arrays of the op's element type. No loop
+// over the same data can be faster than moving its bytes.
+const floors = new Map();
+const memoryFloor = (precision) => (op, d) => {
+  const spec = OPS.find((o) => o.key === op);
+  const size = precision === "f64" ? 8 : 4;
+  const bytes = Math.round(((spec.in + spec.out) * size * d.n) / 2);
+  const key = `${precision} ${bytes}`;
+  if (!floors.has(key)) {
+    const src = new Uint8Array(bytes).map((_, i) => (i * 2654435761) >>> 24);
+    floors.set(key, [src, new Uint8Array(bytes)]);
+  }
+  const [src, dst] = floors.get(key);
+  return () => { dst.set(src); return (sink = dst); };
+};
+
 export const COLUMNS = [
-  { name: "rotations batch f64", group: "rotations", make: batch("f64") },
-  { name: "rotations batch f32", group: "rotations", make: batch("f32") },
+  { name: "rotations batch f64", group: "rotations", make: batch("f64", false) },
+  { name: "rotations batch f32", group: "rotations", make: batch("f32", false) },
+  { name: "rotations batch f64 { out }", group: "rotations", make: batch("f64", true) },
+  { name: "rotations batch f32 { out }", group: "rotations", make: batch("f32", true) },
   { name: "rotations WasmArray f64", group: "rotations", make: wasmArrays("f64") },
   { name: "rotations WasmArray f32", group: "rotations", make: wasmArrays("f32") },
   { name: "rotations object API", group: "rotations", make: objectApi },
-  { name: "plain JS", group: "peer", make: plainJs },
+  { name: "plain JS", group: "peer", make: plainJs("f64") },
+  { name: "plain JS f32", group: "peer-f32", make: plainJs("f32") },
   { name: "gl-matrix", group: "peer", make: glMatrixColumn, layouts: { q2m: "column-major" } },
   { name: "three.js", group: "peer", make: threeColumn, layouts: { q2m: "column-major" } },
+  { name: "memory floor f64", group: "floor", make: memoryFloor("f64"), check: false },
+  { name: "memory floor f32", group: "floor", make: memoryFloor("f32"), check: false },
 ];
 
 // ---------------------------------------------------------------------------
@@ -470,6 +394,7 @@ function check(log) {
     let ref = null;
     result[op.key] = {};
     for (const c of COLUMNS) {
+      if (c.check === false) continue;
       let out;
       try {
         const run = c.make(op.key, d);
@@ -571,7 +496,7 @@ async function main() {
   const measureAll = (columns) =>
     sizes.map((n) => measure(n, n <= 100000 ? repsSmall : repsLarge, log, columns));
   if (group === "peer") {
-    const results = measureAll(COLUMNS.filter((c) => c.group === "peer"));
+    const results = measureAll(COLUMNS.filter((c) => c.group !== "rotations"));
     writeFileSync(outPath, JSON.stringify({ loadavg: loadavg(), sizes: results }) + "\n");
     return;
   }
