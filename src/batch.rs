@@ -39,22 +39,35 @@ fn paired_count(
     }
 }
 
-/// Element counts `(na, nb, n)` of two x,y,z,w quaternion arrays.
-fn quaternion_pair_counts<T>(a: &[T], b: &[T]) -> Result<(usize, usize, usize), Error> {
-    let na = element_count("a", a.len(), 4, || "a quaternion (x,y,z,w)".to_owned())?;
-    let nb = element_count("b", b.len(), 4, || "a quaternion (x,y,z,w)".to_owned())?;
+/// Element counts `(na, nb, n)` of two x,y,z,w quaternion arrays of
+/// `a` and `b` numbers.
+pub(crate) fn quaternion_pair_counts(a: usize, b: usize) -> Result<(usize, usize, usize), Error> {
+    let na = element_count("a", a, 4, || "a quaternion (x,y,z,w)".to_owned())?;
+    let nb = element_count("b", b, 4, || "a quaternion (x,y,z,w)".to_owned())?;
     Ok((na, nb, paired_count("a", na, "b", nb)?))
 }
 
-/// Element counts `(nq, nv, n)` of quaternions and vectors to rotate.
-fn rotation_counts<T>(quaternions: &[T], vectors: &[T]) -> Result<(usize, usize, usize), Error> {
-    let nq = element_count("quaternions", quaternions.len(), 4, || {
+/// Element counts `(nq, nv, n)` of `quaternions` and `vectors` numbers to rotate.
+pub(crate) fn rotation_counts(quaternions: usize, vectors: usize) -> Result<(usize, usize, usize), Error> {
+    let nq = element_count("quaternions", quaternions, 4, || {
         "a quaternion (x,y,z,w)".to_owned()
     })?;
-    let nv = element_count("vectors", vectors.len(), 3, || {
+    let nv = element_count("vectors", vectors, 3, || {
         "a vector (x,y,z)".to_owned()
     })?;
     Ok((nq, nv, paired_count("quaternions", nq, "vectors", nv)?))
+}
+
+/// The element count of `input` numbers in format `from`.
+pub(crate) fn convert_count(input: usize, from: Format) -> Result<usize, Error> {
+    element_count("input", input, from.stride(), || {
+        format!("format \"{}\"", from.name())
+    })
+}
+
+/// The slerp parameter, which must be finite.
+pub(crate) fn slerp_time(t: f64) -> Result<f64, Error> {
+    finite(|| "t".to_owned(), t)
 }
 
 fn check_output_length(len: usize, expected: usize) -> Result<(), Error> {
@@ -103,8 +116,38 @@ fn chunked<T: Element>(
     kernel: &mut WideKernel<'_>,
 ) -> Result<(), Error> {
     let chunk = CHUNK.min(n);
-    let (mut wide_a, mut wide_b, mut wide_out) =
-        (buffer(chunk, sa)?, buffer(chunk, sb)?, buffer(chunk, so)?);
+    let needed = chunk * (sa + sb + so);
+    // The fixed scratch when it fits (it always does here) and is free: no
+    // allocation per call, so wasm memory does not grow under JS's views.
+    WIDE.with(|w| match w.try_borrow_mut() {
+        Ok(mut wide) if needed <= WIDE_LENGTH => {
+            chunks((a, sa, na), (b, sb, nb), (output, so, n), kernel, &mut wide[..needed])
+        }
+        _ => chunks((a, sa, na), (b, sb, nb), (output, so, n), kernel, &mut buffer(chunk, sa + sb + so)?),
+    })
+}
+
+/// Numbers the widened chunks of [`chunked`] can take: [`CHUNK`] elements of
+/// the largest strides (9 in, 4 in, 9 out).
+const WIDE_LENGTH: usize = CHUNK * 22;
+
+thread_local! {
+    /// The widened chunks of [`chunked`] (zeros: in wasm, static memory).
+    static WIDE: std::cell::RefCell<[f64; WIDE_LENGTH]> = const { std::cell::RefCell::new([0.0; WIDE_LENGTH]) };
+}
+
+/// The loop of [`chunked`], with `wide` split into the chunks' widened
+/// inputs and outputs.
+fn chunks<T: Element>(
+    (a, sa, na): (&[T], usize, usize),
+    (b, sb, nb): (&[T], usize, usize),
+    (output, so, n): (&mut [T], usize, usize),
+    kernel: &mut WideKernel<'_>,
+    wide: &mut [f64],
+) -> Result<(), Error> {
+    let chunk = CHUNK.min(n);
+    let (wide_a, rest) = wide.split_at_mut(chunk * sa);
+    let (wide_b, wide_out) = rest.split_at_mut(chunk * sb);
     for start in (0..n).step_by(CHUNK) {
         let count = CHUNK.min(n - start);
         let (ca, cb) = (
@@ -169,9 +212,7 @@ pub fn convert_into<T: Element>(
     output: &mut [T],
 ) -> Result<(), Error> {
     let (in_stride, out_stride) = (from.stride(), to.stride());
-    let n = element_count("input", input.len(), in_stride, || {
-        format!("format \"{}\"", from.name())
-    })?;
+    let n = convert_count(input.len(), from)?;
     check_output_length(output.len(), n * out_stride)?;
     let rounding = T::MATRIX_ROUNDING;
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
@@ -249,9 +290,7 @@ pub fn convert<T: Element>(
     to: Format,
     options: &ConvertOptions,
 ) -> Result<Vec<T>, Error> {
-    let n = element_count("input", input.len(), from.stride(), || {
-        format!("format \"{}\"", from.name())
-    })?;
+    let n = convert_count(input.len(), from)?;
     let mut output = buffer(n, to.stride())?;
     convert_into(input, from, to, options, &mut output)?;
     Ok(output)
@@ -277,7 +316,7 @@ pub fn compose_quaternions_into<T: Element>(
 /// # Ok::<(), rotations::Error>(())
 /// ```
 pub fn compose_quaternions<T: Element>(a: &[T], b: &[T]) -> Result<Vec<T>, Error> {
-    let (_, _, n) = quaternion_pair_counts(a, b)?;
+    let (_, _, n) = quaternion_pair_counts(a.len(), b.len())?;
     let mut output = buffer(n, 4)?;
     compose_quaternions_into(a, b, &mut output)?;
     Ok(output)
@@ -290,7 +329,7 @@ pub fn rotate_vectors_into<T: Element>(
     vectors: &[T],
     output: &mut [T],
 ) -> Result<(), Error> {
-    let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
+    let (nq, nv, n) = rotation_counts(quaternions.len(), vectors.len())?;
     check_output_length(output.len(), 3 * n)?;
     if let (Some(q64), Some(v64), Some(o64)) = (
         T::as_f64(quaternions),
@@ -329,7 +368,7 @@ fn rotate_f64(q: &[f64], nq: usize, v: &[f64], nv: usize, o: &mut [f64]) -> Resu
 /// # Ok::<(), rotations::Error>(())
 /// ```
 pub fn rotate_vectors<T: Element>(quaternions: &[T], vectors: &[T]) -> Result<Vec<T>, Error> {
-    let (_, _, n) = rotation_counts(quaternions, vectors)?;
+    let (_, _, n) = rotation_counts(quaternions.len(), vectors.len())?;
     let mut output = buffer(n, 3)?;
     rotate_vectors_into(quaternions, vectors, &mut output)?;
     Ok(output)
@@ -343,7 +382,7 @@ pub fn slerp_quaternions_into<T: Element>(
     t: f64,
     output: &mut [T],
 ) -> Result<(), Error> {
-    finite(|| "t".to_owned(), t)?;
+    slerp_time(t)?;
     quaternion_pairs_into(a, b, output, |a, na, b, nb, o| {
         crate::kernels::slerp_loop(a, na, b, nb, t, o)
     })
@@ -357,7 +396,7 @@ fn quaternion_pairs_into<T: Element>(
     output: &mut [T],
     kernel: impl Fn(&[[f64; 4]], usize, &[[f64; 4]], usize, &mut [[f64; 4]]) -> Result<(), Error>,
 ) -> Result<(), Error> {
-    let (na, nb, n) = quaternion_pair_counts(a, b)?;
+    let (na, nb, n) = quaternion_pair_counts(a.len(), b.len())?;
     check_output_length(output.len(), 4 * n)?;
     let mut kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
         kernel(
@@ -383,7 +422,7 @@ fn quaternion_pairs_into<T: Element>(
 /// # Ok::<(), rotations::Error>(())
 /// ```
 pub fn slerp_quaternions<T: Element>(a: &[T], b: &[T], t: f64) -> Result<Vec<T>, Error> {
-    let (_, _, n) = quaternion_pair_counts(a, b)?;
+    let (_, _, n) = quaternion_pair_counts(a.len(), b.len())?;
     let mut output = buffer(n, 4)?;
     slerp_quaternions_into(a, b, t, &mut output)?;
     Ok(output)

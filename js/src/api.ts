@@ -32,5 +32,7 @@ export type {
   AngleOptions,
   MatrixOptions,
   ConvertOptions,
+  OutOption,
+  OutputArray,
 } from "./types.js";
 export { init, initSync } from "./init.js";

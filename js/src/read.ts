@@ -195,6 +195,19 @@ export function readTyped(fn: string, argument: string, value: unknown): Float64
 }
 
 /**
+ * A Float64Array or Float32Array argument as it is (a view of wasm memory
+ * included: for callers that allocate nothing in wasm memory while they use it).
+ */
+export function readFloatArray(fn: string, argument: string, value: unknown): Float64Array | Float32Array {
+  if (ArrayBuffer.isView(value) && (value instanceof Float64Array || value instanceof Float32Array)) {
+    // No bytes (a detached buffer): an empty array stands in, as in `readTyped`.
+    if (value.byteLength === 0) return value instanceof Float32Array ? new Float32Array(0) : new Float64Array(0);
+    return value;
+  }
+  throw wrongType(fn, argument, "a Float64Array or a Float32Array", value);
+}
+
+/**
  * An options object: `undefined`/`null` (no options) or an object whose keys
  * are all in `known` (typos like `degree` are refused).
  */

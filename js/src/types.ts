@@ -242,3 +242,31 @@ export type ConvertOptions = AngleOptions & {
   /** How far `max |RRᵀ − I|` of a matrix may be from 0 (default 1e-6). @example ({ tolerance: 1e-9 }) */
   tolerance?: number;
 };
+
+/**
+ * The typed array a batch function over `T` writes: a Float32Array for Float32Array
+ * input, a Float64Array for Float64Array input (any buffer: the type of `out`).
+ *
+ * @example
+ * const out: OutputArray<Float32Array> = new Float32Array(9); // room for one matrix
+ */
+export type OutputArray<T extends FloatArray> = T extends Float32Array ? Float32Array : Float64Array;
+
+/**
+ * The `{ out }` option of the batch functions over typed arrays: write the result into
+ * `out` (the input's element type, exactly the result's length) and return it, so that
+ * a call allocates nothing.
+ *
+ * @example
+ * const m = new Float64Array(9);
+ * convert(new Float64Array([0, 0, 0, 1]), "quaternion", "matrix", { out: m }); // m, the identity
+ */
+export type OutOption<T extends FloatArray> = {
+  /**
+   * The array to write the result into and return: the input's element type, exactly the
+   * result's length. It may be the input itself (same layout); the result is then as if
+   * every input were read first.
+   * @example ({ out: new Float64Array(9) })
+   */
+  out?: OutputArray<T>;
+};

@@ -1,10 +1,11 @@
-//! Wasm memory that JS reads and writes: the workspace that typed-array
-//! arguments are copied into (grown when needed, never shrunk, so steady use
-//! allocates nothing), blocks owned by `WasmArray`s, and the result buffer
-//! for outputs whose size only the core knows.
+//! Wasm memory that JS reads and writes: the chunk block that typed-array
+//! batches stream through, the workspace that whole typed arrays are copied
+//! into (grown when needed, never shrunk, so steady use allocates nothing),
+//! blocks owned by `WasmArray`s, and the result buffer for outputs whose size
+//! only the core knows.
 
 use std::alloc::{alloc_zeroed, dealloc, Layout};
-use std::cell::RefCell;
+use std::cell::{RefCell, UnsafeCell};
 
 use wasm_bindgen::prelude::*;
 
@@ -18,6 +19,33 @@ const ALIGN: usize = 8;
 thread_local! {
     static WORKSPACE: RefCell<Vec<u64>> = const { RefCell::new(Vec::new()) };
     static RESULT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Bytes of the chunk block: small enough to stay in the first-level cache
+/// with the kernel's data, large enough that a call per chunk costs little.
+pub const CHUNK_BLOCK_BYTES: usize = 65536;
+
+/// The chunk block: a fixed part of the module's static memory, so using it
+/// never grows wasm memory (views of wasm memory JS holds stay valid).
+#[repr(C, align(8))]
+struct ChunkBlock(UnsafeCell<[u8; CHUNK_BLOCK_BYTES]>);
+
+// SAFETY: wasm32 without atomics runs one thread; JS is its only user.
+unsafe impl Sync for ChunkBlock {}
+
+static CHUNK_BLOCK: ChunkBlock = ChunkBlock(UnsafeCell::new([0; CHUNK_BLOCK_BYTES]));
+
+/// The address of the chunk block (8-aligned, [`CHUNK_BLOCK_BYTES`] long),
+/// through which batch.ts streams typed arrays a chunk at a time.
+#[wasm_bindgen]
+pub fn chunk_block() -> usize {
+    CHUNK_BLOCK.0.get() as usize
+}
+
+/// The length in bytes of the [`chunk_block`].
+#[wasm_bindgen]
+pub fn chunk_block_bytes() -> usize {
+    CHUNK_BLOCK_BYTES
 }
 
 fn out_of_memory(bytes: usize) -> Error {

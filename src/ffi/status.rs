@@ -58,3 +58,15 @@ pub fn error_is_range() -> u32 {
 pub fn error_index() -> f64 {
     with_last(|e| e.index().map_or(-1.0, |i| i as f64), -1.0)
 }
+
+/// Numbers the last error's batch element from `first`: JS ran the batch on
+/// a chunk whose first element is element `first` of the whole array, so
+/// the chunk's element i is the array's element `first + i`.
+#[wasm_bindgen]
+pub fn shift_error_index(first: usize) {
+    LAST.with(|last| {
+        if let Some(Error::AtIndex { index, .. }) = last.borrow_mut().as_mut() {
+            *index += first;
+        }
+    });
+}

@@ -189,7 +189,7 @@ test("unknown names and options are TypeErrors", () => {
 test("options of the wrong type, unknown options and values", () => {
   typeError(
     () => convert(new Float64Array(4), "quaternion", "matrix", { degree: true }),
-    'convert: unknown option "degree"; the options here are degrees, orthonormalize, tolerance',
+    'convert: unknown option "degree"; the options here are degrees, orthonormalize, tolerance, out',
   );
   typeError(() => Rotation.fromMatrix([1, 0, 0, 0, 1, 0, 0, 0, 1], { layout: 1 }), "fromMatrix: options.layout must be a string, got the number 1");
   typeError(() => Rotation.fromQuaternion([0, 0, 0, 1], { order: null }), "fromQuaternion: options.order must be a string, got null");
