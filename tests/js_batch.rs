@@ -291,3 +291,132 @@ fn sequence_helpers_work_in_place_and_only_on_success() {
     assert_eq!(read::<f64>(a[0], 2), [1.0, 2.0]);
     assert_eq!(kept().code, "wrong-length");
 }
+
+#[wasm_bindgen_test]
+fn shape_checks_give_the_kernels_errors_for_whole_calls() {
+    let quaternion = format_code("quaternion");
+    done(convert_shape(0, quaternion));
+    done(convert_shape(40_000, quaternion));
+    type_error(
+        convert_shape(10, quaternion),
+        "input has 10 numbers, not a multiple of 4 (format \"quaternion\" uses 4 per element)",
+        "wrong-length",
+    );
+    // The same error as the kernel on the whole array.
+    let a = stage(&[&[0.0f64; 10][..]], 0);
+    let status = convert_f64(a[0], 10, a[1], 0, quaternion, quaternion, 0, 0, None);
+    type_error(
+        status,
+        "input has 10 numbers, not a multiple of 4 (format \"quaternion\" uses 4 per element)",
+        "wrong-length",
+    );
+
+    done(quaternion_pairs_shape(400, 4, 0, 0.0));
+    done(quaternion_pairs_shape(4, 400, 1, 0.5));
+    type_error(
+        quaternion_pairs_shape(8, 12, 0, 0.0),
+        "a has 2 elements but b has 3; give the same number, or exactly one to use for all",
+        "length-mismatch",
+    );
+    type_error(
+        quaternion_pairs_shape(8, 6, 0, 0.0),
+        "b has 6 numbers, not a multiple of 4 (a quaternion (x,y,z,w) uses 4 per element)",
+        "wrong-length",
+    );
+    // Slerp's t is checked first, as by the kernel.
+    range_error(
+        quaternion_pairs_shape(8, 12, 1, f64::NAN),
+        "t is NaN; every number must be finite",
+        "non-finite",
+    );
+    // (t is not read for a product.)
+    done(quaternion_pairs_shape(8, 8, 0, f64::NAN));
+
+    done(rotation_shape(4, 3000));
+    done(rotation_shape(4000, 3));
+    type_error(
+        rotation_shape(8, 9),
+        "quaternions has 2 elements but vectors has 3; give the same number, or exactly one to use for all",
+        "length-mismatch",
+    );
+    type_error(
+        rotation_shape(8, 7),
+        "vectors has 7 numbers, not a multiple of 3 (a vector (x,y,z) uses 3 per element)",
+        "wrong-length",
+    );
+}
+
+#[wasm_bindgen_test]
+fn out_errors_name_the_option() {
+    type_error(
+        out_wrong_type(0, "an array of 4".to_owned()),
+        "options.out must be a Float64Array or a Float32Array, got an array of 4",
+        "wrong-type",
+    );
+    type_error(
+        out_wrong_type(1, "a Float32Array".to_owned()),
+        "options.out must be a Float64Array, like the input, got a Float32Array",
+        "wrong-type",
+    );
+    type_error(
+        out_wrong_type(2, "a Float64Array".to_owned()),
+        "options.out must be a Float32Array, like the input, got a Float64Array",
+        "wrong-type",
+    );
+    // An unknown code reads as the first.
+    type_error(
+        out_wrong_type(7, "null".to_owned()),
+        "options.out must be a Float64Array or a Float32Array, got null",
+        "wrong-type",
+    );
+    type_error(
+        out_wrong_length(36.0, 35.0),
+        "options.out needs 36 numbers, got 35",
+        "wrong-length",
+    );
+    type_error(
+        out_wrong_length(1.0, 0.0),
+        "options.out needs 1 number, got 0",
+        "wrong-length",
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_chunks_error_is_numbered_in_the_whole_array() {
+    use rotations::ffi::status::shift_error_index;
+    let (quaternion, matrix) = (format_code("quaternion"), format_code("matrix"));
+    // Element 3 of a chunk that starts at element 5000 of the whole array.
+    let mut q = [0.0f64, 0.0, 0.0, 1.0].repeat(8);
+    q[12..16].copy_from_slice(&[0.0; 4]);
+    let a = stage(&[&q[..]], 72);
+    let status = convert_f64(a[0], 32, a[1], 72, quaternion, matrix, 0, 0, None);
+    assert_eq!(status, 1);
+    assert_eq!(kept().index, Some(3));
+    shift_error_index(5000);
+    failed(
+        1,
+        "element 5003: quaternion has zero length; give a non-zero quaternion (it is normalised)",
+        "zero-length",
+        true,
+        Some(5003),
+    );
+    // The elements before the bad one are written.
+    assert_eq!(
+        read::<f64>(a[1], 27),
+        [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0].repeat(3)
+    );
+    // An error of no element stays as it is.
+    assert_eq!(convert_shape(10, quaternion), 1);
+    shift_error_index(5000);
+    assert_eq!(kept().index, None);
+    assert!(kept().message.starts_with("input has 10 numbers"));
+    // f32 through the core's widened chunks: the same numbering.
+    let mut q32 = [0.0f32, 0.0, 0.0, 1.0].repeat(600);
+    q32[4 * 517..4 * 518].copy_from_slice(&[0.0; 4]);
+    let a = stage(&[&q32[..]], 1800);
+    let status = convert_f32(a[0], 2400, a[1], 1800, quaternion, format_code("euler-ZYX"), 0, 0, None);
+    assert_eq!((status, kept().index), (1, Some(517)));
+    shift_error_index(40);
+    assert_eq!(kept().index, Some(557));
+    assert!(kept().message.starts_with("element 557: quaternion has zero length"));
+}

@@ -8,7 +8,9 @@ mod js_common;
 
 use js_common::*;
 use rotations::ffi::fitting::random_quaternions;
-use rotations::ffi::memory::{allocate, put_groups, release, wasm_array_allocate, workspace};
+use rotations::ffi::memory::{
+    allocate, chunk_block, chunk_block_bytes, put_groups, release, wasm_array_allocate, workspace,
+};
 use rotations::ffi::status::error_code;
 use rotations::{QuaternionOrder, RandomRotations};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -131,4 +133,25 @@ fn the_result_buffer_holds_variable_size_results() {
             .unwrap()
             .to_quaternion_array(QuaternionOrder::Xyzw)
     );
+}
+
+#[wasm_bindgen_test]
+fn the_chunk_block_is_fixed_aligned_and_apart() {
+    let (block, bytes) = (chunk_block(), chunk_block_bytes());
+    assert_ne!(block, 0);
+    assert_eq!(block % 8, 0);
+    assert!(bytes >= 16384, "room for chunks of hundreds of elements: {bytes}");
+    // All of it is usable, and it is the same block on every call.
+    write(block, &vec![2.5f64; bytes / 8]);
+    assert_eq!(read::<f64>(block + bytes - 8, 1), [2.5]);
+    assert_eq!(chunk_block(), block);
+    // It is static memory: apart from the workspace and allocated blocks,
+    // which can grow without moving it.
+    let w = workspace(1 << 20);
+    let b = allocate(1 << 16);
+    assert!(w + (1 << 20) <= block || block + bytes <= w);
+    assert!(b + (1 << 16) <= block || block + bytes <= b);
+    assert_eq!(chunk_block(), block);
+    assert_eq!(read::<f64>(block, 1), [2.5]);
+    release(b, 1 << 16);
 }

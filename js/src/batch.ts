@@ -312,7 +312,8 @@ function sequence(fn: string, kind: number, values: FloatArray, out: FloatArray,
   const at = base / size;
   if (source.length > 0) heap.set(source, at);
   if (runSequence(kind, single, base, source.length, degrees) !== 0) throw failure(fn);
-  if (source.length > 0) out.set(heap.subarray(at, at + source.length));
+  // (The view is fetched again: the core's f32 buffer may have grown wasm memory.)
+  if (source.length > 0) out.set((single ? heap32() : heap64()).subarray(at, at + source.length));
 }
 
 /** The status of a sequence helper's export on `length` numbers at byte `address`. */
