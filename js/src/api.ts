@@ -32,6 +32,7 @@ export type {
   AngleOptions,
   MatrixOptions,
   ConvertOptions,
+  ConvertOutOptions,
   OutOption,
   OutputArray,
 } from "./types.js";

@@ -8,7 +8,7 @@ import { glue, failure, heap32, heap64, viewsWasmMemory } from "./wasm.js";
 import { describe, makeError } from "./errors.js";
 import { booleanOption, detached, member, numberOption, readFloatArray, readNumber, readOptions } from "./read.js";
 import { formatCode, strideOf } from "./names.js";
-import type { AngleOptions, ArrayOf, ConvertOptions, FloatArray, Format, OutOption } from "./types.js";
+import type { AngleOptions, ArrayOf, ConvertOutOptions, FloatArray, Format, OutOption } from "./types.js";
 
 const CONVERT_OPTIONS = ["degrees", "orthonormalize", "tolerance"] as const;
 const CONVERT_OUT_OPTIONS = ["degrees", "orthonormalize", "tolerance", "out"] as const;
@@ -74,9 +74,22 @@ function readable<T extends FloatArray>(input: T, inStride: number, out: FloatAr
   return disjoint || (a === b && inStride === outStride) ? input : (input.slice() as T);
 }
 
+/** The chunk block's byte address and length (fixed for the module's life), once asked. */
+let blockAddress = 0, blockBytes = 0;
+
+/** The byte address of the chunk block. */
+function block(): number {
+  if (blockAddress === 0) {
+    blockAddress = glue.chunk_block();
+    blockBytes = glue.chunk_block_bytes();
+  }
+  return blockAddress;
+}
+
 /** Elements per chunk when each takes `bytes` bytes of the chunk block: a multiple of 8, at least 8. */
 function chunkElements(bytes: number): number {
-  return Math.max(8, Math.floor((glue.chunk_block_bytes() - BROADCAST_BYTES) / bytes / 8) * 8);
+  block();
+  return Math.max(8, Math.floor((blockBytes - BROADCAST_BYTES) / bytes / 8) * 8);
 }
 
 /**
@@ -135,7 +148,7 @@ function pairedCount(a: number, b: number): number {
  * const m = new Float32Array(9 * 1000);
  * convert(quaternions, "quaternion", "matrix-column-major", { out: m }); // m (quaternions: a Float32Array of 4000)
  */
-export function convert<T extends FloatArray>(input: T, from: Format, to: Format, options?: ConvertOptions & OutOption<T>): ArrayOf<T> {
+export function convert<T extends FloatArray>(input: T, from: Format, to: Format, options?: ConvertOutOptions<T>): ArrayOf<T> {
   const F = "convert";
   const fromCode = formatCode(F, "from", from);
   const toCode = formatCode(F, "to", to);
@@ -152,7 +165,7 @@ export function convert<T extends FloatArray>(input: T, from: Format, to: Format
   const size = single ? 4 : 8;
   const heap = single ? heap32() : heap64();
   const chunk = chunkElements(size * (si + so));
-  const inAt = (glue.chunk_block() + BROADCAST_BYTES) / size, outAt = inAt + chunk * si;
+  const inAt = (block() + BROADCAST_BYTES) / size, outAt = inAt + chunk * si;
   const run = single ? glue.convert_f32 : glue.convert_f64;
   // Once at least, so that an empty batch is checked as before (options, formats).
   let first = 0;
@@ -190,7 +203,7 @@ function pairs(
   const single = a instanceof Float32Array;
   const size = single ? 4 : 8;
   const heap = single ? heap32() : heap64();
-  const base = glue.chunk_block();
+  const base = block();
   const wideA = na !== 1, wideB = nb !== 1;
   const chunk = chunkElements(size * ((wideA ? sa : 0) + (wideB ? sb : 0) + so));
   const start = (base + BROADCAST_BYTES) / size;

@@ -270,3 +270,11 @@ export type OutOption<T extends FloatArray> = {
    */
   out?: OutputArray<T>;
 };
+
+/**
+ * The options of `convert`: those of `convertInto` (`ConvertOptions`) and `out`.
+ *
+ * @example
+ * convert(new Float64Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true, out: new Float64Array(4) });
+ */
+export interface ConvertOutOptions<T extends FloatArray> extends ConvertOptions, OutOption<T> {}

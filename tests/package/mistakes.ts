@@ -37,9 +37,12 @@ convert(new WasmArray(4), "quaternion", "matrix"); // error TS2345: Argument of 
 convert([0, 0, 0, 1], "quaternion", "matrix"); // error TS2345: Argument of type 'number[]' is not assignable to parameter of type 'FloatArray'
 
 // Options and arguments.
-convert(q64, "quaternion", "matrix", { degree: true }); // error TS2561: 'degree' does not exist in type 'ConvertOptions'. Did you mean to write 'degrees'?
+convert(q64, "quaternion", "matrix", { degree: true }); // error TS2561: 'degree' does not exist in type 'ConvertOutOptions<Float64Array<ArrayBuffer>>'. Did you mean to write 'degrees'?
+convert(q64, "quaternion", "matrix", { out: new Float32Array(9) }); // error TS2322: Type 'Float32Array<ArrayBuffer>' is not assignable to type 'Float64Array<ArrayBufferLike>'
+composeQuaternions(q32, q32, { out: new Float64Array(4) }); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
+rotateVectors(q32, q32, { into: q32 }); // error TS2353: 'into' does not exist in type 'OutOption<Float32Array<ArrayBuffer>>'
 Rotation.fromEuler("ZYX", [90, 0, 0], { degress: true }); // error TS2561: 'degress' does not exist in type 'AngleOptions'. Did you mean to write 'degrees'?
-slerpQuaternions(q64, q64); // error TS2554: Expected 3 arguments, but got 2.
+slerpQuaternions(q64, q64); // error TS2554: Expected 3-4 arguments, but got 2.
 r.compose(q64); // error TS2740: Type 'Float64Array<ArrayBuffer>' is missing the following properties from type 'Rotation'
 
 // A Rotation is an immutable value with no public constructor.

@@ -16,7 +16,10 @@ import init, {
   WasmArray,
   convertInto,
   composeQuaternions,
+  rotateVectors,
+  slerpQuaternions,
   type ArrayOf,
+  type OutOption,
   type FloatArray,
   type Format,
   type QuaternionLike,
@@ -62,6 +65,15 @@ export async function main(): Promise<number> {
   const some: FloatArray = Math.random() < 0.5 ? q32 : qs;
   const either: FloatArray = convert(some, "quaternion", "rotation-vector");
   const named: ArrayOf<Float32Array> = convert(q32, "quaternion", "matrix");
+  // { out }: a typed array of the input's element type, returned.
+  const into32: Float32Array = convert(q32, "quaternion", "matrix-column-major", { out: new Float32Array(9) });
+  const into64: Float64Array = composeQuaternions(qs, qs, { out: new Float64Array(40) });
+  const inPlace: Float64Array = slerpQuaternions(qs, qs, 0.5, { out: qs });
+  const options32: OutOption<Float32Array> = { out: new Float32Array(3) };
+  rotateVectors(q32, new Float32Array(3), options32);
+  continuousQuaternions(qs, { out: qs });
+  unwrapEulerAngles(new Float64Array(3), { degrees: true, out: new Float64Array(3) });
+  convert(some, "quaternion", "matrix", { degrees: false, out: undefined });
   const input = WasmArray.from(q32);
   const output = new WasmArray(9, "float32");
   convertInto(input, "quaternion", output, "matrix-column-major");
