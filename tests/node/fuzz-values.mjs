@@ -548,6 +548,9 @@ export class Values {
     for (const key of keys) {
       if (!rng.chance(0.5)) continue;
       if (!rng.chance(0.8)) o[key] = this.hostile(2)[0];
+      // `out` of the batch functions: a typed array of either element type, of a length
+      // that is sometimes the result's (its declared type is a conditional one).
+      else if (key === "out") o[key] = this.plausibleOption(key);
       else if (types[key]) o[key] = this.typeValue(types[key], { name: key }, context)[0];
       else o[key] = this.plausibleOption(key);
     }
@@ -562,6 +565,7 @@ export class Values {
       case "order": return rng.pick(["xyzw", "wxyz"]);
       case "layout": return rng.pick(["row-major", "column-major"]);
       case "tolerance": return rng.pick([0, 1e-12, 1e-6, 1e-3, 1, -1, NaN]);
+      case "out": return new (rng.pick([Float64Array, Float32Array]))(rng.pick([0, 3, 4, 6, 8, 9, 12, 16, 18, 20, 27, 36]));
       default: return this.number()[0];
     }
   }

@@ -218,10 +218,13 @@ test("a view into wasm memory (a WasmArray's .array) can be copied even when was
   copy.free();
 });
 
-test("every batch function reads a WasmArray's view right when its own allocation grows the memory", async () => {
+test("every batch function reads a WasmArray's view right: the streamed ones never grow the memory, the others read it right when their allocation does", async () => {
   // Each in a fresh worker (a module instance of its own, whose workspace has not
   // grown yet), with the input doubled until the call itself grows the memory,
   // measured on the instance the package uses (the glue's initSync() returns it).
+  // convert, composeQuaternions, rotateVectors and slerpQuaternions stream through
+  // the fixed chunk block: up to 2^24 numbers, no call may grow the memory.
+  const streamed = new Set(["composeQuaternions", "rotateVectors", "slerpQuaternions", "convert"]);
   const calls = {
     composeQuaternions: ["m.composeQuaternions(v, v)", "k"],
     rotateVectors: ["m.rotateVectors(v, v.subarray(0, (3 * v.length) / 4))", "(3 * k) / 4"],
@@ -253,8 +256,12 @@ test("every batch function reads a WasmArray's view right when its own allocatio
       worker.once("message", (m) => { resolve(m); worker.terminate(); });
       worker.once("error", reject);
     });
-    assert.ok(!result.never, `${name}: the memory never grew`);
     assert.equal(result.error, undefined, `${name} of a WasmArray's view of ${result.k} numbers`);
+    if (streamed.has(name)) {
+      assert.ok(result.never, `${name} grew the memory or gave the wrong length: ${JSON.stringify(result)}`);
+      continue;
+    }
+    assert.ok(!result.never, `${name}: the memory never grew`);
     assert.ok(result.grown, `${name}: the call grew the memory`);
     assert.equal(result.length, result.expected, `${name} of a WasmArray's view of ${result.k} numbers, which the call's allocation detached`);
     assert.ok(result.finite, name);
