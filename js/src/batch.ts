@@ -145,8 +145,8 @@ function pairedCount(a: number, b: number): number {
  *
  * @example
  * convert(new Float64Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true }); // Float64Array [0, 0, 0.7071…, 0.7071…]
- * const m = new Float32Array(9 * 1000);
- * convert(quaternions, "quaternion", "matrix-column-major", { out: m }); // m (quaternions: a Float32Array of 4000)
+ * const m = new Float32Array(9 * 2); // reused every frame: nothing allocated
+ * convert(new Float32Array([0, 0, 0, 1, 0, 0, 1, 0]), "quaternion", "matrix-column-major", { out: m }); // m
  */
 export function convert<T extends FloatArray>(input: T, from: Format, to: Format, options?: ConvertOutOptions<T>): ArrayOf<T> {
   const F = "convert";
@@ -347,7 +347,8 @@ function runSequence(kind: number, single: boolean, address: number, length: num
  *
  * @example
  * continuousQuaternions(new Float64Array([0, 0, 0, 1, 0, 0, -0.1, -0.99])); // [0, 0, 0, 1, 0, 0, 0.1, 0.99]
- * continuousQuaternions(track, { out: track }); // track made continuous in place
+ * const track = new Float64Array([0, 0, 0, 1, 0, 0, -0.1, -0.99]);
+ * continuousQuaternions(track, { out: track }); // track, now [0, 0, 0, 1, 0, 0, 0.1, 0.99]
  */
 export function continuousQuaternions<T extends FloatArray>(quaternions: T, options?: OutOption<T>): ArrayOf<T> {
   const F = "continuousQuaternions";
@@ -368,7 +369,8 @@ export function continuousQuaternions<T extends FloatArray>(quaternions: T, opti
  *
  * @example
  * unwrapEulerAngles(new Float64Array([179, 0, 0, -179, 0, 0]), { degrees: true }); // [179, 0, 0, 181, 0, 0]
- * unwrapEulerAngles(angles, { degrees: true, out: angles }); // angles unwrapped in place
+ * const angles = new Float64Array([179, 0, 0, -179, 0, 0]);
+ * unwrapEulerAngles(angles, { degrees: true, out: angles }); // angles, now [179, 0, 0, 181, 0, 0]
  */
 export function unwrapEulerAngles<T extends FloatArray>(angles: T, options?: AngleOptions & OutOption<T>): ArrayOf<T> {
   const F = "unwrapEulerAngles";
