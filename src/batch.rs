@@ -48,13 +48,14 @@ pub(crate) fn quaternion_pair_counts(a: usize, b: usize) -> Result<(usize, usize
 }
 
 /// Element counts `(nq, nv, n)` of `quaternions` and `vectors` numbers to rotate.
-pub(crate) fn rotation_counts(quaternions: usize, vectors: usize) -> Result<(usize, usize, usize), Error> {
+pub(crate) fn rotation_counts(
+    quaternions: usize,
+    vectors: usize,
+) -> Result<(usize, usize, usize), Error> {
     let nq = element_count("quaternions", quaternions, 4, || {
         "a quaternion (x,y,z,w)".to_owned()
     })?;
-    let nv = element_count("vectors", vectors, 3, || {
-        "a vector (x,y,z)".to_owned()
-    })?;
+    let nv = element_count("vectors", vectors, 3, || "a vector (x,y,z)".to_owned())?;
     Ok((nq, nv, paired_count("quaternions", nq, "vectors", nv)?))
 }
 
@@ -120,10 +121,20 @@ fn chunked<T: Element>(
     // The fixed scratch when it fits (it always does here) and is free: no
     // allocation per call, so wasm memory does not grow under JS's views.
     WIDE.with(|w| match w.try_borrow_mut() {
-        Ok(mut wide) if needed <= WIDE_LENGTH => {
-            chunks((a, sa, na), (b, sb, nb), (output, so, n), kernel, &mut wide[..needed])
-        }
-        _ => chunks((a, sa, na), (b, sb, nb), (output, so, n), kernel, &mut buffer(chunk, sa + sb + so)?),
+        Ok(mut wide) if needed <= WIDE_LENGTH => chunks(
+            (a, sa, na),
+            (b, sb, nb),
+            (output, so, n),
+            kernel,
+            &mut wide[..needed],
+        ),
+        _ => chunks(
+            (a, sa, na),
+            (b, sb, nb),
+            (output, so, n),
+            kernel,
+            &mut buffer(chunk, sa + sb + so)?,
+        ),
     })
 }
 

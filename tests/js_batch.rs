@@ -414,9 +414,21 @@ fn a_chunks_error_is_numbered_in_the_whole_array() {
     let mut q32 = [0.0f32, 0.0, 0.0, 1.0].repeat(600);
     q32[4 * 517..4 * 518].copy_from_slice(&[0.0; 4]);
     let a = stage(&[&q32[..]], 1800);
-    let status = convert_f32(a[0], 2400, a[1], 1800, quaternion, format_code("euler-ZYX"), 0, 0, None);
+    let status = convert_f32(
+        a[0],
+        2400,
+        a[1],
+        1800,
+        quaternion,
+        format_code("euler-ZYX"),
+        0,
+        0,
+        None,
+    );
     assert_eq!((status, kept().index), (1, Some(517)));
     shift_error_index(40);
     assert_eq!(kept().index, Some(557));
-    assert!(kept().message.starts_with("element 557: quaternion has zero length"));
+    assert!(kept()
+        .message
+        .starts_with("element 557: quaternion has zero length"));
 }

@@ -140,7 +140,10 @@ fn the_chunk_block_is_fixed_aligned_and_apart() {
     let (block, bytes) = (chunk_block(), chunk_block_bytes());
     assert_ne!(block, 0);
     assert_eq!(block % 8, 0);
-    assert!(bytes >= 16384, "room for chunks of hundreds of elements: {bytes}");
+    assert!(
+        bytes >= 16384,
+        "room for chunks of hundreds of elements: {bytes}"
+    );
     // All of it is usable, and it is the same block on every call.
     write(block, &vec![2.5f64; bytes / 8]);
     assert_eq!(read::<f64>(block + bytes - 8, 1), [2.5]);

@@ -161,7 +161,11 @@ pub fn convert_shape(input_length: usize, from: u32) -> u32 {
 /// `slerpQuaternions` by `t`) over `a_length` and `b_length` numbers.
 #[wasm_bindgen]
 pub fn quaternion_pairs_shape(a_length: usize, b_length: usize, slerp: u32, t: f64) -> u32 {
-    let time = if slerp != 0 { batch::slerp_time(t).map(drop) } else { Ok(()) };
+    let time = if slerp != 0 {
+        batch::slerp_time(t).map(drop)
+    } else {
+        Ok(())
+    };
     status(time.and_then(|()| batch::quaternion_pair_counts(a_length, b_length).map(drop)))
 }
 
@@ -184,7 +188,10 @@ const OUT_TYPES: [&str; 3] = [
 /// (Float32Array) like the input; `actual`, the value as JS describes it.
 #[wasm_bindgen]
 pub fn out_wrong_type(expected: u32, actual: String) -> u32 {
-    let expected = OUT_TYPES.get(expected as usize).copied().unwrap_or(OUT_TYPES[0]);
+    let expected = OUT_TYPES
+        .get(expected as usize)
+        .copied()
+        .unwrap_or(OUT_TYPES[0]);
     fail(Error::WrongType {
         argument: "options.out".to_owned(),
         expected,
