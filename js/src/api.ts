@@ -32,5 +32,8 @@ export type {
   AngleOptions,
   MatrixOptions,
   ConvertOptions,
+  ConvertOutOptions,
+  OutOption,
+  OutputArray,
 } from "./types.js";
 export { init, initSync } from "./init.js";
