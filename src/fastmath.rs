@@ -99,6 +99,18 @@ pub(crate) fn sin_cos_lanes<R: Real>(x: R) -> (R, R) {
     (R::select(high, -s, s), R::select(high, -c, c))
 }
 
+/// [`sin_cos_lanes`] for `x` in [−0, π/2] (beyond by rounding is fine: up
+/// to just below 3π/4), with its bits: there the quadrant `k` is 0 or 1, so
+/// one select pair replaces the quadrant arithmetic.
+#[inline(always)]
+pub(crate) fn sin_cos_first_quadrant_lanes<R: Real>(x: R) -> (R, R) {
+    let k = round_to_integer(x * R::splat(FRAC_2_PI));
+    let r = ((x - k * R::splat(P1)) - k * R::splat(P2)) - k * R::splat(P3);
+    let (s, c) = (sin_kernel(r), cos_kernel(r));
+    let odd = k.gt(R::splat(0.5));
+    (R::select(odd, c, s), R::select(odd, -s, c))
+}
+
 #[cold]
 #[inline(never)]
 fn slow_sin_cos(x: f64) -> (f64, f64) {
@@ -142,17 +154,16 @@ const PI_LO: f64 = 1.2246467991473532e-16;
 #[inline(always)]
 fn atan_unit<R: Real>(z: R) -> R {
     let k = R::splat;
-    // The breakpoint nearest z, chosen by selects (the table, branch-free).
+    // The breakpoint nearest z, branch-free: one of three one-hot masks
+    // keeps its entry (a bitwise and in lanes), the others give +0 (entry 0
+    // of every table is 0), and adding zeros is exact.
+    let above = ATAN_SWITCH.map(|s| z.gt(k(s)));
+    let one_hot = [above[0] & !above[1], above[1] & !above[2], above[2]];
+    let zero = k(0.0);
     let pick = |table: [f64; 4]| {
-        R::select(
-            z.gt(k(ATAN_SWITCH[2])),
-            k(table[3]),
-            R::select(
-                z.gt(k(ATAN_SWITCH[1])),
-                k(table[2]),
-                R::select(z.gt(k(ATAN_SWITCH[0])), k(table[1]), k(table[0])),
-            ),
-        )
+        R::select(one_hot[0], k(table[1]), zero)
+            + R::select(one_hot[1], k(table[2]), zero)
+            + R::select(one_hot[2], k(table[3]), zero)
     };
     let c = pick(ATAN_C);
     let t = (z - c) / (k(1.0) + z * c);
@@ -222,6 +233,41 @@ mod tests {
             f64::from_bits(b.abs().to_bits() + 1) - b.abs()
         };
         (a - b).abs() / spacing
+    }
+
+    #[test]
+    fn first_quadrant_sin_cos_has_the_general_bits() {
+        let mut xs = vec![
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            1e-300,
+            std::f64::consts::FRAC_PI_4,
+        ];
+        for edge in [
+            std::f64::consts::FRAC_PI_4,
+            std::f64::consts::FRAC_PI_2,
+            0.75 * std::f64::consts::PI,
+        ] {
+            let mut x = edge;
+            for _ in 0..64 {
+                xs.push(x);
+                xs.push(f64::from_bits(
+                    edge.to_bits() - (x.to_bits() - edge.to_bits()) - 1,
+                ));
+                x = f64::from_bits(x.to_bits() + 1);
+            }
+        }
+        xs.extend((0..100_000).map(|i| i as f64 * (0.75 * std::f64::consts::PI / 100_000.0)));
+        for x in xs.into_iter().filter(|&x| x < 0.75 * std::f64::consts::PI) {
+            let (s, c) = sin_cos_first_quadrant_lanes(x);
+            let (es, ec) = sin_cos_lanes(x);
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (es.to_bits(), ec.to_bits()),
+                "at {x:e}"
+            );
+        }
     }
 
     #[test]

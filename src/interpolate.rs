@@ -80,9 +80,23 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
 /// weights `sin((1−t)Ω)/sin Ω = cos tΩ − cos Ω · sin tΩ / sin Ω` and
 /// `sin(tΩ)/sin Ω`, then normalised. The mask is
 /// false for lanes that need the general code (the quaternions equal or
-/// nearly so, where |a − b|² needs rescaling).
+/// nearly so, where |a − b|² needs rescaling). In four steps, which the
+/// batch kernel runs a block of elements apart (the same operations).
 #[inline(always)]
 pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (Quat<R>, R::Mask) {
+    let (a, b, distances, in_range) = slerp_ends_lanes(a, b);
+    let weights = slerp_weights_lanes(slerp_angle_lanes(distances, t));
+    slerp_point_lanes(a, b, weights, in_range)
+}
+
+/// The first step of [`shortest_slerp_lanes`]: the endpoints (b's sign
+/// chosen for the shorter arc), `|a − b|`, `|a + b|` and their squares, and
+/// whether the squares are in the plain range.
+#[inline(always)]
+pub(crate) fn slerp_ends_lanes<R: Real>(
+    a: Quat<R>,
+    b: Quat<R>,
+) -> (Quat<R>, Quat<R>, [R; 4], R::Mask) {
     let dot = a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
     let b = b.scale(R::select(
         dot.lt(R::splat(0.0)),
@@ -93,18 +107,47 @@ pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (
     let difference = squares([a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w]);
     let sum = squares([a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w]);
     let in_range = |s: R| s.gt(R::splat(1e-290)) & s.lt(R::splat(1e290));
+    (
+        a,
+        b,
+        [difference.sqrt(), sum.sqrt(), difference, sum],
+        in_range(difference) & in_range(sum),
+    )
+}
+
+/// The second step of [`shortest_slerp_lanes`]: `[tΩ, sin Ω, cos Ω]` from
+/// the distances.
+#[inline(always)]
+pub(crate) fn slerp_angle_lanes<R: Real>([d, e, difference, sum]: [R; 4], t: f64) -> [R; 3] {
     // |a − b| = 2 sin(Ω/2) and |a + b| = 2 cos(Ω/2), so sin Ω and cos Ω need
     // no trigonometry (divided by |a − b|² + |a + b|² = 4, up to the inputs'
     // last-ulp norms); sin((1 − t)Ω) = sin Ω cos tΩ − cos Ω sin tΩ leaves one
     // sin_cos for the weights.
-    let (d, e) = (difference.sqrt(), sum.sqrt());
     let omega = R::splat(2.0) * fastmath::first_quadrant_atan2_lanes(d, e).0;
     let total = difference + sum;
     let sin_omega = R::splat(2.0) * d * e / total;
     let cos_omega = (sum - difference) / total;
-    let (sin_t, cos_t) = fastmath::sin_cos_lanes(R::splat(t) * omega);
+    [R::splat(t) * omega, sin_omega, cos_omega]
+}
+
+/// The third step of [`shortest_slerp_lanes`]: the weights `[wa, wb]` of
+/// `a` and `b` (tΩ is in [0, π/2]: the first quadrant's sin_cos).
+#[inline(always)]
+pub(crate) fn slerp_weights_lanes<R: Real>([angle, sin_omega, cos_omega]: [R; 3]) -> [R; 2] {
+    let (sin_t, cos_t) = fastmath::sin_cos_first_quadrant_lanes(angle);
     let wb = sin_t / sin_omega;
-    let wa = cos_t - cos_omega * wb;
+    [cos_t - cos_omega * wb, wb]
+}
+
+/// The last step of [`shortest_slerp_lanes`]: the point, normalised, and
+/// the mask (`in_range` and a plain norm).
+#[inline(always)]
+pub(crate) fn slerp_point_lanes<R: Real>(
+    a: Quat<R>,
+    b: Quat<R>,
+    [wa, wb]: [R; 2],
+    in_range: R::Mask,
+) -> (Quat<R>, R::Mask) {
     let q = Quat {
         w: a.w * wa + b.w * wb,
         x: a.x * wa + b.x * wb,
@@ -112,7 +155,7 @@ pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (
         z: a.z * wa + b.z * wb,
     };
     let (q, plain) = crate::rotation::normalize_lanes(q);
-    (q, in_range(difference) & in_range(sum) & plain)
+    (q, in_range & plain)
 }
 
 impl Rotation {

@@ -19,7 +19,10 @@ use crate::error::Error;
 use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
 use crate::fastmath::{sin_cos_applies, sin_cos_lanes};
 use crate::format::{ConvertOptions, Element, Format};
-use crate::interpolate::{shortest_slerp_lanes, slerp_unit, SlerpPath};
+use crate::interpolate::{
+    slerp_angle_lanes, slerp_ends_lanes, slerp_point_lanes, slerp_unit, slerp_weights_lanes,
+    SlerpPath,
+};
 use crate::lanes::{lanes, pair, Quat, Real};
 use crate::matrix::MatrixLayout;
 use crate::matrix::{
@@ -99,6 +102,85 @@ fn paired_two<A, B, O>(
         single(i, target)?;
     }
     Ok(())
+}
+
+/// Pairs in a block of a staged kernel: the first stage's results for a
+/// block wait on the stack (a few kilobytes) for the second.
+const BLOCK: usize = 16;
+
+/// [`paired_two`] in stages over blocks of pairs: `first` runs on each
+/// pair of a block, giving what the last stage needs (`P`) and what the
+/// middle ones work on (`Q`); then `middle.0` on each `Q` and `middle.1`
+/// on each result; then `last` on each pair's `P` and `V` in order,
+/// returning false where a lane needs the general path, whose elements
+/// `single` then does, in order. A pair's operations are the same as in one
+/// pass; split, each loop body is short enough for the processor to overlap
+/// the long dependency chains (polynomials, divisions, square roots) of
+/// several pairs, and few values stay live across a loop body (no spills).
+/// (Values by reference: copying a stage's value whole became a
+/// `memory.copy` call.)
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn staged_two<A, B, O, P, Q, U, V>(
+    (a, b, zip): (&[A], &[B], bool),
+    output: &mut [O],
+    first: impl Fn(&[A; 2], &[B; 2]) -> (P, Q),
+    middle: (impl Fn(&Q) -> U, impl Fn(&U) -> V),
+    mut last: impl FnMut(&P, &V, &mut [O; 2]) -> bool,
+    single: impl Fn(usize, &mut O) -> Result<(), Error>,
+) -> Result<(), Error>
+where
+    P: Copy + Default,
+    Q: Copy + Default,
+    U: Copy + Default,
+    V: Copy + Default,
+{
+    let mut done = 0;
+    if zip {
+        let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        let mut carried = [P::default(); BLOCK];
+        let mut inner = [Q::default(); BLOCK];
+        let mut between = [U::default(); BLOCK];
+        let mut outer = [V::default(); BLOCK];
+        let blocks = a_pairs
+            .chunks(BLOCK)
+            .zip(b_pairs.chunks(BLOCK))
+            .zip(pairs.chunks_mut(BLOCK));
+        for (block, ((sa, sb), targets)) in blocks.enumerate() {
+            let stage = carried.iter_mut().zip(inner.iter_mut());
+            for ((p, q), (pa, pb)) in stage.zip(sa.iter().zip(sb)) {
+                (*p, *q) = first(pa, pb);
+            }
+            for (u, q) in between.iter_mut().zip(&inner[..sa.len()]) {
+                *u = (middle.0)(q);
+            }
+            for (v, u) in outer.iter_mut().zip(&between[..sa.len()]) {
+                *v = (middle.1)(u);
+            }
+            let stage = carried.iter().zip(&outer);
+            for (j, ((p, v), target)) in stage.zip(targets.iter_mut()).enumerate() {
+                if !last(p, v, target) {
+                    let k = block * BLOCK + j;
+                    let [t0, t1] = target;
+                    single(2 * k, t0)?;
+                    single(2 * k + 1, t1)?;
+                }
+            }
+        }
+        done = 2 * pairs.len();
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
+    }
+    Ok(())
+}
+
+/// True when every lane of `mask` is set (one `any_true` of the complement
+/// in WebAssembly, cheaper than `all_true` of 64-bit lanes).
+#[inline(always)]
+fn every_lane(mask: f64x2) -> bool {
+    !(!mask).any()
 }
 
 /// Number `k` of elements `a` and `b` as lanes, read where they are: copying
@@ -489,14 +571,22 @@ pub(crate) fn slerp_loop<T: Element>(
         Ok(())
     };
     let xyzw = QuaternionOrder::Xyzw;
-    paired_two(
+    staged_two(
         (a, b, na == nb && (0.0..=1.0).contains(&t)),
         output,
-        |sa, sb, target| {
+        |sa, sb| {
             let (qa, plain_a) = normalize_lanes(quaternion_pair(&sa[0], &sa[1], xyzw));
             let (qb, plain_b) = normalize_lanes(quaternion_pair(&sb[0], &sb[1], xyzw));
-            let (q, plain) = shortest_slerp_lanes(qa, qb, t);
-            let ok = f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0)));
+            let (qa, qb, distances, in_range) = slerp_ends_lanes(qa, qb);
+            ((qa, qb, plain_a & plain_b & in_range), distances)
+        },
+        (
+            |distances| slerp_angle_lanes(*distances, t),
+            |angle| slerp_weights_lanes(*angle),
+        ),
+        |&(qa, qb, plain_inputs), weights, target| {
+            let (q, plain) = slerp_point_lanes(qa, qb, *weights, plain_inputs);
+            let ok = every_lane(plain & !q.w.eq(f64x2::splat(0.0)));
             if ok {
                 store_canonical_pair(target, q, xyzw);
             }

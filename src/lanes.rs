@@ -158,7 +158,7 @@ pub(crate) fn lanes(v: f64x2) -> [f64; 2] {
 }
 
 /// A quaternion of lanes, Hamilton product.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 pub(crate) struct Quat<R> {
     pub w: R,
     pub x: R,
