@@ -177,9 +177,9 @@ pub fn convert_into<T: Element>(
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
         return convert_f64(i, from, to, options, rounding, o);
     }
-    // Quaternion → matrix and Euler → quaternion read and write `T`
-    // themselves (their outputs are bounded, so nothing overflows `T`); the
-    // rest widens a chunk at a time.
+    // Quaternion → matrix, Euler → quaternion and quaternion → Euler read
+    // and write `T` themselves (their outputs are bounded, so nothing
+    // overflows `T`); the rest widens a chunk at a time.
     if let Some(result) = crate::kernels::convert_direct(input, from, to, options, output) {
         return result;
     }
@@ -344,9 +344,18 @@ pub fn slerp_quaternions_into<T: Element>(
     output: &mut [T],
 ) -> Result<(), Error> {
     finite(|| "t".to_owned(), t)?;
-    quaternion_pairs_into(a, b, output, |a, na, b, nb, o| {
-        crate::kernels::slerp_loop(a, na, b, nb, t, o)
-    })
+    // Directly on `T` (its results are unit quaternions: nothing overflows
+    // `f32`); widening a chunk at a time cost about 1.2× its time.
+    let (na, nb, n) = quaternion_pair_counts(a, b)?;
+    check_output_length(output.len(), 4 * n)?;
+    crate::kernels::slerp_loop(
+        a.as_chunks().0,
+        na,
+        b.as_chunks().0,
+        nb,
+        t,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Runs a quaternion-pair kernel (`a[i]`, `b[i]` → `output[i]`, x,y,z,w) on

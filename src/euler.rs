@@ -293,23 +293,65 @@ fn wrap_lanes<R: Real>(angle: R) -> R {
     )
 }
 
-/// Angles `(α, β, γ)` with `q = q_i(α) q_j(β) q_k(γ)` (intrinsic order) and
-/// the distance of β from lock, per lane, by Bernardes & Viollet (2022):
-/// permute the quaternion so that the sequence reads as a proper one, then
-/// atan2 only. Branch-free in the data (the lock case is a select).
+/// How the angles of a sequence are solved: as the intrinsic sequence
+/// `axes`, with the outer angle `zero` set to 0 at lock, and the angles
+/// reversed afterwards for an extrinsic sequence (extrinsic "abc" with
+/// angles (α, β, γ) is intrinsic "CBA" with (γ, β, α)).
+#[derive(Clone, Copy)]
+pub(crate) struct EulerSolver {
+    axes: [Axis; 3],
+    zero: ZeroAtLock,
+    reversed: bool,
+}
+
+impl EulerSolver {
+    #[inline(always)]
+    pub(crate) fn new(sequence: EulerSequence) -> EulerSolver {
+        let [a, b, c] = sequence.axes;
+        match sequence.kind {
+            EulerKind::Intrinsic => EulerSolver {
+                axes: [a, b, c],
+                zero: ZeroAtLock::Third,
+                reversed: false,
+            },
+            EulerKind::Extrinsic => EulerSolver {
+                axes: [c, b, a],
+                zero: ZeroAtLock::First,
+                reversed: true,
+            },
+        }
+    }
+
+    /// `e_i × e_j = sign · e_other`: the sign, and the axis not in {i, j}.
+    #[inline(always)]
+    fn handedness(self) -> (f64, usize) {
+        let (i, j) = (self.axes[0].index(), self.axes[1].index());
+        (if j == (i + 1) % 3 { 1.0 } else { -1.0 }, 3 - i - j)
+    }
+
+    fn proper(self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+}
+
+/// The first step of the angles of a unit quaternion (by Bernardes &
+/// Viollet, 2022: permute the quaternion so that the sequence reads as a
+/// proper one, then atan2 only): `[a, b, c, d, outer, inner]`.
 #[inline(always)]
-fn intrinsic_angles<R: Real>(q: Quat<R>, axes: [Axis; 3], zero: ZeroAtLock) -> ([R; 3], R) {
-    let (i, j, k) = (axes[0].index(), axes[1].index(), axes[2].index());
-    let proper = i == k;
-    let other = 3 - i - j; // the axis not in {i, j}
-                           // e_i × e_j = sign · e_other
-    let sign = R::splat(if j == (i + 1) % 3 { 1.0 } else { -1.0 });
+pub(crate) fn euler_terms_lanes<R: Real>(q: Quat<R>, solver: EulerSolver) -> [R; 6] {
+    let (i, j, k) = (
+        solver.axes[0].index(),
+        solver.axes[1].index(),
+        solver.axes[2].index(),
+    );
+    let (sign, other) = solver.handedness();
+    let sign = R::splat(sign);
     let v = [q.x, q.y, q.z];
     // For a proper sequence (a, b) = cos(β/2)(cos σ, sin σ) and
     // (c, d) = sin(β/2)(cos δ, sin δ) with σ = (α+γ)/2, δ = (α−γ)/2.
     // For Tait-Bryan the same holds with β + π/2 for β, g = sign·γ for γ
     // and the roles of σ and δ swapped.
-    let (a, b, c, d) = if proper {
+    let (a, b, c, d) = if solver.proper() {
         (q.w, v[i], v[j], sign * v[other])
     } else {
         (
@@ -323,12 +365,32 @@ fn intrinsic_angles<R: Real>(q: Quat<R>, axes: [Axis; 3], zero: ZeroAtLock) -> (
     // lose angles below 1e-154.
     let outer = (a * a + b * b).sqrt();
     let inner = (c * c + d * d).sqrt();
-    let two = R::splat(2.0);
-    // The middle angle in [0, π] and its distance from the nearer lock.
+    [a, b, c, d, outer, inner]
+}
+
+/// The second step: the three atan2s, `[half middle, half distance, p, m,
+/// outer, inner]` (the middle angle in [0, π] and its distance from the
+/// nearer lock, halved; p = atan2(b, a), m = atan2(d, c)).
+#[inline(always)]
+pub(crate) fn euler_atans_lanes<R: Real>([a, b, c, d, outer, inner]: [R; 6]) -> [R; 6] {
     let (half_middle, half_distance) = fastmath::first_quadrant_atan2_lanes(inner, outer);
-    let (middle, distance) = (two * half_middle, two * half_distance);
     let p = fastmath::atan2_lanes(b, a);
     let m = fastmath::atan2_lanes(d, c);
+    [half_middle, half_distance, p, m, outer, inner]
+}
+
+/// The last step: the angles in the sequence's order and the distance of
+/// the middle one from lock. Branch-free in the data (the lock case is a
+/// select).
+#[inline(always)]
+pub(crate) fn euler_combined_lanes<R: Real>(
+    [half_middle, half_distance, p, m, outer, inner]: [R; 6],
+    solver: EulerSolver,
+) -> ([R; 3], R) {
+    let proper = solver.proper();
+    let sign = R::splat(solver.handedness().0);
+    let two = R::splat(2.0);
+    let (middle, distance) = (two * half_middle, two * half_distance);
     let near_zero_middle = inner.le(outer); // β near 0 (proper) or −π/2 (Tait-Bryan)
     let lock = distance.le(R::splat(GIMBAL_LOCK_TOLERANCE));
     // In σ/δ terms: first + third = 2σ, first − third = 2δ (proper);
@@ -340,7 +402,7 @@ fn intrinsic_angles<R: Real>(q: Quat<R>, axes: [Axis; 3], zero: ZeroAtLock) -> (
     };
     // At lock the known half sum (or difference) goes to one outer angle.
     let zero_lane = R::splat(0.0);
-    let (lock_first, lock_third) = match zero {
+    let (lock_first, lock_third) = match solver.zero {
         ZeroAtLock::Third => (R::select(near_zero_middle, two * p, two * m), zero_lane),
         ZeroAtLock::First => {
             let third = if proper {
@@ -358,28 +420,24 @@ fn intrinsic_angles<R: Real>(q: Quat<R>, axes: [Axis; 3], zero: ZeroAtLock) -> (
     } else {
         middle - R::splat(FRAC_PI_2)
     };
-    (
-        [
-            wrap_lanes(first).positive_zero(),
-            middle.positive_zero(),
-            wrap_lanes(third).positive_zero(),
-        ],
-        distance,
-    )
+    let (first, middle, third) = (
+        wrap_lanes(first).positive_zero(),
+        middle.positive_zero(),
+        wrap_lanes(third).positive_zero(),
+    );
+    if solver.reversed {
+        ([third, middle, first], distance)
+    } else {
+        ([first, middle, third], distance)
+    }
 }
 
-/// Euler angles and lock distance of a unit quaternion, per lane.
+/// Euler angles and lock distance of a unit quaternion, per lane: the
+/// three steps above (which the batch kernel runs a block of elements apart).
 #[inline(always)]
 pub(crate) fn euler_angles_lanes<R: Real>(q: Quat<R>, sequence: EulerSequence) -> ([R; 3], R) {
-    let [a, b, c] = sequence.axes;
-    match sequence.kind {
-        EulerKind::Intrinsic => intrinsic_angles(q, [a, b, c], ZeroAtLock::Third),
-        EulerKind::Extrinsic => {
-            // Extrinsic "abc" with angles (α, β, γ) is intrinsic "CBA" with (γ, β, α).
-            let ([g, m, f], distance) = intrinsic_angles(q, [c, b, a], ZeroAtLock::First);
-            ([f, m, g], distance)
-        }
-    }
+    let solver = EulerSolver::new(sequence);
+    euler_combined_lanes(euler_atans_lanes(euler_terms_lanes(q, solver)), solver)
 }
 
 impl Rotation {

@@ -7,8 +7,9 @@
 //!
 //! Each loop exists once, for `f64` (each instance is kilobytes of wasm);
 //! other element types reach them a chunk at a time through
-//! `batch::chunked`, except quaternion → matrix and Euler angles →
-//! quaternion, which also run on `f32` directly ([`convert_direct`]).
+//! `batch::chunked`, except quaternion → matrix and quaternion ↔ Euler
+//! angles, which also run on `f32` directly ([`convert_direct`]), and
+//! slerp, which runs on either directly.
 
 use glam::{DQuat, DVec3};
 
@@ -16,7 +17,10 @@ use wide::f64x2;
 
 use crate::angle::AngleUnit;
 use crate::error::Error;
-use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
+use crate::euler::{
+    euler_atans_lanes, euler_combined_lanes, euler_quaternion_lanes, euler_terms_lanes,
+    EulerSequence, EulerSolver,
+};
 use crate::fastmath::{sin_cos_applies, sin_cos_lanes};
 use crate::format::{ConvertOptions, Element, Format};
 use crate::interpolate::{
@@ -172,6 +176,60 @@ where
     }
     for (i, target) in output.iter_mut().enumerate().skip(done) {
         single(i, target)?;
+    }
+    Ok(())
+}
+
+/// The one-input form of [`staged_two`]: `first` runs on each pair of a
+/// block, `middle.0` and `middle.1` on the results, `last` on each pair's
+/// `P` and `V` in order (false: `single` does the pair's elements).
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn staged<I, O, P, Q, U, V>(
+    input: &[I],
+    output: &mut [O],
+    first: impl Fn(&[I; 2]) -> (P, Q),
+    middle: (impl Fn(&Q) -> U, impl Fn(&U) -> V),
+    mut last: impl FnMut(&P, &V, &mut [O; 2]) -> bool,
+    mut single: impl FnMut(usize, &I, &mut O) -> Result<(), Error>,
+) -> Result<(), Error>
+where
+    P: Copy + Default,
+    Q: Copy + Default,
+    U: Copy + Default,
+    V: Copy + Default,
+{
+    let (in_pairs, in_rest) = input.as_chunks::<2>();
+    let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
+    let mut carried = [P::default(); BLOCK];
+    let mut inner = [Q::default(); BLOCK];
+    let mut between = [U::default(); BLOCK];
+    let mut outer = [V::default(); BLOCK];
+    let blocks = in_pairs.chunks(BLOCK).zip(out_pairs.chunks_mut(BLOCK));
+    for (block, (sources, targets)) in blocks.enumerate() {
+        let stage = carried.iter_mut().zip(inner.iter_mut());
+        for ((p, q), source) in stage.zip(sources) {
+            (*p, *q) = first(source);
+        }
+        for (u, q) in between.iter_mut().zip(&inner[..sources.len()]) {
+            *u = (middle.0)(q);
+        }
+        for (v, u) in outer.iter_mut().zip(&between[..sources.len()]) {
+            *v = (middle.1)(u);
+        }
+        let stage = carried.iter().zip(&outer).zip(sources);
+        for (j, (((p, v), source), target)) in stage.zip(targets.iter_mut()).enumerate() {
+            if !last(p, v, target) {
+                let k = block * BLOCK + j;
+                let [t0, t1] = target;
+                single(2 * k, &source[0], t0)?;
+                single(2 * k + 1, &source[1], t1)?;
+            }
+        }
+    }
+    let base = 2 * in_pairs.len();
+    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
+        single(base + j, source, target)?;
     }
     Ok(())
 }
@@ -396,15 +454,22 @@ fn quaternions_to_eulers<T: Element>(
     order: QuaternionOrder,
 ) -> Result<(), Error> {
     let unit = options.unit;
-    paired(
+    let solver = EulerSolver::new(sequence);
+    staged(
         input,
         output,
-        move |source, target| {
+        move |source| {
             let (q, plain) = normalize_lanes(quaternion_pair(&source[0], &source[1], order));
-            if !f64x2::all(plain) {
+            (plain, euler_terms_lanes(q, solver))
+        },
+        (
+            |terms| euler_atans_lanes(*terms),
+            move |atans| euler_combined_lanes(*atans, solver).0,
+        ),
+        move |plain, angles, target| {
+            if !every_lane(*plain) {
                 return false;
             }
-            let (angles, _) = euler_angles_lanes(q, sequence);
             let angles = angles.map(lanes);
             for l in 0..2 {
                 store(
@@ -598,10 +663,11 @@ pub(crate) fn slerp_loop<T: Element>(
 
 /// Runs the tight loop for `from → to` on `T` data directly, if there is
 /// one: quaternion → matrix, whose nine numbers out per four in make
-/// widening a chunk at a time cost the most (about 1.4× its time), and
-/// Euler angles → quaternion (1.08×); the other kernels exist once, for
-/// `f64`, and get other data through [`chunked`](crate::batch) (within 3%
-/// of their own `f32` instances, or faster). Lengths must have been checked.
+/// widening a chunk at a time cost the most (about 1.4× its time),
+/// Euler angles → quaternion (1.08×) and quaternion → Euler angles (1.1×);
+/// the other kernels exist once, for `f64`, and get other data through
+/// [`chunked`](crate::batch) (within 3% of their own `f32` instances, or
+/// faster). Lengths must have been checked.
 pub(crate) fn convert_direct<T: Element>(
     input: &[T],
     from: Format,
@@ -617,6 +683,13 @@ pub(crate) fn convert_direct<T: Element>(
             layout == MatrixLayout::ColumnMajor,
         )),
         (Format::Euler(sequence), Format::Quaternion(order)) => Some(eulers_to_quaternions(
+            input.as_chunks().0,
+            sequence,
+            options,
+            output.as_chunks_mut().0,
+            order,
+        )),
+        (Format::Quaternion(order), Format::Euler(sequence)) => Some(quaternions_to_eulers(
             input.as_chunks().0,
             sequence,
             options,
