@@ -159,11 +159,10 @@ fn atan_unit<R: Real>(z: R) -> R {
     // of every table is 0), and adding zeros is exact.
     let above = ATAN_SWITCH.map(|s| z.gt(k(s)));
     let one_hot = [above[0] & !above[1], above[1] & !above[2], above[2]];
-    let zero = k(0.0);
     let pick = |table: [f64; 4]| {
-        R::select(one_hot[0], k(table[1]), zero)
-            + R::select(one_hot[1], k(table[2]), zero)
-            + R::select(one_hot[2], k(table[3]), zero)
+        R::keep(one_hot[0], k(table[1]))
+            + R::keep(one_hot[1], k(table[2]))
+            + R::keep(one_hot[2], k(table[3]))
     };
     let c = pick(ATAN_C);
     let t = (z - c) / (k(1.0) + z * c);
@@ -194,10 +193,10 @@ pub(crate) fn atan2_lanes<R: Real>(y: R, x: R) -> R {
     let k = R::splat;
     let (a, _) = first_quadrant_atan2_lanes(y.abs(), x.abs());
     let a = R::select(x.is_sign_negative(), (k(PI_HI) - a) + k(PI_LO), a);
-    R::select(y.is_sign_negative(), -a, a)
+    a.negated_by_sign_of(y)
 }
 
-/// For finite `y, x >= 0`: `(atan2(y, x), atan2(min, max))`, the angle and
+/// For finite `y, x >= +0` (zeros positive): `(atan2(y, x), atan2(min, max))`, the angle and
 /// its distance from the nearer axis, from one `atan` (what
 /// [`atan2_lanes`] computes on the way, with the same bits).
 #[inline(always)]
@@ -205,11 +204,9 @@ pub(crate) fn first_quadrant_atan2_lanes<R: Real>(y: R, x: R) -> (R, R) {
     let k = R::splat;
     let swap = y.gt(x);
     let zeros = x.eq(k(0.0)) & y.eq(k(0.0));
-    let z = R::select(
-        zeros,
-        k(0.0),
-        R::select(swap, x, y) / R::select(zeros, k(1.0), R::select(swap, y, x)),
-    );
+    // min / max, or +0 / 1 for two zeros (both +0 here, neither NaN: the
+    // plain min and max apply, and max + 1 = 1).
+    let z = y.min_plain(x) / (y.max_plain(x) + R::keep(zeros, k(1.0)));
     let nearer = atan_unit(z);
     let angle = R::select(swap, (k(FRAC_PI_2_HI) - nearer) + k(FRAC_PI_2_LO), nearer);
     (angle, nearer)

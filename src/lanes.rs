@@ -45,6 +45,29 @@ pub(crate) trait Real:
     fn positive_zero(self) -> Self {
         self + Self::splat(0.0)
     }
+    /// Per lane: `value` where `mask`, +0 elsewhere (a bitwise and in lanes).
+    #[inline(always)]
+    fn keep(mask: Self::Mask, value: Self) -> Self {
+        Self::select(mask, value, Self::splat(0.0))
+    }
+    /// The smaller of two numbers, for numbers that are not NaN and not
+    /// zeros of different signs (where every definition of min agrees; one
+    /// instruction in lanes).
+    #[inline(always)]
+    fn min_plain(self, other: Self) -> Self {
+        Self::select(other.lt(self), other, self)
+    }
+    /// The larger of two numbers, under [`min_plain`](Real::min_plain)'s terms.
+    #[inline(always)]
+    fn max_plain(self, other: Self) -> Self {
+        Self::select(self.lt(other), other, self)
+    }
+    /// Per lane: `-self` where `sign_of` has its sign bit set, else `self`
+    /// (a bitwise and and xor in lanes).
+    #[inline(always)]
+    fn negated_by_sign_of(self, sign_of: Self) -> Self {
+        Self::select(sign_of.is_sign_negative(), -self, self)
+    }
 }
 
 impl Real for f64 {
@@ -142,6 +165,22 @@ impl Real for f64x2 {
     #[inline(always)]
     fn sign(self) -> Self {
         (self & f64x2::splat(-0.0)) | f64x2::splat(1.0)
+    }
+    #[inline(always)]
+    fn keep(mask: Self, value: Self) -> Self {
+        mask & value
+    }
+    #[inline(always)]
+    fn min_plain(self, other: Self) -> Self {
+        self.fast_min(other)
+    }
+    #[inline(always)]
+    fn max_plain(self, other: Self) -> Self {
+        self.fast_max(other)
+    }
+    #[inline(always)]
+    fn negated_by_sign_of(self, sign_of: Self) -> Self {
+        self ^ (sign_of & f64x2::splat(-0.0))
     }
 }
 
