@@ -234,11 +234,41 @@ where
     Ok(())
 }
 
-/// True when every lane of `mask` is set (one `any_true` of the complement
-/// in WebAssembly, cheaper than `all_true` of 64-bit lanes).
+/// True when every lane of `mask` is set (the two sign bits: one
+/// `bitmask` in WebAssembly, where `all_true` of 64-bit lanes is a dozen
+/// instructions).
 #[inline(always)]
 fn every_lane(mask: f64x2) -> bool {
-    !(!mask).any()
+    mask.to_bitmask() == 0b11
+}
+
+/// [`quaternion_pair`] read as halves: two consecutive numbers of an
+/// element at a time (one vector load each for `f64`), then regrouped by
+/// component (shuffles), instead of a lane at a time.
+#[inline(always)]
+fn quaternion_pair_by_halves<T: Element>(
+    a: &[T; 4],
+    b: &[T; 4],
+    order: QuaternionOrder,
+) -> Quat<f64x2> {
+    let half = |s: &[T; 4], k: usize| lanes(pair(s[k].to_f64(), s[k + 1].to_f64()));
+    let ([a0, a1], [a2, a3]) = (half(a, 0), half(a, 2));
+    let ([b0, b1], [b2, b3]) = (half(b, 0), half(b, 2));
+    let v = [pair(a0, b0), pair(a1, b1), pair(a2, b2), pair(a3, b3)];
+    match order {
+        QuaternionOrder::Xyzw => Quat {
+            w: v[3],
+            x: v[0],
+            y: v[1],
+            z: v[2],
+        },
+        QuaternionOrder::Wxyz => Quat {
+            w: v[0],
+            x: v[1],
+            y: v[2],
+            z: v[3],
+        },
+    }
 }
 
 /// Number `k` of elements `a` and `b` as lanes, read where they are: copying
@@ -459,7 +489,8 @@ fn quaternions_to_eulers<T: Element>(
         input,
         output,
         move |source| {
-            let (q, plain) = normalize_lanes(quaternion_pair(&source[0], &source[1], order));
+            let (q, plain) =
+                normalize_lanes(quaternion_pair_by_halves(&source[0], &source[1], order));
             (plain, euler_terms_lanes(q, solver))
         },
         (
@@ -640,8 +671,8 @@ pub(crate) fn slerp_loop<T: Element>(
         (a, b, na == nb && (0.0..=1.0).contains(&t)),
         output,
         |sa, sb| {
-            let (qa, plain_a) = normalize_lanes(quaternion_pair(&sa[0], &sa[1], xyzw));
-            let (qb, plain_b) = normalize_lanes(quaternion_pair(&sb[0], &sb[1], xyzw));
+            let (qa, plain_a) = normalize_lanes(quaternion_pair_by_halves(&sa[0], &sa[1], xyzw));
+            let (qb, plain_b) = normalize_lanes(quaternion_pair_by_halves(&sb[0], &sb[1], xyzw));
             let (qa, qb, distances, in_range) = slerp_ends_lanes(qa, qb);
             ((qa, qb, plain_a & plain_b & in_range), distances)
         },
