@@ -77,11 +77,12 @@ pub(crate) fn slerp_unit(a: DQuat, b: DQuat, t: f64, path: SlerpPath) -> Result<
 }
 
 /// The common case of shortest-path slerp per lane, for `t` in [0, 1]: the
-/// weights `sin((1−t)Ω)/sin Ω = cos tΩ − cos Ω · sin tΩ / sin Ω` and
-/// `sin(tΩ)/sin Ω`, then normalised. The mask is
-/// false for lanes that need the general code (the quaternions equal or
-/// nearly so, where |a − b|² needs rescaling). In four steps, which the
-/// batch kernel runs a block of elements apart (the same operations).
+/// point `a sin((1−t)Ω)/sin Ω + b sin(tΩ)/sin Ω`, normalised, from weights
+/// scaled by about `4 sin Ω` (which the normalisation removes: no division). The
+/// mask is false for lanes that need the general code (the quaternions
+/// equal or nearly so, where |a − b|² needs rescaling). In four steps,
+/// which the batch kernel runs a block of elements apart (the same
+/// operations).
 #[inline(always)]
 pub(crate) fn shortest_slerp_lanes<R: Real>(a: Quat<R>, b: Quat<R>, t: f64) -> (Quat<R>, R::Mask) {
     let (a, b, distances, in_range) = slerp_ends_lanes(a, b);
@@ -115,32 +116,34 @@ pub(crate) fn slerp_ends_lanes<R: Real>(
     )
 }
 
-/// The second step of [`shortest_slerp_lanes`]: `[tΩ, sin Ω, cos Ω]` from
-/// the distances.
+/// The second step of [`shortest_slerp_lanes`]: `[tΩ, S, C, T]` with
+/// `S = 2|a − b||a + b| = T sin Ω` and `C = |a + b|² − |a − b|² = T cos Ω`,
+/// `T = |a − b|² + |a + b|²` (4, up to the inputs' last-ulp norms).
 #[inline(always)]
-pub(crate) fn slerp_angle_lanes<R: Real>([d, e, difference, sum]: [R; 4], t: f64) -> [R; 3] {
-    // |a − b| = 2 sin(Ω/2) and |a + b| = 2 cos(Ω/2), so sin Ω and cos Ω need
-    // no trigonometry (divided by |a − b|² + |a + b|² = 4, up to the inputs'
-    // last-ulp norms); sin((1 − t)Ω) = sin Ω cos tΩ − cos Ω sin tΩ leaves one
-    // sin_cos for the weights.
+pub(crate) fn slerp_angle_lanes<R: Real>([d, e, difference, sum]: [R; 4], t: f64) -> [R; 4] {
+    // |a − b| = 2 sin(Ω/2) and |a + b| = 2 cos(Ω/2): sin Ω and cos Ω need
+    // no trigonometry.
     let omega = R::splat(2.0) * fastmath::first_quadrant_atan2_lanes(d, e).0;
-    let total = difference + sum;
-    let sin_omega = R::splat(2.0) * d * e / total;
-    let cos_omega = (sum - difference) / total;
-    [R::splat(t) * omega, sin_omega, cos_omega]
+    [
+        R::splat(t) * omega,
+        R::splat(2.0) * d * e,
+        sum - difference,
+        difference + sum,
+    ]
 }
 
-/// The third step of [`shortest_slerp_lanes`]: the weights `[wa, wb]` of
-/// `a` and `b` (tΩ is in [0, π/2]: the first quadrant's sin_cos).
+/// The third step of [`shortest_slerp_lanes`]: the weights of `a` and `b`,
+/// `sin((1−t)Ω)/sin Ω = cos tΩ − cos Ω sin tΩ / sin Ω` and `sin tΩ / sin Ω`,
+/// times `S` (tΩ is in [0, π/2]: the first quadrant's sin_cos).
 #[inline(always)]
-pub(crate) fn slerp_weights_lanes<R: Real>([angle, sin_omega, cos_omega]: [R; 3]) -> [R; 2] {
+pub(crate) fn slerp_weights_lanes<R: Real>([angle, s, c, total]: [R; 4]) -> [R; 2] {
     let (sin_t, cos_t) = fastmath::sin_cos_first_quadrant_lanes(angle);
-    let wb = sin_t / sin_omega;
-    [cos_t - cos_omega * wb, wb]
+    [s * cos_t - c * sin_t, total * sin_t]
 }
 
 /// The last step of [`shortest_slerp_lanes`]: the point, normalised, and
-/// the mask (`in_range` and a plain norm).
+/// the mask (`in_range` and a plain norm: the weights' scale `S` ≈ 4 sin Ω
+/// is at least about 4|a − b|, so a plain |a − b|² gives a plain norm).
 #[inline(always)]
 pub(crate) fn slerp_point_lanes<R: Real>(
     a: Quat<R>,

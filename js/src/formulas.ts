@@ -470,13 +470,13 @@ export function slerp(a: number[], b: number[], t: number): number[] | null {
   if (!(difference > SAFE_MIN && difference < SAFE_MAX && sum > SAFE_MIN && sum < SAFE_MAX)) return null;
   const d = Math.sqrt(difference), e = Math.sqrt(sum);
   const omega = 2 * firstQuadrant(d, e);
-  const total = difference + sum;
-  const sinOmega = (2 * d * e) / total;
-  const cosOmega = (sum - difference) / total;
+  // The weights times S = 2|a − b||a + b| = T sin Ω (C = T cos Ω, T = |a − b|² + |a + b|²):
+  // the normalisation removes the scale.
+  const s = 2 * d * e, c = sum - difference, total = difference + sum;
   ANGLE[0] = t * omega;
   sinCos(1);
-  const wb = SIN[0]! / sinOmega;
-  const wa = COS[0]! - cosOmega * wb;
+  const wa = s * COS[0]! - c * SIN[0]!;
+  const wb = total * SIN[0]!;
   const q = quaternion();
   q[3] = aw * wa + bw * wb;
   q[0] = ax * wa + bx * wb;
