@@ -177,9 +177,9 @@ pub fn convert_into<T: Element>(
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
         return convert_f64(i, from, to, options, rounding, o);
     }
-    // Quaternion → matrix, Euler → quaternion and quaternion → Euler read
-    // and write `T` themselves (their outputs are bounded, so nothing
-    // overflows `T`); the rest widens a chunk at a time.
+    // Quaternion → matrix and Euler → quaternion read and write `T`
+    // themselves (their outputs are bounded, so nothing overflows `T`); the
+    // rest widens a chunk at a time.
     if let Some(result) = crate::kernels::convert_direct(input, from, to, options, output) {
         return result;
     }

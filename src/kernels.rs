@@ -7,8 +7,8 @@
 //!
 //! Each loop exists once, for `f64` (each instance is kilobytes of wasm);
 //! other element types reach them a chunk at a time through
-//! `batch::chunked`, except quaternion → matrix and quaternion ↔ Euler
-//! angles, which also run on `f32` directly ([`convert_direct`]), and
+//! `batch::chunked`, except quaternion → matrix and Euler angles →
+//! quaternion, which also run on `f32` directly ([`convert_direct`]), and
 //! slerp, which runs on either directly.
 
 use glam::{DQuat, DVec3};
@@ -694,11 +694,11 @@ pub(crate) fn slerp_loop<T: Element>(
 
 /// Runs the tight loop for `from → to` on `T` data directly, if there is
 /// one: quaternion → matrix, whose nine numbers out per four in make
-/// widening a chunk at a time cost the most (about 1.4× its time),
-/// Euler angles → quaternion (1.08×) and quaternion → Euler angles (1.1×);
-/// the other kernels exist once, for `f64`, and get other data through
-/// [`chunked`](crate::batch) (within 3% of their own `f32` instances, or
-/// faster). Lengths must have been checked.
+/// widening a chunk at a time cost the most (about 1.4× its time), and
+/// Euler angles → quaternion (1.08×); the other kernels exist once, for
+/// `f64`, and get other data through [`chunked`](crate::batch) (quaternion
+/// → Euler angles within 5% of its own `f32` instance, which would add
+/// 2.1 KB gzipped). Lengths must have been checked.
 pub(crate) fn convert_direct<T: Element>(
     input: &[T],
     from: Format,
@@ -714,13 +714,6 @@ pub(crate) fn convert_direct<T: Element>(
             layout == MatrixLayout::ColumnMajor,
         )),
         (Format::Euler(sequence), Format::Quaternion(order)) => Some(eulers_to_quaternions(
-            input.as_chunks().0,
-            sequence,
-            options,
-            output.as_chunks_mut().0,
-            order,
-        )),
-        (Format::Quaternion(order), Format::Euler(sequence)) => Some(quaternions_to_eulers(
             input.as_chunks().0,
             sequence,
             options,
