@@ -394,9 +394,18 @@ pub fn slerp_quaternions_into<T: Element>(
     output: &mut [T],
 ) -> Result<(), Error> {
     slerp_time(t)?;
-    quaternion_pairs_into(a, b, output, |a, na, b, nb, o| {
-        crate::kernels::slerp_loop(a, na, b, nb, t, o)
-    })
+    // Directly on `T` (its results are unit quaternions: nothing overflows
+    // `f32`); widening a chunk at a time cost about 1.2× its time.
+    let (na, nb, n) = quaternion_pair_counts(a.len(), b.len())?;
+    check_output_length(output.len(), 4 * n)?;
+    crate::kernels::slerp_loop(
+        a.as_chunks().0,
+        na,
+        b.as_chunks().0,
+        nb,
+        t,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Runs a quaternion-pair kernel (`a[i]`, `b[i]` → `output[i]`, x,y,z,w) on

@@ -8,7 +8,8 @@
 //! Each loop exists once, for `f64` (each instance is kilobytes of wasm);
 //! other element types reach them a chunk at a time through
 //! `batch::chunked`, except quaternion → matrix and Euler angles →
-//! quaternion, which also run on `f32` directly ([`convert_direct`]).
+//! quaternion, which also run on `f32` directly ([`convert_direct`]), and
+//! slerp, which runs on either directly.
 
 use glam::{DQuat, DVec3};
 
@@ -16,10 +17,16 @@ use wide::f64x2;
 
 use crate::angle::AngleUnit;
 use crate::error::Error;
-use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
+use crate::euler::{
+    euler_atans_lanes, euler_combined_lanes, euler_quaternion_lanes, euler_terms_lanes,
+    EulerSequence, EulerSolver,
+};
 use crate::fastmath::{sin_cos_applies, sin_cos_lanes};
 use crate::format::{ConvertOptions, Element, Format};
-use crate::interpolate::{shortest_slerp_lanes, slerp_unit, SlerpPath};
+use crate::interpolate::{
+    slerp_angle_lanes, slerp_ends_lanes, slerp_point_lanes, slerp_unit, slerp_weights_lanes,
+    SlerpPath,
+};
 use crate::lanes::{lanes, pair, Quat, Real};
 use crate::matrix::MatrixLayout;
 use crate::matrix::{
@@ -99,6 +106,169 @@ fn paired_two<A, B, O>(
         single(i, target)?;
     }
     Ok(())
+}
+
+/// Pairs in a block of a staged kernel: the first stage's results for a
+/// block wait on the stack (a few kilobytes) for the second.
+const BLOCK: usize = 16;
+
+/// [`paired_two`] in stages over blocks of pairs: `first` runs on each
+/// pair of a block, giving what the last stage needs (`P`) and what the
+/// middle ones work on (`Q`); then `middle.0` on each `Q` and `middle.1`
+/// on each result; then `last` on each pair's `P` and `V` in order,
+/// returning false where a lane needs the general path, whose elements
+/// `single` then does, in order. A pair's operations are the same as in one
+/// pass; split, each loop body is short enough for the processor to overlap
+/// the long dependency chains (polynomials, divisions, square roots) of
+/// several pairs, and few values stay live across a loop body (no spills).
+/// (Values by reference: copying a stage's value whole became a
+/// `memory.copy` call.)
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn staged_two<A, B, O, P, Q, U, V>(
+    (a, b, zip): (&[A], &[B], bool),
+    output: &mut [O],
+    first: impl Fn(&[A; 2], &[B; 2]) -> (P, Q),
+    middle: (impl Fn(&Q) -> U, impl Fn(&U) -> V),
+    mut last: impl FnMut(&P, &V, &mut [O; 2]) -> bool,
+    single: impl Fn(usize, &mut O) -> Result<(), Error>,
+) -> Result<(), Error>
+where
+    P: Copy + Default,
+    Q: Copy + Default,
+    U: Copy + Default,
+    V: Copy + Default,
+{
+    let mut done = 0;
+    if zip {
+        let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        let mut carried = [P::default(); BLOCK];
+        let mut inner = [Q::default(); BLOCK];
+        let mut between = [U::default(); BLOCK];
+        let mut outer = [V::default(); BLOCK];
+        let blocks = a_pairs
+            .chunks(BLOCK)
+            .zip(b_pairs.chunks(BLOCK))
+            .zip(pairs.chunks_mut(BLOCK));
+        for (block, ((sa, sb), targets)) in blocks.enumerate() {
+            let stage = carried.iter_mut().zip(inner.iter_mut());
+            for ((p, q), (pa, pb)) in stage.zip(sa.iter().zip(sb)) {
+                (*p, *q) = first(pa, pb);
+            }
+            for (u, q) in between.iter_mut().zip(&inner[..sa.len()]) {
+                *u = (middle.0)(q);
+            }
+            for (v, u) in outer.iter_mut().zip(&between[..sa.len()]) {
+                *v = (middle.1)(u);
+            }
+            let stage = carried.iter().zip(&outer);
+            for (j, ((p, v), target)) in stage.zip(targets.iter_mut()).enumerate() {
+                if !last(p, v, target) {
+                    let k = block * BLOCK + j;
+                    let [t0, t1] = target;
+                    single(2 * k, t0)?;
+                    single(2 * k + 1, t1)?;
+                }
+            }
+        }
+        done = 2 * pairs.len();
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
+    }
+    Ok(())
+}
+
+/// The one-input form of [`staged_two`]: `first` runs on each pair of a
+/// block, `middle.0` and `middle.1` on the results, `last` on each pair's
+/// `P` and `V` in order (false: `single` does the pair's elements).
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn staged<I, O, P, Q, U, V>(
+    input: &[I],
+    output: &mut [O],
+    first: impl Fn(&[I; 2]) -> (P, Q),
+    middle: (impl Fn(&Q) -> U, impl Fn(&U) -> V),
+    mut last: impl FnMut(&P, &V, &mut [O; 2]) -> bool,
+    mut single: impl FnMut(usize, &I, &mut O) -> Result<(), Error>,
+) -> Result<(), Error>
+where
+    P: Copy + Default,
+    Q: Copy + Default,
+    U: Copy + Default,
+    V: Copy + Default,
+{
+    let (in_pairs, in_rest) = input.as_chunks::<2>();
+    let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
+    let mut carried = [P::default(); BLOCK];
+    let mut inner = [Q::default(); BLOCK];
+    let mut between = [U::default(); BLOCK];
+    let mut outer = [V::default(); BLOCK];
+    let blocks = in_pairs.chunks(BLOCK).zip(out_pairs.chunks_mut(BLOCK));
+    for (block, (sources, targets)) in blocks.enumerate() {
+        let stage = carried.iter_mut().zip(inner.iter_mut());
+        for ((p, q), source) in stage.zip(sources) {
+            (*p, *q) = first(source);
+        }
+        for (u, q) in between.iter_mut().zip(&inner[..sources.len()]) {
+            *u = (middle.0)(q);
+        }
+        for (v, u) in outer.iter_mut().zip(&between[..sources.len()]) {
+            *v = (middle.1)(u);
+        }
+        let stage = carried.iter().zip(&outer).zip(sources);
+        for (j, (((p, v), source), target)) in stage.zip(targets.iter_mut()).enumerate() {
+            if !last(p, v, target) {
+                let k = block * BLOCK + j;
+                let [t0, t1] = target;
+                single(2 * k, &source[0], t0)?;
+                single(2 * k + 1, &source[1], t1)?;
+            }
+        }
+    }
+    let base = 2 * in_pairs.len();
+    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
+        single(base + j, source, target)?;
+    }
+    Ok(())
+}
+
+/// True when every lane of `mask` is set (the two sign bits: one
+/// `bitmask` in WebAssembly, where `all_true` of 64-bit lanes is a dozen
+/// instructions).
+#[inline(always)]
+fn every_lane(mask: f64x2) -> bool {
+    mask.to_bitmask() == 0b11
+}
+
+/// [`quaternion_pair`] read as halves: two consecutive numbers of an
+/// element at a time (one vector load each for `f64`), then regrouped by
+/// component (shuffles), instead of a lane at a time.
+#[inline(always)]
+fn quaternion_pair_by_halves<T: Element>(
+    a: &[T; 4],
+    b: &[T; 4],
+    order: QuaternionOrder,
+) -> Quat<f64x2> {
+    let half = |s: &[T; 4], k: usize| lanes(pair(s[k].to_f64(), s[k + 1].to_f64()));
+    let ([a0, a1], [a2, a3]) = (half(a, 0), half(a, 2));
+    let ([b0, b1], [b2, b3]) = (half(b, 0), half(b, 2));
+    let v = [pair(a0, b0), pair(a1, b1), pair(a2, b2), pair(a3, b3)];
+    match order {
+        QuaternionOrder::Xyzw => Quat {
+            w: v[3],
+            x: v[0],
+            y: v[1],
+            z: v[2],
+        },
+        QuaternionOrder::Wxyz => Quat {
+            w: v[0],
+            x: v[1],
+            y: v[2],
+            z: v[3],
+        },
+    }
 }
 
 /// Number `k` of elements `a` and `b` as lanes, read where they are: copying
@@ -314,15 +484,23 @@ fn quaternions_to_eulers<T: Element>(
     order: QuaternionOrder,
 ) -> Result<(), Error> {
     let unit = options.unit;
-    paired(
+    let solver = EulerSolver::new(sequence);
+    staged(
         input,
         output,
-        move |source, target| {
-            let (q, plain) = normalize_lanes(quaternion_pair(&source[0], &source[1], order));
-            if !f64x2::all(plain) {
+        move |source| {
+            let (q, plain) =
+                normalize_lanes(quaternion_pair_by_halves(&source[0], &source[1], order));
+            (plain, euler_terms_lanes(q, solver))
+        },
+        (
+            |terms| euler_atans_lanes(*terms),
+            move |atans| euler_combined_lanes(*atans, solver).0,
+        ),
+        move |plain, angles, target| {
+            if !every_lane(*plain) {
                 return false;
             }
-            let (angles, _) = euler_angles_lanes(q, sequence);
             let angles = angles.map(lanes);
             for l in 0..2 {
                 store(
@@ -489,14 +667,22 @@ pub(crate) fn slerp_loop<T: Element>(
         Ok(())
     };
     let xyzw = QuaternionOrder::Xyzw;
-    paired_two(
+    staged_two(
         (a, b, na == nb && (0.0..=1.0).contains(&t)),
         output,
-        |sa, sb, target| {
-            let (qa, plain_a) = normalize_lanes(quaternion_pair(&sa[0], &sa[1], xyzw));
-            let (qb, plain_b) = normalize_lanes(quaternion_pair(&sb[0], &sb[1], xyzw));
-            let (q, plain) = shortest_slerp_lanes(qa, qb, t);
-            let ok = f64x2::all(plain_a & plain_b & plain & !q.w.eq(f64x2::splat(0.0)));
+        |sa, sb| {
+            let (qa, plain_a) = normalize_lanes(quaternion_pair_by_halves(&sa[0], &sa[1], xyzw));
+            let (qb, plain_b) = normalize_lanes(quaternion_pair_by_halves(&sb[0], &sb[1], xyzw));
+            let (qa, qb, distances, in_range) = slerp_ends_lanes(qa, qb);
+            ((qa, qb, plain_a & plain_b & in_range), distances)
+        },
+        (
+            |distances| slerp_angle_lanes(*distances, t),
+            |angle| slerp_weights_lanes(*angle),
+        ),
+        |&(qa, qb, plain_inputs), weights, target| {
+            let (q, plain) = slerp_point_lanes(qa, qb, *weights, plain_inputs);
+            let ok = every_lane(plain & !q.w.eq(f64x2::splat(0.0)));
             if ok {
                 store_canonical_pair(target, q, xyzw);
             }
@@ -510,8 +696,9 @@ pub(crate) fn slerp_loop<T: Element>(
 /// one: quaternion → matrix, whose nine numbers out per four in make
 /// widening a chunk at a time cost the most (about 1.4× its time), and
 /// Euler angles → quaternion (1.08×); the other kernels exist once, for
-/// `f64`, and get other data through [`chunked`](crate::batch) (within 3%
-/// of their own `f32` instances, or faster). Lengths must have been checked.
+/// `f64`, and get other data through [`chunked`](crate::batch) (quaternion
+/// → Euler angles within 5% of its own `f32` instance, which would add
+/// 2.1 KB gzipped). Lengths must have been checked.
 pub(crate) fn convert_direct<T: Element>(
     input: &[T],
     from: Format,
