@@ -177,7 +177,7 @@ pub fn convert_into<T: Element>(
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
         return convert_f64(i, from, to, options, rounding, o);
     }
-    // Quaternion → matrix and Euler → quaternion read and write `T`
+    // Quaternion ↔ matrix and Euler → quaternion read and write `T`
     // themselves (their outputs are bounded, so nothing overflows `T`); the
     // rest widens a chunk at a time.
     if let Some(result) = crate::kernels::convert_direct(input, from, to, options, output) {
@@ -264,7 +264,16 @@ pub fn compose_quaternions_into<T: Element>(
     b: &[T],
     output: &mut [T],
 ) -> Result<(), Error> {
-    quaternion_pairs_into(a, b, output, crate::kernels::compose_loop)
+    // On `T` directly (the products are unit: nothing overflows `T`).
+    let (na, nb, n) = quaternion_pair_counts(a, b)?;
+    check_output_length(output.len(), 4 * n)?;
+    crate::kernels::compose_loop(
+        a.as_chunks().0,
+        na,
+        b.as_chunks().0,
+        nb,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (canonical output).
@@ -292,30 +301,13 @@ pub fn rotate_vectors_into<T: Element>(
 ) -> Result<(), Error> {
     let (nq, nv, n) = rotation_counts(quaternions, vectors)?;
     check_output_length(output.len(), 3 * n)?;
-    if let (Some(q64), Some(v64), Some(o64)) = (
-        T::as_f64(quaternions),
-        T::as_f64(vectors),
-        T::as_f64_mut(output),
-    ) {
-        return rotate_f64(q64, nq, v64, nv, o64);
-    }
-    // Vectors are 3 per element: give them the larger buffer.
-    chunked(
-        (vectors, 3, nv),
-        (quaternions, 4, nq),
-        (output, 3, n),
-        &mut |v, nv, q, nq, o| rotate_f64(q, nq, v, nv, o),
-    )
-}
-
-/// The rotation kernel on `f64` numbers (one instance for every `T`).
-fn rotate_f64(q: &[f64], nq: usize, v: &[f64], nv: usize, o: &mut [f64]) -> Result<(), Error> {
+    // On `T` directly (the kernel names a result beyond `T`'s range).
     crate::kernels::rotate_loop(
-        q.as_chunks().0,
+        quaternions.as_chunks().0,
         nq,
-        v.as_chunks().0,
+        vectors.as_chunks().0,
         nv,
-        o.as_chunks_mut().0,
+        output.as_chunks_mut().0,
     )
 }
 

@@ -20,12 +20,15 @@ use crate::euler::{euler_angles_lanes, euler_quaternion_lanes, EulerSequence};
 use crate::fastmath::{sin_cos_applies, sin_cos_lanes};
 use crate::format::{ConvertOptions, Element, Format};
 use crate::interpolate::{shortest_slerp_lanes, slerp_unit, SlerpPath};
-use crate::lanes::{lanes, pair, Quat, Real};
+use crate::lanes::{lanes, pair, Quat, Real, Shuffle};
 use crate::matrix::MatrixLayout;
 use crate::matrix::{
-    matrix_lanes, matrix_of_quaternion, plain_matrix_lanes, shepperd_column_lanes,
+    matrix_of_quaternion, matrix_scaled_lanes, plain_matrix_lanes, shepperd_column_lanes,
 };
-use crate::rotation::{canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_lanes};
+use crate::near_one::{inverse_sqrt_near_one, near_one, two_over_near_one};
+use crate::rotation::{
+    canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_scaled_lanes,
+};
 use crate::rotation::{QuaternionOrder, Rotation};
 
 #[inline(always)]
@@ -135,10 +138,9 @@ fn store_lanes<T: Element, const N: usize>(a: &mut [T; N], b: &mut [T; N], value
     }
 }
 
-/// The plain-norm mask of two quaternions.
+/// True when both squared norms need no rescaling (the plain case).
 #[inline(always)]
-fn plain_pair(q: Quat<f64x2>) -> bool {
-    let n2 = q.norm_squared();
+fn plain_squared_norms(n2: f64x2) -> bool {
     f64x2::all(n2.gt(f64x2::splat(1e-290)) & n2.lt(f64x2::splat(1e290)))
 }
 
@@ -172,6 +174,214 @@ fn store_canonical_pair<T: Element>(
     store_lanes(t0, t1, values);
 }
 
+/// Two consecutive elements of `N` numbers each as `N` lanes (number `k` of
+/// the first in lane 0, of the second in lane 1), read as `N` whole pairs of
+/// consecutive numbers (one vector load each) and `N` shuffles, instead of
+/// `2N` single loads into lanes.
+#[inline(always)]
+fn load_pair<T: Element, const N: usize>(source: &[[T; N]; 2]) -> [f64x2; N] {
+    let flat = source.as_flattened();
+    let chunk = |j: usize| two_numbers(&flat[2 * j..2 * j + 2]);
+    std::array::from_fn(|k| Shuffle::of(k % 2, (N + k) % 2).apply(chunk(k / 2), chunk((N + k) / 2)))
+}
+
+/// Two consecutive numbers as lanes (`f32` widened by one vector
+/// instruction in the SIMD build, not one number at a time).
+#[inline(always)]
+fn two_numbers<T: Element>(values: &[T]) -> f64x2 {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    if std::mem::size_of::<T>() == 4 {
+        use core::arch::wasm32::{f64x2_promote_low_f32x4, v128, v128_load64_zero};
+        assert!(values.len() == 2);
+        // SAFETY: `Element` is sealed: a 4-byte one is f32, and there are two
+        // of them to read; f64x2 is a transparent wrapper of v128.
+        return unsafe {
+            let v = v128_load64_zero(values.as_ptr().cast::<u64>());
+            core::mem::transmute::<v128, f64x2>(f64x2_promote_low_f32x4(v))
+        };
+    }
+    pair(values[0].to_f64(), values[1].to_f64())
+}
+
+/// Stores the two lanes of `v` as two consecutive numbers ([`two_numbers`] backwards).
+#[inline(always)]
+fn store_two_numbers<T: Element>(v: f64x2, target: &mut [T]) {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    if std::mem::size_of::<T>() == 4 {
+        use core::arch::wasm32::{f32x4_demote_f64x2_zero, v128, v128_store64_lane};
+        assert!(target.len() == 2);
+        // SAFETY: as in `two_numbers`; two f32 are written.
+        unsafe {
+            let narrow = f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v));
+            v128_store64_lane::<0>(narrow, target.as_mut_ptr().cast::<u64>());
+        }
+        return;
+    }
+    let [a, b] = lanes(v);
+    target[0] = T::from_f64(a);
+    target[1] = T::from_f64(b);
+}
+
+/// Stores lane 0 of each number in `values` as the first element and lane 1
+/// as the second: `N` shuffles into pairs of consecutive numbers, each
+/// stored whole ([`load_pair`] backwards).
+#[inline(always)]
+fn store_pair<T: Element, const N: usize>(target: &mut [[T; N]; 2], values: [f64x2; N]) {
+    let flat = target.as_flattened_mut();
+    let chunk = |j: usize| {
+        let (i0, i1) = (2 * j, 2 * j + 1);
+        Shuffle::of(i0 / N, i1 / N).apply(values[i0 % N], values[i1 % N])
+    };
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    if std::mem::size_of::<T>() == 4 {
+        // f32: four numbers (two chunks narrowed) per vector store.
+        let mut j = 0;
+        while j + 1 < N {
+            store_four_numbers(chunk(j), chunk(j + 1), &mut flat[2 * j..2 * j + 4]);
+            j += 2;
+        }
+        if j < N {
+            store_two_numbers(chunk(j), &mut flat[2 * j..2 * j + 2]);
+        }
+        return;
+    }
+    for j in 0..N {
+        store_two_numbers(chunk(j), &mut flat[2 * j..2 * j + 2]);
+    }
+}
+
+/// Stores the lanes of `a` then `b` as four consecutive `f32` (one vector store).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn store_four_numbers<T: Element>(a: f64x2, b: f64x2, target: &mut [T]) {
+    use core::arch::wasm32::{f32x4_demote_f64x2_zero, i64x2_shuffle, v128, v128_store};
+    assert!(std::mem::size_of::<T>() == 4 && target.len() == 4);
+    // SAFETY: as in `two_numbers`; four f32 are written.
+    unsafe {
+        let narrow = |v: f64x2| f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v));
+        let four = i64x2_shuffle::<0, 2>(narrow(a), narrow(b));
+        v128_store(target.as_mut_ptr().cast::<v128>(), four);
+    }
+}
+
+/// Four numbers in `order` as a quaternion.
+#[inline(always)]
+fn ordered<R: Copy>(v: [R; 4], order: QuaternionOrder) -> Quat<R> {
+    match order {
+        QuaternionOrder::Xyzw => Quat {
+            x: v[0],
+            y: v[1],
+            z: v[2],
+            w: v[3],
+        },
+        QuaternionOrder::Wxyz => Quat {
+            w: v[0],
+            x: v[1],
+            y: v[2],
+            z: v[3],
+        },
+    }
+}
+
+/// A quaternion's four numbers in `order`.
+#[inline(always)]
+fn in_order<R: Copy>(q: Quat<R>, order: QuaternionOrder) -> [R; 4] {
+    match order {
+        QuaternionOrder::Xyzw => [q.x, q.y, q.z, q.w],
+        QuaternionOrder::Wxyz => [q.w, q.x, q.y, q.z],
+    }
+}
+
+/// Runs `pair` on the pairs in order while it accepts them; the number it
+/// accepted. A function of its own (one instance per kernel) so that the
+/// loop has no calls in it: the declined pairs go to `single` in the caller.
+#[inline(never)]
+fn accepted_pairs<I, O>(
+    input: &[[I; 2]],
+    output: &mut [[O; 2]],
+    pair: &mut impl FnMut(&[I; 2], &mut [O; 2]) -> bool,
+) -> usize {
+    for (k, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
+        if !pair(source, target) {
+            return k;
+        }
+    }
+    input.len()
+}
+
+/// [`paired`] with the loop over the pairs free of calls ([`accepted_pairs`]).
+#[inline(always)]
+fn paired_apart<I, O>(
+    input: &[I],
+    output: &mut [O],
+    mut pair: impl FnMut(&[I; 2], &mut [O; 2]) -> bool,
+    mut single: impl FnMut(usize, &I, &mut O) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let (in_pairs, in_rest) = input.as_chunks::<2>();
+    let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
+    let mut k = 0;
+    while k < in_pairs.len() {
+        k += accepted_pairs(&in_pairs[k..], &mut out_pairs[k..], &mut pair);
+        if let (Some(source), Some([t0, t1])) = (in_pairs.get(k), out_pairs.get_mut(k)) {
+            single(2 * k, &source[0], t0)?;
+            single(2 * k + 1, &source[1], t1)?;
+            k += 1;
+        }
+    }
+    let base = 2 * in_pairs.len();
+    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
+        single(base + j, source, target)?;
+    }
+    Ok(())
+}
+
+/// [`accepted_pairs`] of two inputs.
+#[inline(never)]
+fn accepted_pairs_two<A, B, O>(
+    a: &[[A; 2]],
+    b: &[[B; 2]],
+    output: &mut [[O; 2]],
+    pair: &mut impl FnMut(&[A; 2], &[B; 2], &mut [O; 2]) -> bool,
+) -> usize {
+    let n = output.len();
+    for (k, ((sa, sb), target)) in a.iter().zip(b).zip(output.iter_mut()).enumerate() {
+        if !pair(sa, sb, target) {
+            return k;
+        }
+    }
+    n
+}
+
+/// [`paired_two`] with the loop over the pairs free of calls ([`accepted_pairs_two`]).
+#[inline(always)]
+fn paired_two_apart<A, B, O>(
+    (a, b, zip): (&[A], &[B], bool),
+    output: &mut [O],
+    mut pair: impl FnMut(&[A; 2], &[B; 2], &mut [O; 2]) -> bool,
+    single: impl Fn(usize, &mut O) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let mut done = 0;
+    if zip {
+        let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
+        let (pairs, _) = output.as_chunks_mut::<2>();
+        let n = pairs.len().min(a_pairs.len()).min(b_pairs.len());
+        let mut k = 0;
+        while k < n {
+            k += accepted_pairs_two(&a_pairs[k..n], &b_pairs[k..n], &mut pairs[k..n], &mut pair);
+            if let Some([t0, t1]) = pairs.get_mut(k).filter(|_| k < n) {
+                single(2 * k, t0)?;
+                single(2 * k + 1, t1)?;
+                k += 1;
+            }
+        }
+        done = 2 * n;
+    }
+    for (i, target) in output.iter_mut().enumerate().skip(done) {
+        single(i, target)?;
+    }
+    Ok(())
+}
+
 #[inline(always)]
 fn matrix_in(v: [f64; 9], column_major: bool) -> [[f64; 3]; 3] {
     if column_major {
@@ -187,16 +397,21 @@ fn quaternions_to_matrices<T: Element>(
     order: QuaternionOrder,
     column_major: bool,
 ) -> Result<(), Error> {
-    paired(
+    paired_apart(
         input,
         output,
         move |source, target| {
-            let q = quaternion_pair(&source[0], &source[1], order);
-            if !plain_pair(q) {
+            let q = ordered(load_pair(source), order);
+            let n2 = q.norm_squared();
+            // Unit quaternions: 2/|q|² without the division (the same bits).
+            let s = if f64x2::all(near_one(n2)) {
+                two_over_near_one(n2)
+            } else if plain_squared_norms(n2) {
+                f64x2::splat(2.0) / n2
+            } else {
                 return false;
-            }
-            let [t0, t1] = target;
-            store_lanes(t0, t1, matrix_out(matrix_lanes(q), column_major));
+            };
+            store_pair(target, matrix_out(matrix_scaled_lanes(q, s), column_major));
             true
         },
         |i, source, target| {
@@ -225,15 +440,14 @@ fn matrices_to_quaternions<T: Element>(
     order: QuaternionOrder,
 ) -> Result<(), Error> {
     let tolerance = options.matrix.tolerance;
-    paired(
+    paired_apart(
         input,
         output,
         move |source, target| {
-            let at = |r: usize, c: usize| {
-                let k = if column_major { 3 * c + r } else { 3 * r + c };
-                lanes_at(&source[0], &source[1], k)
-            };
-            let m: [[f64x2; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
+            let v = load_pair(source);
+            let m: [[f64x2; 3]; 3] = std::array::from_fn(|r| {
+                std::array::from_fn(|c| v[if column_major { 3 * c + r } else { 3 * r + c }])
+            });
             if !(tolerance.is_finite() && f64x2::all(plain_matrix_lanes(m, tolerance, rounding))) {
                 return false;
             }
@@ -241,17 +455,28 @@ fn matrices_to_quaternions<T: Element>(
             if !f64x2::all(plain & !q.w.eq(f64x2::splat(0.0))) {
                 return false;
             }
-            store_canonical_pair(target, q, order);
+            store_pair(target, in_order(canonical_lanes(q), order));
             true
         },
-        |i, source, target| {
-            let m = matrix_in(load(source), column_major);
-            let r = Rotation::from_matrix_rounded(&m, options.matrix, rounding)
-                .map_err(|e| e.at_index(i))?;
-            store(target, r.to_quaternion_array(order));
-            Ok(())
-        },
+        single_matrix(options, rounding, column_major, order),
     )
+}
+
+/// One matrix → quaternion by the scalar API.
+#[inline(always)]
+fn single_matrix<T: Element>(
+    options: &ConvertOptions,
+    rounding: f64,
+    column_major: bool,
+    order: QuaternionOrder,
+) -> impl Fn(usize, &[T; 9], &mut [T; 4]) -> Result<(), Error> + '_ {
+    move |i, source, target| {
+        let m = matrix_in(load(source), column_major);
+        let r = Rotation::from_matrix_rounded(&m, options.matrix, rounding)
+            .map_err(|e| e.at_index(i))?;
+        store(target, r.to_quaternion_array(order));
+        Ok(())
+    }
 }
 
 fn eulers_to_quaternions<T: Element>(
@@ -367,7 +592,9 @@ fn raw_quaternion<T: Element>(values: &[T; 4]) -> DQuat {
 /// plain case multiplies the quaternions as given and normalises once: the
 /// product's squared norm in (1e-290, 1e290) is the only test (a zero,
 /// non-finite or extreme input makes the product fail it), so the loop body
-/// is the product, one normalisation and the sign.
+/// is the product, one normalisation and the sign. A product of unit
+/// quaternions (squared norm [`near_one`]) is normalised without the square
+/// root and the division, to the same bits.
 pub(crate) fn compose_loop<T: Element>(
     a: &[[T; 4]],
     na: usize,
@@ -392,19 +619,35 @@ pub(crate) fn compose_loop<T: Element>(
         Ok(())
     };
     // Two elements at a time, in lanes; the same operations as `single`.
-    let xyzw = QuaternionOrder::Xyzw;
-    paired_two(
+    const XYZW: QuaternionOrder = QuaternionOrder::Xyzw;
+    paired_two_apart(
         (a, b, na == nb),
         output,
         |sa, sb, target| {
-            let qa = quaternion_pair(&sa[0], &sa[1], xyzw);
-            let qb = quaternion_pair(&sb[0], &sb[1], xyzw);
-            let (unit, plain) = normalize_lanes(qa.mul(qb));
-            let ok = f64x2::all(plain & !unit.w.eq(f64x2::splat(0.0)));
-            if ok {
-                store_canonical_pair(target, unit, xyzw);
-            }
-            ok
+            let p = ordered(load_pair(sa), XYZW).mul(ordered(load_pair(sb), XYZW));
+            let zero = f64x2::splat(0.0);
+            // normalize_lanes' |p|², then canonical_lanes of p / |p|.
+            let n2 = p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z;
+            let inverse = if f64x2::all(near_one(n2) & !p.w.eq(zero)) {
+                inverse_sqrt_near_one(n2)
+            } else {
+                let (unit, plain) = normalize_lanes(p);
+                if !f64x2::all(plain & !unit.w.eq(zero)) {
+                    return false;
+                }
+                f64x2::splat(1.0) / n2.sqrt()
+            };
+            // (p·s)·sign(w) is p·(s with w's sign): the same bits.
+            let signed = inverse ^ (p.w & f64x2::splat(-0.0));
+            let c = p.scale(signed);
+            let c = Quat {
+                w: c.w + zero,
+                x: c.x + zero,
+                y: c.y + zero,
+                z: c.z + zero,
+            };
+            store_pair(target, in_order(c, XYZW));
+            true
         },
         single,
     )
@@ -427,7 +670,10 @@ fn rotates_plainly<R: Real>(norm_squared: R, v: [R; 3]) -> R::Mask {
 }
 
 /// `q[i] v[i]`, either side broadcast when it holds one element. The plain
-/// case rotates by the quaternion as given (the formula divides by |q|²).
+/// case rotates by the quaternion as given (the formula divides by |q|²;
+/// for a unit quaternion, |q|² [`near_one`], without the division, to the
+/// same bits). A result beyond `T`'s range is an [`Error::Float32Overflow`]
+/// of its element (and is not written).
 pub(crate) fn rotate_loop<T: Element>(
     q: &[[T; 4]],
     nq: usize,
@@ -446,26 +692,49 @@ pub(crate) fn rotate_loop<T: Element>(
             let r = Rotation::from_dquat(raw).map_err(|e| e.at_index(i))?;
             r.apply(vector).map_err(|e| e.at_index(i))?
         };
-        store(target, rotated);
+        let narrow = rotated.map(T::from_f64);
+        if !narrow.iter().all(|x| x.is_finite()) {
+            return Err(Error::Float32Overflow { argument: "result" }.at_index(i));
+        }
+        *target = narrow;
         Ok(())
     };
-    let xyzw = QuaternionOrder::Xyzw;
-    paired_two(
+    const XYZW: QuaternionOrder = QuaternionOrder::Xyzw;
+    paired_two_apart(
         (q, v, nq == nv),
         output,
         |sq, sv, target| {
-            let quaternion = quaternion_pair(&sq[0], &sq[1], xyzw);
-            let vector = [0, 1, 2].map(|c| lanes_at(&sv[0], &sv[1], c));
-            let ok = f64x2::all(rotates_plainly(quaternion.norm_squared(), vector));
-            if ok {
-                let [t0, t1] = target;
-                let rotated = rotate_lanes(quaternion, vector).map(|x| x.positive_zero());
-                store_lanes(t0, t1, rotated);
-            }
-            ok
+            let quaternion = ordered(load_pair(sq), XYZW);
+            let vector = load_pair(sv);
+            let n2 = quaternion.norm_squared();
+            // |v| < 1e38 as well: no component of the result beyond f32's range.
+            let small = vector_norms_below(vector, ROTATE_NARROW_MAX);
+            let s = if f64x2::all(near_one(n2) & small) {
+                two_over_near_one(n2)
+            } else if f64x2::all(rotates_plainly(n2, vector) & small) {
+                f64x2::splat(2.0) / n2
+            } else {
+                return false;
+            };
+            let rotated = rotate_scaled_lanes(quaternion, vector, s).map(|x| x.positive_zero());
+            store_pair(target, rotated);
+            true
         },
         single,
     )
+}
+
+/// The bound on |v|² of [`rotate_loop`]'s pairs: rotated, no component
+/// reaches `f32::MAX` (3.4e38).
+const ROTATE_NARROW_MAX: f64 = 1e76;
+
+/// Per lane: |v|² below `max`, and |v|² above [`ROTATE_MIN`] or v = 0 (NaN fails).
+#[inline(always)]
+fn vector_norms_below(v: [f64x2; 3], max: f64) -> f64x2 {
+    let (low, zero) = (f64x2::splat(ROTATE_MIN), f64x2::splat(0.0));
+    let vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    let is_zero = v[0].eq(zero) & v[1].eq(zero) & v[2].eq(zero);
+    vv.lt(f64x2::splat(max)) & (vv.gt(low) | is_zero)
 }
 
 /// Shortest-path slerp of `a[i]` towards `b[i]` by `t` (finite).
@@ -508,10 +777,10 @@ pub(crate) fn slerp_loop<T: Element>(
 
 /// Runs the tight loop for `from → to` on `T` data directly, if there is
 /// one: quaternion → matrix, whose nine numbers out per four in make
-/// widening a chunk at a time cost the most (about 1.4× its time), and
-/// Euler angles → quaternion (1.08×); the other kernels exist once, for
-/// `f64`, and get other data through [`chunked`](crate::batch) (within 3%
-/// of their own `f32` instances, or faster). Lengths must have been checked.
+/// widening a chunk at a time cost the most (about 1.4× its time), matrix →
+/// quaternion and Euler angles → quaternion (1.08×); the other kernels exist
+/// once, for `f64`, and get other data through [`chunked`](crate::batch).
+/// Lengths must have been checked.
 pub(crate) fn convert_direct<T: Element>(
     input: &[T],
     from: Format,
@@ -525,6 +794,14 @@ pub(crate) fn convert_direct<T: Element>(
             output.as_chunks_mut().0,
             order,
             layout == MatrixLayout::ColumnMajor,
+        )),
+        (Format::Matrix(layout), Format::Quaternion(order)) => Some(matrices_to_quaternions(
+            input.as_chunks().0,
+            options,
+            T::MATRIX_ROUNDING,
+            output.as_chunks_mut().0,
+            layout == MatrixLayout::ColumnMajor,
+            order,
         )),
         (Format::Euler(sequence), Format::Quaternion(order)) => Some(eulers_to_quaternions(
             input.as_chunks().0,

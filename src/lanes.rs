@@ -193,3 +193,60 @@ impl<R: Real> Quat<R> {
         }
     }
 }
+
+/// Lane shuffles of two pairs `a`, `b`: what moves elements stored one after
+/// another into lanes (and back) with whole-vector loads and stores. In the
+/// SIMD build each is one shuffle instruction.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Shuffle {
+    /// `(a₀, b₀)`.
+    Low,
+    /// `(a₁, b₁)`.
+    High,
+    /// `(a₀, b₁)`.
+    Blend,
+    /// `(a₁, b₀)`.
+    Cross,
+}
+
+impl Shuffle {
+    /// The shuffle that takes lane `from_a` of `a` and lane `from_b` of `b`.
+    #[inline(always)]
+    pub(crate) const fn of(from_a: usize, from_b: usize) -> Shuffle {
+        match (from_a, from_b) {
+            (0, 0) => Shuffle::Low,
+            (1, 1) => Shuffle::High,
+            (0, _) => Shuffle::Blend,
+            _ => Shuffle::Cross,
+        }
+    }
+
+    /// The two lanes chosen from `a` and `b`.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    pub(crate) fn apply(self, a: f64x2, b: f64x2) -> f64x2 {
+        use core::arch::wasm32::{i64x2_shuffle, v128};
+        // f64x2 is a transparent wrapper of v128.
+        let (a, b): (v128, v128) = unsafe { (core::mem::transmute(a), core::mem::transmute(b)) };
+        let v = match self {
+            Shuffle::Low => i64x2_shuffle::<0, 2>(a, b),
+            Shuffle::High => i64x2_shuffle::<1, 3>(a, b),
+            Shuffle::Blend => i64x2_shuffle::<0, 3>(a, b),
+            Shuffle::Cross => i64x2_shuffle::<1, 2>(a, b),
+        };
+        unsafe { core::mem::transmute::<v128, f64x2>(v) }
+    }
+
+    /// The two lanes chosen from `a` and `b`.
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    #[inline(always)]
+    pub(crate) fn apply(self, a: f64x2, b: f64x2) -> f64x2 {
+        let ([a0, a1], [b0, b1]) = (lanes(a), lanes(b));
+        match self {
+            Shuffle::Low => pair(a0, b0),
+            Shuffle::High => pair(a1, b1),
+            Shuffle::Blend => pair(a0, b1),
+            Shuffle::Cross => pair(a1, b0),
+        }
+    }
+}

@@ -46,6 +46,7 @@ mod kernels;
 mod lanes;
 pub mod matrix;
 mod mean;
+mod near_one;
 mod norm;
 mod number_text;
 mod random;

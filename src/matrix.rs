@@ -365,8 +365,15 @@ pub(crate) fn matrix_of_quaternion(q: DQuat) -> Matrix3 {
 /// [`matrix_of_quaternion`] per lane.
 #[inline(always)]
 pub(crate) fn matrix_lanes<R: Real>(q: Quat<R>) -> [[R; 3]; 3] {
+    let s = R::splat(2.0) / q.norm_squared();
+    matrix_scaled_lanes(q, s)
+}
+
+/// [`matrix_lanes`] given its `s = 2/|q|²` (from
+/// [`two_over_near_one`](crate::near_one::two_over_near_one) or the division).
+#[inline(always)]
+pub(crate) fn matrix_scaled_lanes<R: Real>(q: Quat<R>, s: R) -> [[R; 3]; 3] {
     let (w, x, y, z) = (q.w, q.x, q.y, q.z);
-    let s = R::splat(2.0) / (x * x + y * y + z * z + w * w);
     let one = R::splat(1.0);
     let (xx, yy, zz) = (x * x * s, y * y * s, z * z * s);
     let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
