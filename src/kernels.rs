@@ -5,10 +5,11 @@
 //! order and layout fixed per loop, so the loop body is straight-line code.
 //! Results and errors are exactly those of [`batch::convert_into`](crate::batch::convert_into).
 //!
-//! Each loop exists once, for `f64` (each instance is kilobytes of wasm);
-//! other element types reach them a chunk at a time through
-//! `batch::chunked`, except quaternion → matrix and Euler angles →
-//! quaternion, which also run on `f32` directly ([`convert_direct`]).
+//! Each conversion loop exists once, for `f64` (each instance is kilobytes
+//! of wasm); other element types reach them a chunk at a time through
+//! `batch::chunked`, except quaternion ↔ matrix and Euler angles →
+//! quaternion, which also run on `f32` directly ([`convert_direct`]), as do
+//! the product and the rotation of vectors.
 
 use glam::{DQuat, DVec3};
 
@@ -777,10 +778,11 @@ pub(crate) fn slerp_loop<T: Element>(
 
 /// Runs the tight loop for `from → to` on `T` data directly, if there is
 /// one: quaternion → matrix, whose nine numbers out per four in make
-/// widening a chunk at a time cost the most (about 1.4× its time), matrix →
-/// quaternion and Euler angles → quaternion (1.08×); the other kernels exist
-/// once, for `f64`, and get other data through [`chunked`](crate::batch).
-/// Lengths must have been checked.
+/// widening a chunk at a time cost the most (about 1.4× its time), Euler
+/// angles → quaternion (1.08×) and matrix → quaternion (f32 numbers read
+/// and written two or four at a time: faster than widening chunks); the
+/// other conversions exist once, for `f64`, and get other data through
+/// [`chunked`](crate::batch). Lengths must have been checked.
 pub(crate) fn convert_direct<T: Element>(
     input: &[T],
     from: Format,
