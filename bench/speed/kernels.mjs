@@ -3,8 +3,9 @@
 // process with the package: see `rotations` in node.mjs), the rounds alternating.
 // Nothing here asserts a time.
 //
-//   node bench/speed/kernels.mjs [--sizes 10000,1000000] [--rounds 3] ENTRY...
-//   (ENTRY: a build's pkg/dist/node.js; default ./pkg/dist/node.js)
+//   node bench/speed/kernels.mjs [--sizes 10000,1000000] [--rounds 3] [--fastest] ENTRY...
+//   (ENTRY: a build's pkg/dist/node.js; default ./pkg/dist/node.js. --fastest: each
+//   process reports its fastest rep instead of the median, for a busy machine)
 import { spawnSync } from "node:child_process";
 import { makeData } from "./node.mjs";
 
@@ -72,12 +73,12 @@ function plainRotate(q, v, o, n) {
 }
 
 const now = () => process.hrtime.bigint();
-// ns per element of `f`: median of 9 reps of >= 20 ms each, after a warm-up.
-function time(f, n) {
+// ns per element of `f`: median (or fastest) of 9 reps of >= 20 ms each, after a warm-up.
+function time(f, n, fastest) {
   const rep = () => { const t0 = now(); let k = 0; do { f(); k++; } while (Number(now() - t0) < 20e6); return Number(now() - t0) / k / n; };
   for (let w = 0; w < 3; w++) rep();
   const xs = Array.from({ length: 9 }, rep).sort((a, b) => a - b);
-  return xs[4];
+  return fastest ? xs[0] : xs[4];
 }
 
 async function child(kind, n) {
@@ -108,7 +109,8 @@ async function child(kind, n) {
     };
   }
   const result = {};
-  for (const [k, f] of Object.entries(runs)) result[k] = time(f, n);
+  const fastest = process.env.KERNELS_FASTEST === "1";
+  for (const [k, f] of Object.entries(runs)) result[k] = time(f, n, fastest);
   process.stdout.write(JSON.stringify(result));
 }
 
@@ -121,6 +123,7 @@ if (process.argv[2] === "--child") {
   for (let i = 0; i < args.length; i++) {
     if (args[i] === "--sizes") sizes = args[++i].split(",").map(Number);
     else if (args[i] === "--rounds") rounds = Number(args[++i]);
+    else if (args[i] === "--fastest") process.env.KERNELS_FASTEST = "1";
     else entries.push(args[i]);
   }
   if (!entries.length) entries.push("pkg/dist/node.js");
@@ -142,7 +145,8 @@ if (process.argv[2] === "--child") {
       }
     }
     const med = (xs) => xs.sort((p, q) => p - q)[xs.length >> 1];
-    console.log(`N = ${n} (ns/element, median of ${rounds} processes; ratio = plain of the same type / wasm)`);
+    const statistic = process.env.KERNELS_FASTEST === "1" ? "fastest rep" : "median rep";
+    console.log(`N = ${n} (ns/element, ${statistic}, median of ${rounds} processes; ratio = plain of the same type / wasm)`);
     for (const op of Object.keys(OPS)) {
       const ns = Object.fromEntries(columns.map((c) => [c, med(samples[c].map((s) => s[op]))]));
       const cells = columns.map((c) => {
