@@ -27,9 +27,7 @@ use crate::matrix::{
     matrix_of_quaternion, matrix_scaled_lanes, plain_matrix_lanes, shepperd_column_lanes,
 };
 use crate::near_one::{inverse_sqrt_near_one, near_one, two_over_near_one};
-use crate::rotation::{
-    canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_scaled_lanes,
-};
+use crate::rotation::{canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_lanes};
 use crate::rotation::{QuaternionOrder, Rotation};
 
 #[inline(always)]
@@ -671,10 +669,10 @@ fn rotates_plainly<R: Real>(norm_squared: R, v: [R; 3]) -> R::Mask {
 }
 
 /// `q[i] v[i]`, either side broadcast when it holds one element. The plain
-/// case rotates by the quaternion as given (the formula divides by |q|²;
-/// for a unit quaternion, |q|² [`near_one`], without the division, to the
-/// same bits). A result beyond `T`'s range is an [`Error::Float32Overflow`]
-/// of its element (and is not written).
+/// case rotates by the quaternion as given (the formula divides by |q|²; the
+/// division-free 2/|q|² of [`two_over_near_one`] measured no faster here). A
+/// result beyond `T`'s range is an [`Error::Float32Overflow`] of its element
+/// (and is not written).
 pub(crate) fn rotate_loop<T: Element>(
     q: &[[T; 4]],
     nq: usize,
@@ -707,17 +705,12 @@ pub(crate) fn rotate_loop<T: Element>(
         |sq, sv, target| {
             let quaternion = ordered(load_pair(sq), XYZW);
             let vector = load_pair(sv);
-            let n2 = quaternion.norm_squared();
             // |v| < 1e38 as well: no component of the result beyond f32's range.
             let small = vector_norms_below(vector, ROTATE_NARROW_MAX);
-            let s = if f64x2::all(near_one(n2) & small) {
-                two_over_near_one(n2)
-            } else if f64x2::all(rotates_plainly(n2, vector) & small) {
-                f64x2::splat(2.0) / n2
-            } else {
+            if !f64x2::all(rotates_plainly(quaternion.norm_squared(), vector) & small) {
                 return false;
-            };
-            let rotated = rotate_scaled_lanes(quaternion, vector, s).map(|x| x.positive_zero());
+            }
+            let rotated = rotate_lanes(quaternion, vector).map(|x| x.positive_zero());
             store_pair(target, rotated);
             true
         },

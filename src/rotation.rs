@@ -490,14 +490,6 @@ pub(crate) fn rotate_by_quaternion(q: DQuat, v: DVec3) -> DVec3 {
 /// [`rotate_by_quaternion`] per lane.
 #[inline(always)]
 pub(crate) fn rotate_lanes<R: Real>(q: Quat<R>, v: [R; 3]) -> [R; 3] {
-    let s = R::splat(2.0) / q.norm_squared();
-    rotate_scaled_lanes(q, v, s)
-}
-
-/// [`rotate_lanes`] given its `s = 2/|q|²` (from
-/// [`two_over_near_one`](crate::near_one::two_over_near_one) or the division).
-#[inline(always)]
-pub(crate) fn rotate_scaled_lanes<R: Real>(q: Quat<R>, v: [R; 3], s: R) -> [R; 3] {
     let cross = |a: [R; 3], b: [R; 3]| {
         [
             a[1] * b[2] - a[2] * b[1],
@@ -506,6 +498,7 @@ pub(crate) fn rotate_scaled_lanes<R: Real>(q: Quat<R>, v: [R; 3], s: R) -> [R; 3
         ]
     };
     let u = [q.x, q.y, q.z];
+    let s = R::splat(2.0) / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
     let uv = cross(u, v);
     let uuv = cross(u, uv);
     [0, 1, 2].map(|k| v[k] + (uv[k] * q.w + uuv[k]) * s)
