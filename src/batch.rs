@@ -229,7 +229,7 @@ pub fn convert_into<T: Element>(
     if let (Some(i), Some(o)) = (T::as_f64(input), T::as_f64_mut(output)) {
         return convert_f64(i, from, to, options, rounding, o);
     }
-    // Quaternion → matrix and Euler → quaternion read and write `T`
+    // Quaternion ↔ matrix and Euler → quaternion read and write `T`
     // themselves (their outputs are bounded, so nothing overflows `T`); the
     // rest widens a chunk at a time.
     if let Some(result) = crate::kernels::convert_direct(input, from, to, options, output) {
@@ -314,7 +314,16 @@ pub fn compose_quaternions_into<T: Element>(
     b: &[T],
     output: &mut [T],
 ) -> Result<(), Error> {
-    quaternion_pairs_into(a, b, output, crate::kernels::compose_loop)
+    // On `T` directly (the products are unit: nothing overflows `T`).
+    let (na, nb, n) = quaternion_pair_counts(a.len(), b.len())?;
+    check_output_length(output.len(), 4 * n)?;
+    crate::kernels::compose_loop(
+        a.as_chunks().0,
+        na,
+        b.as_chunks().0,
+        nb,
+        output.as_chunks_mut().0,
+    )
 }
 
 /// Element-wise products `a[i] · b[i]` of x,y,z,w quaternions (canonical output).
@@ -342,30 +351,13 @@ pub fn rotate_vectors_into<T: Element>(
 ) -> Result<(), Error> {
     let (nq, nv, n) = rotation_counts(quaternions.len(), vectors.len())?;
     check_output_length(output.len(), 3 * n)?;
-    if let (Some(q64), Some(v64), Some(o64)) = (
-        T::as_f64(quaternions),
-        T::as_f64(vectors),
-        T::as_f64_mut(output),
-    ) {
-        return rotate_f64(q64, nq, v64, nv, o64);
-    }
-    // Vectors are 3 per element: give them the larger buffer.
-    chunked(
-        (vectors, 3, nv),
-        (quaternions, 4, nq),
-        (output, 3, n),
-        &mut |v, nv, q, nq, o| rotate_f64(q, nq, v, nv, o),
-    )
-}
-
-/// The rotation kernel on `f64` numbers (one instance for every `T`).
-fn rotate_f64(q: &[f64], nq: usize, v: &[f64], nv: usize, o: &mut [f64]) -> Result<(), Error> {
+    // On `T` directly (the kernel names a result beyond `T`'s range).
     crate::kernels::rotate_loop(
-        q.as_chunks().0,
+        quaternions.as_chunks().0,
         nq,
-        v.as_chunks().0,
+        vectors.as_chunks().0,
         nv,
-        o.as_chunks_mut().0,
+        output.as_chunks_mut().0,
     )
 }
 
@@ -406,31 +398,6 @@ pub fn slerp_quaternions_into<T: Element>(
         t,
         output.as_chunks_mut().0,
     )
-}
-
-/// Runs a quaternion-pair kernel (`a[i]`, `b[i]` → `output[i]`, x,y,z,w) on
-/// f64 slices directly and on f32 slices through f64 chunks.
-fn quaternion_pairs_into<T: Element>(
-    a: &[T],
-    b: &[T],
-    output: &mut [T],
-    kernel: impl Fn(&[[f64; 4]], usize, &[[f64; 4]], usize, &mut [[f64; 4]]) -> Result<(), Error>,
-) -> Result<(), Error> {
-    let (na, nb, n) = quaternion_pair_counts(a.len(), b.len())?;
-    check_output_length(output.len(), 4 * n)?;
-    let mut kernel = |a: &[f64], na, b: &[f64], nb, o: &mut [f64]| {
-        kernel(
-            a.as_chunks().0,
-            na,
-            b.as_chunks().0,
-            nb,
-            o.as_chunks_mut().0,
-        )
-    };
-    if let (Some(a64), Some(b64), Some(o64)) = (T::as_f64(a), T::as_f64(b), T::as_f64_mut(output)) {
-        return kernel(a64, na, b64, nb, o64);
-    }
-    chunked((a, 4, na), (b, 4, nb), (output, 4, n), &mut kernel)
 }
 
 /// Slerps `a[i]` towards `b[i]` (x,y,z,w quaternions) by `t`, shortest path.
