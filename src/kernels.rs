@@ -331,7 +331,7 @@ fn store_two_numbers<T: Element>(v: f64x2, target: &mut [T]) {
         assert!(target.len() == 2);
         // SAFETY: as in `two_numbers`; two f32 are written.
         unsafe {
-            let narrow = f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v));
+            let narrow = opaque(f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v)));
             v128_store64_lane::<0>(narrow, target.as_mut_ptr().cast::<u64>());
         }
         return;
@@ -369,6 +369,16 @@ fn store_pair<T: Element, const N: usize>(target: &mut [[T; N]; 2], values: [f64
     }
 }
 
+/// `v` unchanged, by an instruction LLVM does not see through (the rounding
+/// average of each byte with itself, one instruction in engines): without
+/// it LLVM merges the narrowings and the shuffles after them into one wide
+/// conversion that it then does a number at a time.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn opaque(v: core::arch::wasm32::v128) -> core::arch::wasm32::v128 {
+    core::arch::wasm32::u8x16_avgr(v, v)
+}
+
 /// Stores the lanes of `a` then `b` as four consecutive `f32` (one vector store).
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 #[inline(always)]
@@ -377,7 +387,7 @@ fn store_four_numbers<T: Element>(a: f64x2, b: f64x2, target: &mut [T]) {
     assert!(std::mem::size_of::<T>() == 4 && target.len() == 4);
     // SAFETY: as in `two_numbers`; four f32 are written.
     unsafe {
-        let narrow = |v: f64x2| f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v));
+        let narrow = |v: f64x2| opaque(f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v)));
         let four = i64x2_shuffle::<0, 2>(narrow(a), narrow(b));
         v128_store(target.as_mut_ptr().cast::<v128>(), four);
     }
