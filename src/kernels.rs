@@ -32,7 +32,7 @@ use crate::matrix::MatrixLayout;
 use crate::matrix::{
     matrix_of_quaternion, matrix_scaled_lanes, plain_matrix_lanes, shepperd_column_lanes,
 };
-use crate::near_one::{inverse_sqrt_near_one, near_one, two_over_near_one};
+use crate::near_one::{inverse_sqrt_near_one, near_one, two_over_near_one, NearOneConstants};
 use crate::rotation::{canonical_lanes, normalize_lanes, rotate_by_quaternion, rotate_lanes};
 use crate::rotation::{QuaternionOrder, Rotation};
 
@@ -331,7 +331,9 @@ fn store_two_numbers<T: Element>(v: f64x2, target: &mut [T]) {
         assert!(target.len() == 2);
         // SAFETY: as in `two_numbers`; two f32 are written.
         unsafe {
-            let narrow = opaque(f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v)));
+            let narrow = opaque(f32x4_demote_f64x2_zero(
+                core::mem::transmute::<f64x2, v128>(v),
+            ));
             v128_store64_lane::<0>(narrow, target.as_mut_ptr().cast::<u64>());
         }
         return;
@@ -387,7 +389,11 @@ fn store_four_numbers<T: Element>(a: f64x2, b: f64x2, target: &mut [T]) {
     assert!(std::mem::size_of::<T>() == 4 && target.len() == 4);
     // SAFETY: as in `two_numbers`; four f32 are written.
     unsafe {
-        let narrow = |v: f64x2| opaque(f32x4_demote_f64x2_zero(core::mem::transmute::<f64x2, v128>(v)));
+        let narrow = |v: f64x2| {
+            opaque(f32x4_demote_f64x2_zero(
+                core::mem::transmute::<f64x2, v128>(v),
+            ))
+        };
         let four = i64x2_shuffle::<0, 2>(narrow(a), narrow(b));
         v128_store(target.as_mut_ptr().cast::<v128>(), four);
     }
@@ -511,6 +517,15 @@ fn paired_two_apart<A, B, O>(
     Ok(())
 }
 
+/// [`NearOneConstants`] hidden from the optimiser (`black_box`, once per
+/// call): values made before the loop, which the engine keeps in registers,
+/// instead of vector constants it builds again (a few instructions each) on
+/// every pass. The same numbers, so the same bits.
+#[inline(always)]
+fn loop_constants() -> NearOneConstants<f64x2> {
+    std::hint::black_box(NearOneConstants::new())
+}
+
 #[inline(always)]
 fn matrix_in(v: [f64; 9], column_major: bool) -> [[f64; 3]; 3] {
     if column_major {
@@ -526,6 +541,7 @@ fn quaternions_to_matrices<T: Element>(
     order: QuaternionOrder,
     column_major: bool,
 ) -> Result<(), Error> {
+    let k = loop_constants();
     paired_apart(
         input,
         output,
@@ -533,8 +549,8 @@ fn quaternions_to_matrices<T: Element>(
             let q = ordered(load_pair(source), order);
             let n2 = q.norm_squared();
             // Unit quaternions: 2/|q|² without the division (the same bits).
-            let s = if f64x2::all(near_one(n2)) {
-                two_over_near_one(n2)
+            let s = if f64x2::all(near_one(n2, &k)) {
+                two_over_near_one(n2, &k)
             } else if plain_squared_norms(n2) {
                 f64x2::splat(2.0) / n2
             } else {
@@ -757,16 +773,17 @@ pub(crate) fn compose_loop<T: Element>(
     };
     // Two elements at a time, in lanes; the same operations as `single`.
     const XYZW: QuaternionOrder = QuaternionOrder::Xyzw;
+    let (k, sign_bit) = std::hint::black_box((NearOneConstants::new(), f64x2::splat(-0.0)));
     paired_two_apart(
         (a, b, na == nb),
         output,
-        |sa, sb, target| {
+        move |sa, sb, target| {
             let p = ordered(load_pair(sa), XYZW).mul(ordered(load_pair(sb), XYZW));
             let zero = f64x2::splat(0.0);
             // normalize_lanes' |p|², then canonical_lanes of p / |p|.
             let n2 = p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z;
-            let inverse = if f64x2::all(near_one(n2) & !p.w.eq(zero)) {
-                inverse_sqrt_near_one(n2)
+            let inverse = if f64x2::all(near_one(n2, &k) & !p.w.eq(zero)) {
+                inverse_sqrt_near_one(n2, &k)
             } else {
                 let (unit, plain) = normalize_lanes(p);
                 if !f64x2::all(plain & !unit.w.eq(zero)) {
@@ -775,7 +792,7 @@ pub(crate) fn compose_loop<T: Element>(
                 f64x2::splat(1.0) / n2.sqrt()
             };
             // (p·s)·sign(w) is p·(s with w's sign): the same bits.
-            let signed = inverse ^ (p.w & f64x2::splat(-0.0));
+            let signed = inverse ^ (p.w & sign_bit);
             let c = p.scale(signed);
             let c = Quat {
                 w: c.w + zero,
