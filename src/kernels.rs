@@ -78,6 +78,26 @@ fn paired<I, O>(
 /// block wait on the stack (a few kilobytes) for the second.
 const BLOCK: usize = 16;
 
+/// Reads one byte per 64-byte cache line of `values` (volatile reads, which
+/// the compilers keep), so that the lines are on their way from memory
+/// before a later stage needs them: one cheap load per line, all at once,
+/// so the misses overlap instead of each stalling the long dependency
+/// chains of the block in flight.
+#[inline(always)]
+fn touch<T>(values: &[T]) {
+    let bytes = std::mem::size_of_val(values);
+    let base = values.as_ptr().cast::<u8>();
+    let mut offset = 0;
+    while offset < bytes {
+        // SAFETY: `offset` is within `values`, which is initialised memory.
+        unsafe { core::ptr::read_volatile(base.add(offset)) };
+        offset += 64;
+    }
+}
+
+/// How many blocks ahead [`touch`] reads.
+const AHEAD: usize = 1;
+
 /// [`paired_two`] in stages over blocks of pairs: `first` runs on each
 /// pair of a block, giving what the last stage needs (`P`) and what the
 /// middle ones work on (`Q`); then `middle.0` on each `Q` and `middle.1`
@@ -113,11 +133,14 @@ where
         let mut inner = [Q::default(); BLOCK];
         let mut between = [U::default(); BLOCK];
         let mut outer = [V::default(); BLOCK];
-        let blocks = a_pairs
-            .chunks(BLOCK)
-            .zip(b_pairs.chunks(BLOCK))
-            .zip(pairs.chunks_mut(BLOCK));
-        for (block, ((sa, sb), targets)) in blocks.enumerate() {
+        let count = pairs.len();
+        for block in 0..count.div_ceil(BLOCK) {
+            let (start, end) = (block * BLOCK, (block * BLOCK + BLOCK).min(count));
+            let ahead = ((block + AHEAD) * BLOCK).min(count);
+            let ahead_end = (ahead + BLOCK).min(count);
+            touch(&a_pairs[ahead..ahead_end]);
+            touch(&b_pairs[ahead..ahead_end]);
+            let (sa, sb, targets) = (&a_pairs[start..end], &b_pairs[start..end], &mut pairs[start..end]);
             let stage = carried.iter_mut().zip(inner.iter_mut());
             for ((p, q), (pa, pb)) in stage.zip(sa.iter().zip(sb)) {
                 (*p, *q) = first(pa, pb);
@@ -171,8 +194,13 @@ where
     let mut inner = [Q::default(); BLOCK];
     let mut between = [U::default(); BLOCK];
     let mut outer = [V::default(); BLOCK];
-    let blocks = in_pairs.chunks(BLOCK).zip(out_pairs.chunks_mut(BLOCK));
-    for (block, (sources, targets)) in blocks.enumerate() {
+    let count = in_pairs.len();
+    for block in 0..count.div_ceil(BLOCK) {
+        let (start, end) = (block * BLOCK, (block * BLOCK + BLOCK).min(count));
+        let ahead = ((block + AHEAD) * BLOCK).min(count);
+        let ahead_end = (ahead + BLOCK).min(count);
+        touch(&in_pairs[ahead..ahead_end]);
+        let (sources, targets) = (&in_pairs[start..end], &mut out_pairs[start..end]);
         let stage = carried.iter_mut().zip(inner.iter_mut());
         for ((p, q), source) in stage.zip(sources) {
             (*p, *q) = first(source);
