@@ -50,7 +50,8 @@ fn store<T: Element, const N: usize>(target: &mut [T; N], values: [f64; N]) {
 
 /// Runs `pair` on two elements at a time and `single` on the remainder and
 /// on any pair that `pair` declines (it returns false when a lane needs the
-/// general path). Elements are numbered for errors.
+/// general path). Elements are numbered for errors. Every [`BLOCK`] pairs,
+/// the input of the next block is [`touch`]ed.
 #[inline(always)]
 fn paired<I, O>(
     input: &[I],
@@ -61,6 +62,10 @@ fn paired<I, O>(
     let (in_pairs, in_rest) = input.as_chunks::<2>();
     let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
     for (k, (source, target)) in in_pairs.iter().zip(out_pairs.iter_mut()).enumerate() {
+        if k % BLOCK == 0 {
+            let ahead = (k + AHEAD * BLOCK).min(in_pairs.len());
+            touch(&in_pairs[ahead..(ahead + BLOCK).min(in_pairs.len())]);
+        }
         if !pair(source, target) {
             let [t0, t1] = target;
             single(2 * k, &source[0], t0)?;
@@ -912,8 +917,8 @@ pub(crate) fn slerp_loop<T: Element>(
         (a, b, na == nb && (0.0..=1.0).contains(&t)),
         output,
         |sa, sb| {
-            let (qa, plain_a) = normalize_lanes(quaternion_pair_by_halves(&sa[0], &sa[1], xyzw));
-            let (qb, plain_b) = normalize_lanes(quaternion_pair_by_halves(&sb[0], &sb[1], xyzw));
+            let (qa, plain_a) = normalize_lanes(ordered(load_pair(sa), xyzw));
+            let (qb, plain_b) = normalize_lanes(ordered(load_pair(sb), xyzw));
             let (qa, qb, distances, in_range) = slerp_ends_lanes(qa, qb);
             ((qa, qb, plain_a & plain_b & in_range), distances)
         },
@@ -925,7 +930,7 @@ pub(crate) fn slerp_loop<T: Element>(
             let (q, plain) = slerp_point_lanes(qa, qb, *weights, plain_inputs);
             let ok = every_lane(plain & !q.w.eq(f64x2::splat(0.0)));
             if ok {
-                store_canonical_pair(target, q, xyzw);
+                store_pair(target, in_order(canonical_lanes(q), xyzw));
             }
             ok
         },
