@@ -50,7 +50,8 @@ fn store<T: Element, const N: usize>(target: &mut [T; N], values: [f64; N]) {
 
 /// Runs `pair` on two elements at a time and `single` on the remainder and
 /// on any pair that `pair` declines (it returns false when a lane needs the
-/// general path). Elements are numbered for errors.
+/// general path). Elements are numbered for errors. Every [`BLOCK`] pairs,
+/// the input of the next block is [`touch`]ed.
 #[inline(always)]
 fn paired<I, O>(
     input: &[I],
@@ -61,6 +62,10 @@ fn paired<I, O>(
     let (in_pairs, in_rest) = input.as_chunks::<2>();
     let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
     for (k, (source, target)) in in_pairs.iter().zip(out_pairs.iter_mut()).enumerate() {
+        if k % BLOCK == 0 {
+            let ahead = (k + AHEAD * BLOCK).min(in_pairs.len());
+            touch(&in_pairs[ahead..(ahead + BLOCK).min(in_pairs.len())]);
+        }
         if !pair(source, target) {
             let [t0, t1] = target;
             single(2 * k, &source[0], t0)?;
@@ -77,6 +82,26 @@ fn paired<I, O>(
 /// Pairs in a block of a staged kernel: the first stage's results for a
 /// block wait on the stack (a few kilobytes) for the second.
 const BLOCK: usize = 16;
+
+/// Reads one byte per 64-byte cache line of `values` (volatile reads, which
+/// the compilers keep), so that the lines are on their way from memory
+/// before a later stage needs them: one cheap load per line, all at once,
+/// so the misses overlap instead of each stalling the long dependency
+/// chains of the block in flight.
+#[inline(always)]
+fn touch<T>(values: &[T]) {
+    let bytes = std::mem::size_of_val(values);
+    let base = values.as_ptr().cast::<u8>();
+    let mut offset = 0;
+    while offset < bytes {
+        // SAFETY: `offset` is within `values`, which is initialised memory.
+        unsafe { core::ptr::read_volatile(base.add(offset)) };
+        offset += 64;
+    }
+}
+
+/// How many blocks ahead [`touch`] reads.
+const AHEAD: usize = 1;
 
 /// [`paired_two`] in stages over blocks of pairs: `first` runs on each
 /// pair of a block, giving what the last stage needs (`P`) and what the
@@ -113,11 +138,14 @@ where
         let mut inner = [Q::default(); BLOCK];
         let mut between = [U::default(); BLOCK];
         let mut outer = [V::default(); BLOCK];
-        let blocks = a_pairs
-            .chunks(BLOCK)
-            .zip(b_pairs.chunks(BLOCK))
-            .zip(pairs.chunks_mut(BLOCK));
-        for (block, ((sa, sb), targets)) in blocks.enumerate() {
+        let count = pairs.len();
+        for block in 0..count.div_ceil(BLOCK) {
+            let (start, end) = (block * BLOCK, (block * BLOCK + BLOCK).min(count));
+            let ahead = ((block + AHEAD) * BLOCK).min(count);
+            let ahead_end = (ahead + BLOCK).min(count);
+            touch(&a_pairs[ahead..ahead_end]);
+            touch(&b_pairs[ahead..ahead_end]);
+            let (sa, sb, targets) = (&a_pairs[start..end], &b_pairs[start..end], &mut pairs[start..end]);
             let stage = carried.iter_mut().zip(inner.iter_mut());
             for ((p, q), (pa, pb)) in stage.zip(sa.iter().zip(sb)) {
                 (*p, *q) = first(pa, pb);
@@ -171,8 +199,13 @@ where
     let mut inner = [Q::default(); BLOCK];
     let mut between = [U::default(); BLOCK];
     let mut outer = [V::default(); BLOCK];
-    let blocks = in_pairs.chunks(BLOCK).zip(out_pairs.chunks_mut(BLOCK));
-    for (block, (sources, targets)) in blocks.enumerate() {
+    let count = in_pairs.len();
+    for block in 0..count.div_ceil(BLOCK) {
+        let (start, end) = (block * BLOCK, (block * BLOCK + BLOCK).min(count));
+        let ahead = ((block + AHEAD) * BLOCK).min(count);
+        let ahead_end = (ahead + BLOCK).min(count);
+        touch(&in_pairs[ahead..ahead_end]);
+        let (sources, targets) = (&in_pairs[start..end], &mut out_pairs[start..end]);
         let stage = carried.iter_mut().zip(inner.iter_mut());
         for ((p, q), source) in stage.zip(sources) {
             (*p, *q) = first(source);
@@ -911,8 +944,8 @@ pub(crate) fn slerp_loop<T: Element>(
         (a, b, na == nb && (0.0..=1.0).contains(&t)),
         output,
         |sa, sb| {
-            let (qa, plain_a) = normalize_lanes(quaternion_pair_by_halves(&sa[0], &sa[1], xyzw));
-            let (qb, plain_b) = normalize_lanes(quaternion_pair_by_halves(&sb[0], &sb[1], xyzw));
+            let (qa, plain_a) = normalize_lanes(ordered(load_pair(sa), xyzw));
+            let (qb, plain_b) = normalize_lanes(ordered(load_pair(sb), xyzw));
             let (qa, qb, distances, in_range) = slerp_ends_lanes(qa, qb);
             ((qa, qb, plain_a & plain_b & in_range), distances)
         },
@@ -924,7 +957,7 @@ pub(crate) fn slerp_loop<T: Element>(
             let (q, plain) = slerp_point_lanes(qa, qb, *weights, plain_inputs);
             let ok = every_lane(plain & !q.w.eq(f64x2::splat(0.0)));
             if ok {
-                store_canonical_pair(target, q, xyzw);
+                store_pair(target, in_order(canonical_lanes(q), xyzw));
             }
             ok
         },
