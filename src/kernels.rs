@@ -145,7 +145,11 @@ where
             let ahead_end = (ahead + BLOCK).min(count);
             touch(&a_pairs[ahead..ahead_end]);
             touch(&b_pairs[ahead..ahead_end]);
-            let (sa, sb, targets) = (&a_pairs[start..end], &b_pairs[start..end], &mut pairs[start..end]);
+            let (sa, sb, targets) = (
+                &a_pairs[start..end],
+                &b_pairs[start..end],
+                &mut pairs[start..end],
+            );
             let stage = carried.iter_mut().zip(inner.iter_mut());
             for ((p, q), (pa, pb)) in stage.zip(sa.iter().zip(sb)) {
                 (*p, *q) = first(pa, pb);
@@ -917,8 +921,8 @@ pub(crate) fn slerp_loop<T: Element>(
         (a, b, na == nb && (0.0..=1.0).contains(&t)),
         output,
         |sa, sb| {
-            let (qa, plain_a) = normalize_lanes(ordered(load_pair(sa), xyzw));
-            let (qb, plain_b) = normalize_lanes(ordered(load_pair(sb), xyzw));
+            let (qa, plain_a) = normalize_lanes(quaternion_pair_by_halves(&sa[0], &sa[1], xyzw));
+            let (qb, plain_b) = normalize_lanes(quaternion_pair_by_halves(&sb[0], &sb[1], xyzw));
             let (qa, qb, distances, in_range) = slerp_ends_lanes(qa, qb);
             ((qa, qb, plain_a & plain_b & in_range), distances)
         },
@@ -930,7 +934,7 @@ pub(crate) fn slerp_loop<T: Element>(
             let (q, plain) = slerp_point_lanes(qa, qb, *weights, plain_inputs);
             let ok = every_lane(plain & !q.w.eq(f64x2::splat(0.0)));
             if ok {
-                store_pair(target, in_order(canonical_lanes(q), xyzw));
+                store_canonical_pair(target, q, xyzw);
             }
             ok
         },
