@@ -103,6 +103,17 @@ fn touch<T>(values: &[T]) {
 /// How many blocks ahead [`touch`] reads.
 const AHEAD: usize = 1;
 
+/// Inputs larger than this many bytes are taken to come from memory rather
+/// than the caches: the short pair loops [`touch`] their input ahead only
+/// then (at N = 1,000,000 it made the product and the rotation of vectors
+/// 10–30% faster; at N = 10,000, where the data are in cache, 5–15% slower).
+const FAR_BYTES: usize = 4 << 20;
+
+#[inline(always)]
+fn far_from_cache(bytes: usize) -> bool {
+    bytes > FAR_BYTES
+}
+
 /// [`paired_two`] in stages over blocks of pairs: `first` runs on each
 /// pair of a block, giving what the last stage needs (`P`) and what the
 /// middle ones work on (`Q`); then `middle.0` on each `Q` and `middle.1`
@@ -471,9 +482,15 @@ fn in_order<R: Copy>(q: Quat<R>, order: QuaternionOrder) -> [R; 4] {
 fn accepted_pairs<I, O>(
     input: &[[I; 2]],
     output: &mut [[O; 2]],
+    far: bool,
     pair: &mut impl FnMut(&[I; 2], &mut [O; 2]) -> bool,
 ) -> usize {
+    let n = input.len();
     for (k, (source, target)) in input.iter().zip(output.iter_mut()).enumerate() {
+        if far && k % BLOCK == 0 {
+            let ahead = (k + AHEAD * BLOCK).min(n);
+            touch(&input[ahead..(ahead + BLOCK).min(n)]);
+        }
         if !pair(source, target) {
             return k;
         }
@@ -491,9 +508,10 @@ fn paired_apart<I, O>(
 ) -> Result<(), Error> {
     let (in_pairs, in_rest) = input.as_chunks::<2>();
     let (out_pairs, out_rest) = output.as_chunks_mut::<2>();
+    let far = far_from_cache(std::mem::size_of_val(input));
     let mut k = 0;
     while k < in_pairs.len() {
-        k += accepted_pairs(&in_pairs[k..], &mut out_pairs[k..], &mut pair);
+        k += accepted_pairs(&in_pairs[k..], &mut out_pairs[k..], far, &mut pair);
         if let (Some(source), Some([t0, t1])) = (in_pairs.get(k), out_pairs.get_mut(k)) {
             single(2 * k, &source[0], t0)?;
             single(2 * k + 1, &source[1], t1)?;
@@ -513,10 +531,17 @@ fn accepted_pairs_two<A, B, O>(
     a: &[[A; 2]],
     b: &[[B; 2]],
     output: &mut [[O; 2]],
+    far: bool,
     pair: &mut impl FnMut(&[A; 2], &[B; 2], &mut [O; 2]) -> bool,
 ) -> usize {
     let n = output.len();
     for (k, ((sa, sb), target)) in a.iter().zip(b).zip(output.iter_mut()).enumerate() {
+        if far && k % BLOCK == 0 {
+            let ahead = (k + AHEAD * BLOCK).min(n);
+            let end = (ahead + BLOCK).min(n);
+            touch(&a[ahead..end]);
+            touch(&b[ahead..end]);
+        }
         if !pair(sa, sb, target) {
             return k;
         }
@@ -537,9 +562,16 @@ fn paired_two_apart<A, B, O>(
         let (a_pairs, b_pairs) = (a.as_chunks::<2>().0, b.as_chunks::<2>().0);
         let (pairs, _) = output.as_chunks_mut::<2>();
         let n = pairs.len().min(a_pairs.len()).min(b_pairs.len());
+        let far = far_from_cache(std::mem::size_of_val(a) + std::mem::size_of_val(b));
         let mut k = 0;
         while k < n {
-            k += accepted_pairs_two(&a_pairs[k..n], &b_pairs[k..n], &mut pairs[k..n], &mut pair);
+            k += accepted_pairs_two(
+                &a_pairs[k..n],
+                &b_pairs[k..n],
+                &mut pairs[k..n],
+                far,
+                &mut pair,
+            );
             if let Some([t0, t1]) = pairs.get_mut(k).filter(|_| k < n) {
                 single(2 * k, t0)?;
                 single(2 * k + 1, t1)?;
