@@ -8,17 +8,9 @@
 import { spawnSync } from "node:child_process";
 import { makeData } from "./node.mjs";
 import { T, plainSlerp, plainEulerToQuaternions, plainQuaternionsToEuler } from "./plain.mjs";
+import { time } from "./timing.mjs";
 
 const OPS = { slerp: 4, e2q: 4, q2e: 3 };
-
-const now = () => process.hrtime.bigint();
-// ns per element of `f`: median (or fastest) of 9 reps of >= 20 ms each, after a warm-up.
-function time(f, n, fastest) {
-  const rep = () => { const t0 = now(); let k = 0; do { f(); k++; } while (Number(now() - t0) < 20e6); return Number(now() - t0) / k / n; };
-  for (let w = 0; w < 3; w++) rep();
-  const xs = Array.from({ length: 9 }, rep).sort((a, b) => a - b);
-  return fastest ? xs[0] : xs[4];
-}
 
 async function child(kind, precision, entry, n) {
   const a = makeData(n)[precision];
