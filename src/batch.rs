@@ -270,6 +270,9 @@ fn convert_loop(
     rounding: f64,
     output: &mut [f64],
 ) -> Result<(), Error> {
+    if to.write_can_fail() {
+        return convert_loop_fallible(input, from, to, options, rounding, output);
+    }
     let elements = input
         .chunks_exact(from.stride())
         .zip(output.chunks_exact_mut(to.stride()));
@@ -278,6 +281,37 @@ fn convert_loop(
             .read_rounded(source, options, rounding)
             .map_err(|e| e.at_index(i))?;
         let written = to.write_padded(&rotation, options);
+        for (t, v) in target.iter_mut().zip(written) {
+            *t = v;
+        }
+    }
+    Ok(())
+}
+
+/// `convert_loop` into a format whose writing can fail (`"rodrigues"`:
+/// a half turn has no finite Gibbs vector): each write checked, the error
+/// named by its element. Its own loop, so that the loop of the other
+/// formats has no check to make.
+#[cold]
+#[inline(never)]
+fn convert_loop_fallible(
+    input: &[f64],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    rounding: f64,
+    output: &mut [f64],
+) -> Result<(), Error> {
+    let elements = input
+        .chunks_exact(from.stride())
+        .zip(output.chunks_exact_mut(to.stride()));
+    for (i, (source, target)) in elements.enumerate() {
+        let rotation = from
+            .read_rounded(source, options, rounding)
+            .map_err(|e| e.at_index(i))?;
+        let written = to
+            .try_write_padded(&rotation, options)
+            .map_err(|e| e.at_index(i))?;
         for (t, v) in target.iter_mut().zip(written) {
             *t = v;
         }

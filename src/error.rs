@@ -217,6 +217,14 @@ pub enum Error {
         /// wasm32's address space is still reported with its size).
         bytes: u64,
     },
+    // Modified Rodrigues parameters and Rodrigues (Gibbs) vectors (issue 13).
+    /// A rotation with no finite Rodrigues (Gibbs) vector `axis · tan(θ/2)`:
+    /// a half turn, or one so close to it that the vector overflows `f64`.
+    NoRodriguesVector {
+        /// How far the rotation is from a half turn, `π − θ` in radians (0
+        /// for an exact half turn).
+        distance: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -246,7 +254,8 @@ impl Error {
             | Error::OutOfRange { .. }
             | Error::Undefined { .. }
             | Error::NotWholeNumber { .. }
-            | Error::OutOfMemory { .. } => ErrorClass::Range,
+            | Error::OutOfMemory { .. }
+            | Error::NoRodriguesVector { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -297,6 +306,7 @@ impl Error {
             Error::Unreadable { .. } => "unreadable",
             Error::NotWholeNumber { .. } => "not-whole-number",
             Error::OutOfMemory { .. } => "out-of-memory",
+            Error::NoRodriguesVector { .. } => "half-turn",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -405,7 +415,8 @@ impl fmt::Display for Error {
                 f,
                 "unknown format {}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
                  \"matrix\" (row-major), \"matrix-column-major\", \"rotation-vector\", \
-                 \"axis-angle\" or \"euler-<SEQ>\" such as \"euler-ZYX\"",
+                 \"axis-angle\", \"modified-rodrigues\", \"rodrigues\" or \"euler-<SEQ>\" \
+                 such as \"euler-ZYX\"",
                 Quoted(format)
             ),
             Error::UnknownOption { option, value, allowed } => {
@@ -475,6 +486,18 @@ impl fmt::Display for Error {
                 "{} MB could not be allocated; convert fewer rotations at a time",
                 crate::number_text::fixed(*bytes as f64 / 1e6, 1)
             ),
+            Error::NoRodriguesVector { distance } => {
+                if *distance == 0.0 {
+                    write!(f, "a half turn (180°) has no finite Rodrigues vector (axis·tan(θ/2) is infinite); ")?;
+                } else {
+                    write!(
+                        f,
+                        "a rotation {} rad from a half turn has a Rodrigues vector (axis·tan(θ/2)) beyond 1.8e308; ",
+                        crate::number_text::exponential(*distance, Some(1))
+                    )?;
+                }
+                write!(f, "use a rotation vector or modified Rodrigues parameters")
+            }
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
     }

@@ -22,13 +22,19 @@ pub enum Format {
     AxisAngle,
     /// 3 numbers, `"euler-ZYX"`, `"euler-zyz"`, …: the angles of a sequence.
     Euler(EulerSequence),
+    /// 3 numbers, `"modified-rodrigues"`: axis × tan(θ/4), |p| ≤ 1 on output.
+    ModifiedRodrigues,
+    /// 3 numbers, `"rodrigues"`: axis × tan(θ/2) (Gibbs vector); a half turn
+    /// has none and is an error on output.
+    Rodrigues,
 }
 
 impl Format {
     /// Parses a format name: `"quaternion"` (also `"quaternion-xyzw"`),
     /// `"quaternion-wxyz"`, `"matrix"` (also `"matrix-row-major"`),
-    /// `"matrix-column-major"`, `"rotation-vector"`, `"axis-angle"`, or
-    /// `"euler-"` followed by any of the 24 sequences.
+    /// `"matrix-column-major"`, `"rotation-vector"`, `"axis-angle"`,
+    /// `"modified-rodrigues"`, `"rodrigues"`, or `"euler-"` followed by any
+    /// of the 24 sequences.
     ///
     /// ```
     /// use rotations::batch::Format;
@@ -44,6 +50,8 @@ impl Format {
             "matrix-column-major" => Format::Matrix(MatrixLayout::ColumnMajor),
             "rotation-vector" => Format::RotationVector,
             "axis-angle" => Format::AxisAngle,
+            "modified-rodrigues" => Format::ModifiedRodrigues,
+            "rodrigues" => Format::Rodrigues,
             _ => match name.strip_prefix("euler-") {
                 Some(sequence) => Format::Euler(EulerSequence::parse(sequence)?),
                 None => {
@@ -65,6 +73,8 @@ impl Format {
             Format::RotationVector => "rotation-vector".to_owned(),
             Format::AxisAngle => "axis-angle".to_owned(),
             Format::Euler(sequence) => format!("euler-{sequence}"),
+            Format::ModifiedRodrigues => "modified-rodrigues".to_owned(),
+            Format::Rodrigues => "rodrigues".to_owned(),
         }
     }
 
@@ -73,7 +83,10 @@ impl Format {
         match self {
             Format::Quaternion(_) | Format::AxisAngle => 4,
             Format::Matrix(_) => 9,
-            Format::RotationVector | Format::Euler(_) => 3,
+            Format::RotationVector
+            | Format::Euler(_)
+            | Format::ModifiedRodrigues
+            | Format::Rodrigues => 3,
         }
     }
 
@@ -117,19 +130,57 @@ impl Format {
                 sequence,
                 [values[0], values[1], values[2]].map(|v| unit.to_radians(v)),
             ),
+            Format::ModifiedRodrigues => {
+                Rotation::from_modified_rodrigues([values[0], values[1], values[2]])
+            }
+            Format::Rodrigues => Rotation::from_rodrigues([values[0], values[1], values[2]]),
         }
     }
 
-    /// Writes one rotation into exactly `stride()` numbers.
-    pub fn write(&self, rotation: &Rotation, options: &ConvertOptions, out: &mut [f64]) {
-        let padded = self.write_padded(rotation, options);
+    /// Writes one rotation into exactly `stride()` numbers. Only
+    /// `"rodrigues"` can fail: a half turn has no finite Gibbs vector
+    /// ([`Error::NoRodriguesVector`]).
+    pub fn write(
+        &self,
+        rotation: &Rotation,
+        options: &ConvertOptions,
+        out: &mut [f64],
+    ) -> Result<(), Error> {
+        let padded = self.try_write_padded(rotation, options)?;
         for (o, v) in out.iter_mut().zip(padded) {
             *o = v;
+        }
+        Ok(())
+    }
+
+    /// Whether writing can fail ([`Format::try_write_padded`]); the other
+    /// formats write every rotation.
+    #[inline]
+    pub(crate) fn write_can_fail(&self) -> bool {
+        matches!(self, Format::Rodrigues)
+    }
+
+    /// `write_padded`, or the error of a rotation the format cannot hold
+    /// (a half turn as `"rodrigues"`).
+    #[inline]
+    pub(crate) fn try_write_padded(
+        &self,
+        rotation: &Rotation,
+        options: &ConvertOptions,
+    ) -> Result<[f64; 9], Error> {
+        match self {
+            Format::Rodrigues => {
+                let g = rotation.to_rodrigues()?;
+                Ok([g[0], g[1], g[2], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+            }
+            _ => Ok(self.write_padded(rotation, options)),
         }
     }
 
     /// One rotation as `stride()` numbers, padded with zeros to nine
     /// (fixed-size, so the batch loops copy nothing at run-time lengths).
+    /// For a format that [can fail](Format::write_can_fail), zeros where
+    /// [`Format::try_write_padded`] fails: callers check that first.
     pub(crate) fn write_padded(&self, rotation: &Rotation, options: &ConvertOptions) -> [f64; 9] {
         let unit = options.unit;
         let mut out = [0.0; 9];
@@ -152,6 +203,8 @@ impl Format {
                 .to_euler(sequence)
                 .angles
                 .map(|v| unit.from_radians(v))),
+            Format::ModifiedRodrigues => put(&rotation.to_modified_rodrigues()),
+            Format::Rodrigues => put(&rotation.to_rodrigues().unwrap_or([0.0; 3])),
         }
         out
     }

@@ -50,6 +50,7 @@ mod near_one;
 mod norm;
 mod number_text;
 mod random;
+mod rodrigues;
 mod rotation;
 pub mod sequence;
 mod spline;

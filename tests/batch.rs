@@ -34,11 +34,13 @@ fn samples() -> Vec<Rotation> {
 fn encode(format: Format, rotations: &[Rotation], options: &ConvertOptions) -> Vec<f64> {
     let mut out = vec![0.0; format.stride() * rotations.len()];
     for (i, r) in rotations.iter().enumerate() {
-        format.write(
-            r,
-            options,
-            &mut out[i * format.stride()..(i + 1) * format.stride()],
-        );
+        format
+            .write(
+                r,
+                options,
+                &mut out[i * format.stride()..(i + 1) * format.stride()],
+            )
+            .expect("the test rotations have an encoding in every format");
     }
     out
 }

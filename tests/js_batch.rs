@@ -33,7 +33,9 @@ fn options(unit: AngleUnit) -> ConvertOptions {
 fn encode(format: Format, rotations: &[Rotation], unit: AngleUnit) -> Vec<f64> {
     let mut out = vec![0.0; format.stride() * rotations.len()];
     for (r, chunk) in rotations.iter().zip(out.chunks_mut(format.stride())) {
-        format.write(r, &options(unit), chunk);
+        format
+            .write(r, &options(unit), chunk)
+            .expect("the test rotations have an encoding in every format");
     }
     out
 }

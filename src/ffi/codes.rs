@@ -48,6 +48,8 @@ pub fn format(code: u32) -> Format {
         3 => Format::Matrix(MatrixLayout::ColumnMajor),
         4 => Format::RotationVector,
         5 => Format::AxisAngle,
+        6 => Format::ModifiedRodrigues,
+        7 => Format::Rodrigues,
         _ => Format::Euler(sequence(code.saturating_sub(EULER))),
     }
 }
@@ -63,6 +65,8 @@ pub fn parse_format(name: &str) -> i32 {
             Format::Matrix(MatrixLayout::ColumnMajor) => 3,
             Format::RotationVector => 4,
             Format::AxisAngle => 5,
+            Format::ModifiedRodrigues => 6,
+            Format::Rodrigues => 7,
             Format::Euler(s) => EULER as i32 + sequence_code(s),
         },
         Err(e) => {

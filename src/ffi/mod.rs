@@ -15,6 +15,7 @@ pub mod fitting;
 pub mod keyframes;
 pub mod memory;
 pub mod numbers;
+pub mod rodrigues;
 pub mod rotation;
 pub mod scratch;
 pub mod status;
