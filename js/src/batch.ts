@@ -135,7 +135,9 @@ function pairedCount(a: number, b: number): number {
  * Converts N rotations between flat formats in one call: `"quaternion"` (x,y,z,w),
  * `"quaternion-wxyz"`, `"matrix"` (row-major 9), `"matrix-column-major"` (three.js
  * `Matrix3.elements`, WebGL), `"rotation-vector"` (3), `"axis-angle"` (x,y,z,angle),
- * `"euler-<SEQ>"` for any of the 24 sequences. A Float32Array gives a Float32Array, a
+ * `"modified-rodrigues"` (3: axis · tan(θ/4), the |p| ≤ 1 set on output), `"rodrigues"`
+ * (3: the Gibbs vector axis · tan(θ/2); a half turn has none, a `RangeError` with code
+ * `"half-turn"` and the element's `index`), `"euler-<SEQ>"` for any of the 24 sequences. A Float32Array gives a Float32Array, a
  * Float64Array a Float64Array. Options: `degrees` (angles in and out), `orthonormalize`
  * and `tolerance` (matrix input, as in `Rotation.fromMatrix`), and `out`: a typed array
  * of the input's element type and exactly the result's length to write into and return

@@ -332,6 +332,38 @@ export class Rotation {
   }
 
   /**
+   * From modified Rodrigues parameters (MRP) `p = axis · tan(θ/4)` (scipy's `from_mrp`).
+   * Any finite length: `|p| <= 1` is a rotation by at most π (`|p| = 1` a half turn), and
+   * the shadow set `−p/|p|²` (`|p| > 1`, huge for tiny rotations) is the same rotation.
+   * Accurate to a few ulp near `|p| = 1` and for huge `p`.
+   *
+   * @example
+   * Rotation.fromModifiedRodrigues([0, 0, Math.tan(Math.PI / 8)]).toRotationVector(); // [0, 0, π/2]
+   * Rotation.fromModifiedRodrigues([0, 0, -1 / Math.tan(Math.PI / 8)]); // its shadow set: the same rotation
+   */
+  static fromModifiedRodrigues(p: Vec3Like): Rotation {
+    const F = "fromModifiedRodrigues";
+    readVector(F, "p", p);
+    if (glue.rotation_from_modified_rodrigues(read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * From a Rodrigues (Gibbs) vector `g = axis · tan(θ/2)`: the quaternion `(1, g)`
+   * normalised. Any finite length (huge `g` is a rotation close to a half turn; a half
+   * turn itself has no finite Gibbs vector).
+   *
+   * @example
+   * Rotation.fromRodrigues([1, 0, 0]).toRotationVector(); // [π/2, 0, 0]: tan(45°) about x
+   */
+  static fromRodrigues(g: Vec3Like): Rotation {
+    const F = "fromRodrigues";
+    readVector(F, "g", g);
+    if (glue.rotation_from_rodrigues(read[0]!, read[1]!, read[2]!) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
    * From Euler angles in any of the 24 sequences (scipy's convention): upper case
    * intrinsic (`"ZYX"`: `Rz(a)·Ry(b)·Rx(c)`, yaw-pitch-roll), lower case extrinsic
    * (`"xyz"`: about fixed x, then y, then z). Angles in the sequence's order, radians
@@ -481,6 +513,39 @@ export class Rotation {
     const F = "toRotationVector";
     const r = receiver(F, this);
     glue.rotation_to_rotation_vector(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, degreesFlag(F, options));
+    const s = scratch();
+    return [s[0]!, s[1]!, s[2]!];
+  }
+
+  /**
+   * The modified Rodrigues parameters (MRP) `p = axis · tan(θ/4)`, the set with
+   * `|p| <= 1` (scipy's `as_mrp`): `v / (1 + w)` of the canonical quaternion. At exactly a
+   * half turn `|p| = 1`.
+   *
+   * @example
+   * Rotation.fromRotationVector([0, 0, Math.PI / 2]).toModifiedRodrigues(); // [0, 0, 0.41421356…] (tan(π/8))
+   */
+  toModifiedRodrigues(): Vec3 {
+    const F = "toModifiedRodrigues";
+    const r = receiver(F, this);
+    glue.rotation_to_modified_rodrigues(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!);
+    const s = scratch();
+    return [s[0]!, s[1]!, s[2]!];
+  }
+
+  /**
+   * The Rodrigues (Gibbs) vector `g = axis · tan(θ/2)` (`v / w` of the canonical
+   * quaternion). A half turn has none: a `RangeError` (code `"half-turn"`), also for a
+   * rotation so close to a half turn that `g` would overflow; use `toModifiedRodrigues`
+   * or `toRotationVector` there.
+   *
+   * @example
+   * Rotation.fromRotationVector([0, 0, Math.PI / 2]).toRodrigues(); // [0, 0, 1] (tan(45°))
+   */
+  toRodrigues(): Vec3 {
+    const F = "toRodrigues";
+    const r = receiver(F, this);
+    if (glue.rotation_to_rodrigues(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!) !== 0) throw failure(F);
     const s = scratch();
     return [s[0]!, s[1]!, s[2]!];
   }

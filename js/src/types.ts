@@ -163,7 +163,9 @@ export type MatrixLayout = "row-major" | "column-major";
  * The layout of one rotation in a flat batch array: `"quaternion"` (x,y,z,w; also
  * `"quaternion-xyzw"`), `"quaternion-wxyz"`, `"matrix"` (row-major 9; also
  * `"matrix-row-major"`), `"matrix-column-major"`, `"rotation-vector"` (3),
- * `"axis-angle"` (x,y,z,angle), or `"euler-"` with any of the 24 sequences.
+ * `"axis-angle"` (x,y,z,angle), `"modified-rodrigues"` (3: axis · tan(θ/4), |p| ≤ 1 out),
+ * `"rodrigues"` (3: the Gibbs vector axis · tan(θ/2); a half turn is an error), or
+ * `"euler-"` with any of the 24 sequences.
  *
  * @example
  * const f: Format = "euler-ZYX";
@@ -172,6 +174,7 @@ export type Format =
   | "quaternion" | "quaternion-xyzw" | "quaternion-wxyz"
   | "matrix" | "matrix-row-major" | "matrix-column-major"
   | "rotation-vector" | "axis-angle"
+  | "modified-rodrigues" | "rodrigues"
   | `euler-${Sequence}`;
 
 /**
