@@ -154,6 +154,9 @@ def gen_mrp(fx, rng):
         for axis in base.SPECIAL_AXES[:6]:
             fx.add("mrp_huge_shadow", to_q, f64v([c * big for c in axis]))
         fx.add("mrp_huge_shadow", to_q, [big / 2, -big / 3, big / 4])
+    for signs in [(1, 1, 1), (1, -1, 1), (-1, -1, -1)]:  # |p| beyond the largest f64
+        fx.add("mrp_huge_shadow", to_q, [s * 1.7e308 for s in signs])
+        fx.add("mrp_huge_shadow", to_q, [signs[0] * 1.7e308, signs[1] * 1.5e308, 0.0])
 
     from_q = "quaternion_to_modified_rodrigues"
     for _ in range(100):

@@ -93,9 +93,11 @@ impl Rotation {
                 z,
             }
         } else {
-            // (−|p|², 2p) ∝ (−1, 2p/|p|²): scale before squaring.
-            let r = norm::norm(&p);
-            let [x, y, z] = p.map(|c| 2.0 * ((c / r) / r));
+            // (−|p|², 2p) ∝ (−1, 2p/|p|²): scaled by 1/4 (exact here) so
+            // that |p|/4 cannot overflow; 2p/|p|² = ((p/4)/(|p|/4))/(|p|/4)/2.
+            let s = p.map(|c| 0.25 * c);
+            let r = norm::norm(&s);
+            let [x, y, z] = s.map(|c| 0.5 * ((c / r) / r));
             Quaternion { w: -1.0, x, y, z }
         };
         Rotation::from_quaternion(q)

@@ -40,7 +40,10 @@ fn modified_rodrigues_round_trip_as_the_core() {
     close(&scratch_n(3), &[0.0, 0.0, t], 1e-16);
     // huge shadow: no overflow
     done(rotation_from_modified_rodrigues(f64::MAX, 0.0, 0.0));
-    assert_eq!(scratch_n(4), [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(scratch_n(4), [-2.0 / f64::MAX, 0.0, 0.0, 1.0]);
+    done(rotation_from_modified_rodrigues(f64::MAX, f64::MAX, -f64::MAX));
+    let x = 2.0 / 3.0 / f64::MAX; // 2p/|p|²
+    close(&scratch_n(4), &[-x, -x, x, 1.0], 1e-323);
 }
 
 #[wasm_bindgen_test]

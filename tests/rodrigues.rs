@@ -129,9 +129,13 @@ fn the_shadow_set_is_the_same_rotation() {
         assert!((v[2] - theta).abs() <= 4e-16 * theta, "{theta}: {v:?}");
         assert_eq!([v[0], v[1]], [0.0, 0.0]);
     }
+    // |p| beyond f64::MAX: still 4/|p| about −p̂, not rounded to the identity.
     let r = Rotation::from_modified_rodrigues([f64::MAX, -f64::MAX, f64::MAX]).unwrap();
-    assert!(r.angle_to(&Rotation::identity()) < 1e-300);
-    assert!(r.to_quaternion().w == 1.0);
+    let q = r.to_quaternion();
+    let x = 2.0 / 3.0 / f64::MAX; // 2p/|p|²
+    assert_eq!(q.w, 1.0);
+    close3([q.x, q.y, q.z], [-x, x, -x], 1e-323);
+    assert!(q.x < 0.0);
 }
 
 #[test]

@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 use crate::check::*;
 use crate::Input;
 
-/// Every format: 6 named ones and the 24 Euler sequences.
+/// Every format: 8 named ones and the 24 Euler sequences.
 pub fn formats() -> Vec<Format> {
     let mut all = vec![
         Format::Quaternion(QuaternionOrder::Xyzw),
@@ -24,6 +24,8 @@ pub fn formats() -> Vec<Format> {
         Format::Matrix(MatrixLayout::ColumnMajor),
         Format::RotationVector,
         Format::AxisAngle,
+        Format::ModifiedRodrigues,
+        Format::Rodrigues,
     ];
     all.extend(EulerSequence::ALL.map(Format::Euler));
     all
@@ -122,6 +124,14 @@ fn check_convention(
                 "{what}: {sequence} angle outside [-π, π]: {values:?}"
             );
         }
+        Format::ModifiedRodrigues => {
+            assert!(
+                norm(values) <= 1.0 + slack,
+                "{what}: modified Rodrigues parameters longer than 1: {values:?}"
+            );
+        }
+        Format::Rodrigues => {} // any finite vector
+        _ => panic!("{what}: a format the fuzzer does not know: {}", format.name()),
     }
 }
 
@@ -237,7 +247,20 @@ fn convert<T: Number>(
         return;
     }
     let n = input.len() / si;
-    let scalar: Vec<Scalar> = wide.chunks(si).map(|c| from.read(c, options)).collect();
+    // Each element read, then written (only "rodrigues" can fail to write:
+    // a half turn), and its numbers within T's range.
+    let scalar: Vec<Scalar> = wide
+        .chunks(si)
+        .map(|c| {
+            let r = from.read(c, options)?;
+            let mut written = [0.0; 9];
+            to.write(&r, options, &mut written[..so])?;
+            if written[..so].iter().any(|v| !T::from_f64(*v).is_finite()) {
+                return Err(Error::Float32Overflow { argument: "result" });
+            }
+            Ok(r)
+        })
+        .collect();
     let result = match wrong_output {
         None => batch::convert(input, from, to, options),
         Some(extra) => {

@@ -370,6 +370,41 @@ pub fn check_outputs(r: &Rotation, what: &str) {
         "{what}: rotation-vector round trip off by {error:e}; {v:?}"
     );
 
+    // Modified Rodrigues parameters: the |p| <= 1 set.
+    let p = r.to_modified_rodrigues();
+    assert!(
+        all_finite(&p) && plain_norm(&p) <= 1.0 + 4.0 * f64::EPSILON,
+        "{what}: modified Rodrigues parameters {p:?}"
+    );
+    let back = Rotation::from_modified_rodrigues(p).unwrap_or_else(|e| {
+        panic!("{what}: from_modified_rodrigues(to_modified_rodrigues) failed: {e}")
+    });
+    let error = angle_between(r, &back);
+    assert!(
+        error <= ROUND_TRIP,
+        "{what}: modified Rodrigues round trip off by {error:e}; {p:?}"
+    );
+
+    // Rodrigues (Gibbs) vector: none only where v/w overflows (w = 0 included).
+    let overflows = q[0] == 0.0 || plain_norm(&[q[1], q[2], q[3]]) / q[0] > 1e308;
+    match r.to_rodrigues() {
+        Ok(g) => {
+            assert!(all_finite(&g), "{what}: Rodrigues vector {g:?}");
+            let back = Rotation::from_rodrigues(g)
+                .unwrap_or_else(|e| panic!("{what}: from_rodrigues(to_rodrigues) failed: {e}"));
+            let error = angle_between(r, &back);
+            assert!(
+                error <= ROUND_TRIP,
+                "{what}: Rodrigues round trip off by {error:e}; {g:?}"
+            );
+        }
+        Err(e) => {
+            check_error(&e);
+            assert_eq!(e.code(), "half-turn", "{what}: {e}");
+            assert!(overflows, "{what}: to_rodrigues refused q = {q:?}: {e}");
+        }
+    }
+
     // Euler angles, all 24 sequences.
     for sequence in EulerSequence::ALL {
         let e = r.to_euler(sequence);

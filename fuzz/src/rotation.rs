@@ -67,6 +67,36 @@ fn expect_rotation_vector(v: [f64; 3]) -> Expect {
     }
 }
 
+/// `from_modified_rodrigues`: the rotation by 4·atan(|p|) about p̂ (any
+/// finite p; |p| beyond `f64::MAX` is a rotation by less than 1e-307).
+fn expect_modified_rodrigues(p: [f64; 3]) -> Expect {
+    if !all_finite(&p) {
+        return Expect::Fail;
+    }
+    match unit(p) {
+        None => Expect::Rotation([1.0, 0.0, 0.0, 0.0], 0.0),
+        Some(n) => {
+            let half = 2.0 * norm(&p).atan(); // θ/2; atan(∞) = π/2
+            let (s, c) = half.sin_cos();
+            Expect::Rotation([c, n[0] * s, n[1] * s, n[2] * s], 4e-15)
+        }
+    }
+}
+
+/// `from_rodrigues`: the rotation by 2·atan(|g|) about ĝ (any finite g).
+fn expect_rodrigues(g: [f64; 3]) -> Expect {
+    if !all_finite(&g) {
+        return Expect::Fail;
+    }
+    match unit(g) {
+        None => Expect::Rotation([1.0, 0.0, 0.0, 0.0], 0.0),
+        Some(n) => {
+            let (s, c) = norm(&g).atan().sin_cos();
+            Expect::Rotation([c, n[0] * s, n[1] * s, n[2] * s], 2e-15)
+        }
+    }
+}
+
 fn expect_euler(sequence: EulerSequence, angles: [f64; 3]) -> Expect {
     if !all_finite(&angles) {
         return Expect::Fail;
@@ -145,7 +175,7 @@ pub fn run(data: &[u8]) {
     let q4 = [v[0], v[1], v[2], v[3]];
     let m = matrix(&v);
 
-    let (what, result, expect): (&str, Result<Rotation, Error>, Expect) = match op % 12 {
+    let (what, result, expect): (&str, Result<Rotation, Error>, Expect) = match op % 14 {
         0 => (
             "from_quaternion",
             Rotation::from_quaternion(Quaternion {
@@ -236,6 +266,16 @@ pub fn run(data: &[u8]) {
             );
             ("random", Ok(r), Expect::Unknown)
         }
+        12 => (
+            "from_modified_rodrigues",
+            Rotation::from_modified_rodrigues([v[0], v[1], v[2]]),
+            expect_modified_rodrigues([v[0], v[1], v[2]]),
+        ),
+        13 => (
+            "from_rodrigues",
+            Rotation::from_rodrigues([v[0], v[1], v[2]]),
+            expect_rodrigues([v[0], v[1], v[2]]),
+        ),
         _ => {
             let q = glam::DQuat::from_xyzw(v[1], v[2], v[3], v[0]);
             ("from_dquat", Rotation::from_dquat(q), expect_quaternion(q4))
@@ -260,8 +300,8 @@ pub fn run(data: &[u8]) {
     }
     // The matrix constructors: a strictly accepted matrix must be accepted,
     // and the answer is the nearest rotation.
-    if (3..=5).contains(&(op % 12)) {
-        let (m, options) = match op % 12 {
+    if (3..=5).contains(&(op % 14)) {
+        let (m, options) = match op % 14 {
             3 => (m, MatrixOptions::default()),
             4 => (m, options),
             _ => (layout.read(&v), options),

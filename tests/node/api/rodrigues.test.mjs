@@ -39,7 +39,9 @@ test("fromModifiedRodrigues matches scipy's from_mrp, shadow set included", () =
   // Huge shadow sets of tiny rotations do not overflow (scipy gives NaN here).
   const tiny = Rotation.fromModifiedRodrigues([0, -4e300, 0]).toRotationVector();
   close(tiny, [0, 1e-300, 0], 1e-315);
-  assert.deepEqual(xyzw(Rotation.fromModifiedRodrigues([1.7e308, 1.7e308, -1.7e308])), [0, 0, 0, 1]);
+  // |p| = 2.9e308 is beyond the largest double: still the rotation by 4/|p| about (−1, −1, 1)/√3.
+  const x = 2 / 3 / 1.7e308; // 2p/|p|²
+  close(xyzw(Rotation.fromModifiedRodrigues([1.7e308, 1.7e308, -1.7e308])), [-x, -x, x, 1], 1e-323);
   // Float arrays and typed arrays are vectors too.
   close(xyzw(Rotation.fromModifiedRodrigues(new Float32Array([0, 0, 1]))), [0, 0, 1, 0], 0);
 });
