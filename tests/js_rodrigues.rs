@@ -10,7 +10,7 @@ use rotations::ffi::batch::convert_f64;
 use rotations::ffi::codes::{format_stride, parse_format};
 use rotations::ffi::rodrigues::*;
 use rotations::{QuaternionOrder, Rotation};
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::PI;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn xyzw(r: &Rotation) -> [f64; 4] {

@@ -131,7 +131,6 @@ fn check_convention(
             );
         }
         Format::Rodrigues => {} // any finite vector
-        _ => panic!("{what}: a format the fuzzer does not know: {}", format.name()),
     }
 }
 

@@ -396,3 +396,17 @@ test("every exported class, function, method, getter, type and field of the .d.t
   assert.ok(declarations > 100, `only ${declarations} declarations found: the parser no longer matches the .d.ts`);
   assert.deepEqual(missing, [], `without an @example: ${missing.join(", ")}`);
 });
+
+test("modified Rodrigues parameters and Rodrigues vectors from the packed package (issue 13)", () => {
+  const t = Math.tan(Math.PI / 8);
+  const r = Rotation.fromModifiedRodrigues([0, 0, t]);
+  close(r.toRotationVector(), [0, 0, Math.PI / 2], 3e-16);
+  close(r.toModifiedRodrigues(), [0, 0, t], 1e-16);
+  close(r.toRodrigues(), [0, 0, 1], 3e-16);
+  assert.ok(Rotation.fromRodrigues([0, 0, 1]).equals(r, 1e-15));
+  const half = Rotation.fromRotationVector([Math.PI, 0, 0]);
+  assert.throws(() => half.toRodrigues(), (e) => e instanceof RangeError && e.code === "half-turn" && e.message.startsWith("toRodrigues: a half turn"));
+  const p32 = convert(new Float32Array([0, 0, 0, 1]), "quaternion", "modified-rodrigues");
+  assert.ok(p32 instanceof Float32Array);
+  assert.deepEqual(Array.from(convert(new Float64Array([0, 0, t]), "modified-rodrigues", "rodrigues")).map((v) => Math.round(v * 1e12) / 1e12), [0, 0, 1]);
+});

@@ -20,6 +20,8 @@ InlineRotation.identity().toEuler("zyxz"); // error TS2345: Argument of type '"z
 Rotation.fromQuaternion([0, 0, 0, 1], { order: "zyxw" }); // error TS2322: Type '"zyxw"' is not assignable to type 'QuaternionOrder | undefined'
 r.toMatrixArray("col-major"); // error TS2345: Argument of type '"col-major"' is not assignable to parameter of type 'MatrixLayout | undefined'
 new WasmArray(4, "float16"); // error TS2345: Argument of type '"float16"' is not assignable to parameter of type 'ElementType'
+convert(q64, "quaternion", "modified-rodriguez"); // error TS2345: Argument of type '"modified-rodriguez"' is not assignable to parameter of type 'Format'
+convert(q64, "gibbs", "quaternion"); // error TS2345: Argument of type '"gibbs"' is not assignable to parameter of type 'Format'
 
 // Element types: a Float32Array in gives a Float32Array out, and no other.
 const f: Float32Array = convert(new Float64Array(4), "quaternion", "matrix"); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
@@ -51,5 +53,7 @@ r.x = 1; // error TS2540: Cannot assign to 'x' because it is a read-only propert
 const v: Vec3 = r.apply([1, 0, 0]);
 v[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '3'.
 r.toEuler("ZYX").sequence = "ZZY"; // error TS2322: Type '"ZZY"' is not assignable to type 'Sequence'.
+const gibbs: Vec3 = r.toModifiedRodrigues(); gibbs[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '3'.
+Rotation.fromRodrigues([0, 0, 1], { degrees: true }); // error TS2554: Expected 1 arguments, but got 2.
 
 export { f, d, w, v32, from32, single };

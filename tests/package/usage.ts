@@ -113,3 +113,14 @@ export async function main(): Promise<number> {
 new Rotation();
 // @ts-expect-error: the order option only takes "xyzw" or "wxyz"
 Rotation.fromQuaternion([0, 0, 0, 1], { order: "zyxw" });
+
+// Modified Rodrigues parameters and Rodrigues (Gibbs) vectors (issue 13): Vec3Like in, Vec3 out.
+export function rodrigues(): number {
+  const p: Vec3 = Rotation.fromModifiedRodrigues([0, 0, Math.tan(Math.PI / 8)]).toModifiedRodrigues();
+  const g: Vec3 = Rotation.fromRodrigues({ x: 1, y: 0, z: 0 }).toRodrigues();
+  const shadow: Rotation = Rotation.fromModifiedRodrigues(new Float32Array([0, 0, -2.414]));
+  const formats: Format[] = ["modified-rodrigues", "rodrigues"];
+  const mrp32: Float32Array = convert(new Float32Array(4), "quaternion", "modified-rodrigues");
+  const gibbs64: Float64Array = convert(new Float64Array(3), "modified-rodrigues", "rodrigues", { out: new Float64Array(3) });
+  return p[2] + g[0] + shadow.w + formats.length + mrp32.length + gibbs64.length;
+}
