@@ -30,7 +30,11 @@ fn modified_rodrigues_round_trip_as_the_core() {
     done(rotation_from_modified_rodrigues(0.0, 0.0, t));
     let core = Rotation::from_modified_rodrigues([0.0, 0.0, t]).unwrap();
     assert_eq!(scratch_n(4), xyzw(&core));
-    close(&scratch_n(4), &[0.0, 0.0, (PI / 4.0).sin(), (PI / 4.0).cos()], 2.3e-16);
+    close(
+        &scratch_n(4),
+        &[0.0, 0.0, (PI / 4.0).sin(), (PI / 4.0).cos()],
+        2.3e-16,
+    );
     // the shadow set
     done(rotation_from_modified_rodrigues(0.0, 0.0, -1.0 / t));
     close(&scratch_n(4), &xyzw(&core), 2.3e-16);
@@ -41,7 +45,11 @@ fn modified_rodrigues_round_trip_as_the_core() {
     // huge shadow: no overflow
     done(rotation_from_modified_rodrigues(f64::MAX, 0.0, 0.0));
     assert_eq!(scratch_n(4), [-2.0 / f64::MAX, 0.0, 0.0, 1.0]);
-    done(rotation_from_modified_rodrigues(f64::MAX, f64::MAX, -f64::MAX));
+    done(rotation_from_modified_rodrigues(
+        f64::MAX,
+        f64::MAX,
+        -f64::MAX,
+    ));
     let x = 2.0 / 3.0 / f64::MAX; // 2p/|p|²
     close(&scratch_n(4), &[-x, -x, x, 1.0], 1e-323);
 }
@@ -68,7 +76,9 @@ fn errors_are_kept_with_class_and_code() {
     );
     assert_eq!(rotation_to_rodrigues(0.0, 0.0, 1.0, 1e-310), 1);
     assert_eq!(kept().code, "half-turn");
-    assert!(kept().message.starts_with("a rotation 2.0e-310 rad from a half turn"));
+    assert!(kept()
+        .message
+        .starts_with("a rotation 2.0e-310 rad from a half turn"));
     range_error(
         rotation_from_modified_rodrigues(0.0, f64::NAN, 0.0),
         "modified Rodrigues parameters[1] is NaN; every number must be finite",
@@ -83,7 +93,9 @@ fn errors_are_kept_with_class_and_code() {
 
 #[wasm_bindgen_test]
 fn batch_rodrigues_of_a_half_turn_names_the_element() {
-    let q = [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.6, 0.8, 1.0, 0.0, 0.0, 0.0];
+    let q = [
+        0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.6, 0.8, 1.0, 0.0, 0.0, 0.0,
+    ];
     let a = stage(&[&q[..]], 9);
     let status = convert_f64(a[0], 12, a[1], 9, 0, 7, 0, 0, None);
     failed(
@@ -97,9 +109,17 @@ fn batch_rodrigues_of_a_half_turn_names_the_element() {
     let a = stage(&[&q[..]], 9);
     done(convert_f64(a[0], 12, a[1], 9, 0, 6, 0, 0, None));
     let p: Vec<f64> = read(a[1], 9);
-    close(&p, &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0 / 3.0, 1.0, 0.0, 0.0], 1e-16);
+    close(
+        &p,
+        &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0 / 3.0, 1.0, 0.0, 0.0],
+        1e-16,
+    );
     // and back, from MRP to Gibbs for the first two
     let b = stage(&[&p[..6]], 6);
     done(convert_f64(b[0], 6, b[1], 6, 6, 7, 0, 0, None));
-    close(&read::<f64>(b[1], 6), &[0.0, 0.0, 0.0, 0.0, 0.0, 0.75], 2.3e-16);
+    close(
+        &read::<f64>(b[1], 6),
+        &[0.0, 0.0, 0.0, 0.0, 0.0, 0.75],
+        2.3e-16,
+    );
 }

@@ -406,3 +406,139 @@ fn rodrigues_of_a_format_write_fails_only_at_a_half_turn() {
         .unwrap();
     assert_eq!(out, [0.0, 0.0, 1.0]);
 }
+
+/// Every batch format: the 8 named ones and the 24 Euler sequences.
+fn every_format() -> Vec<Format> {
+    let mut all: Vec<Format> = [
+        "quaternion",
+        "quaternion-wxyz",
+        "matrix",
+        "matrix-column-major",
+        "rotation-vector",
+        "axis-angle",
+        "modified-rodrigues",
+        "rodrigues",
+    ]
+    .iter()
+    .map(|n| Format::parse(n).unwrap())
+    .collect();
+    all.extend(rotations::EulerSequence::ALL.map(Format::Euler));
+    all
+}
+
+#[test]
+fn every_pair_with_a_new_format_is_the_scalar_api_in_f64_and_f32() {
+    let new = [
+        Format::parse("modified-rodrigues").unwrap(),
+        Format::parse("rodrigues").unwrap(),
+    ];
+    // Not near a half turn: every rotation has a Gibbs vector, in f32 too.
+    let rs: Vec<Rotation> = rotations()
+        .into_iter()
+        .filter(|r| {
+            r.to_rodrigues()
+                .is_ok_and(|g| g.iter().all(|c| c.abs() < 1e6))
+        })
+        .collect();
+    assert!(rs.len() > 30);
+    for unit in [rotations::AngleUnit::Radians, rotations::AngleUnit::Degrees] {
+        let options = ConvertOptions {
+            unit,
+            ..ConvertOptions::default()
+        };
+        for from in every_format() {
+            for to in every_format() {
+                if !new.contains(&from) && !new.contains(&to) {
+                    continue;
+                }
+                let (si, so) = (from.stride(), to.stride());
+                let mut input = vec![0.0; si * rs.len()];
+                for (r, chunk) in rs.iter().zip(input.chunks_mut(si)) {
+                    from.write(r, &options, chunk).unwrap();
+                }
+                // f64: the bits of reading each element and writing it.
+                let out = convert(&input, from, to, &options).unwrap();
+                assert_eq!(out.len(), so * rs.len());
+                for (i, (source, got)) in input.chunks(si).zip(out.chunks(so)).enumerate() {
+                    let mut want = [0.0; 9];
+                    to.write(
+                        &from.read(source, &options).unwrap(),
+                        &options,
+                        &mut want[..so],
+                    )
+                    .unwrap();
+                    assert_eq!(
+                        got.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        want[..so].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        "{} -> {} element {i} ({unit:?})",
+                        from.name(),
+                        to.name()
+                    );
+                }
+                // f32: the f64 conversion of the same (rounded) numbers,
+                // rounded (a matrix is read knowing it was f32: within f32
+                // precision of that instead).
+                let narrow: Vec<f32> = input.iter().map(|v| *v as f32).collect();
+                let wide: Vec<f64> = narrow.iter().map(|v| f64::from(*v)).collect();
+                let out32 = convert(&narrow, from, to, &options).unwrap();
+                let want32: Vec<f32> = convert(&wide, from, to, &options)
+                    .unwrap()
+                    .iter()
+                    .map(|v| *v as f32)
+                    .collect();
+                if matches!(from, Format::Matrix(_)) {
+                    for (got, want) in out32.chunks(so).zip(want32.chunks(so)) {
+                        let read = |c: &[f32]| {
+                            let c: Vec<f64> = c.iter().map(|v| f64::from(*v)).collect();
+                            to.read(&c, &options).unwrap()
+                        };
+                        let error = read(got).angle_to(&read(want));
+                        assert!(
+                            error < 1e-6,
+                            "f32 {} -> {}: {error:e}",
+                            from.name(),
+                            to.name()
+                        );
+                    }
+                } else {
+                    assert_eq!(
+                        out32,
+                        want32,
+                        "f32 {} -> {} ({unit:?})",
+                        from.name(),
+                        to.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_gibbs_vector_beyond_f32_range_is_an_overflow_of_its_element() {
+    let options = ConvertOptions::default();
+    let q = Format::parse("quaternion").unwrap();
+    let gibbs = Format::parse("rodrigues").unwrap();
+    // 2·atan2(1e-39, 1) from a half turn: |g| = 1e39 > 3.4e38.
+    let input = [
+        0.0f32, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1e-39, 0.0, 1.0, 0.0, 0.0,
+    ];
+    let e = convert(&input, q, gibbs, &options).unwrap_err();
+    assert_eq!(e.index(), Some(1));
+    assert_eq!(e.code(), "overflow");
+    assert!(
+        e.to_string()
+            .starts_with("element 1: result is beyond the range of a 32-bit float"),
+        "{e}"
+    );
+    // In f64 the same element has its vector, and the half turn after it is refused.
+    let wide: Vec<f64> = input.iter().map(|v| f64::from(*v)).collect();
+    let e = convert(&wide, q, gibbs, &options).unwrap_err();
+    assert_eq!((e.index(), e.code()), (Some(2), "half-turn"));
+    let g = convert(&wide[..8], q, gibbs, &options).unwrap();
+    assert_eq!(g[3], 1.0 / f64::from(1e-39f32));
+    // Modified Rodrigues parameters never leave [−1, 1]: no overflow in f32.
+    let mrp = Format::parse("modified-rodrigues").unwrap();
+    let p = convert(&input, q, mrp, &options).unwrap();
+    assert_eq!(p[6..9], [0.0, 1.0, 0.0]);
+}
