@@ -404,7 +404,7 @@ test("modified Rodrigues parameters and Rodrigues vectors from the packed packag
   close(r.toModifiedRodrigues(), [0, 0, t], 1e-16);
   close(r.toRodrigues(), [0, 0, 1], 3e-16);
   assert.ok(Rotation.fromRodrigues([0, 0, 1]).equals(r, 1e-15));
-  const half = Rotation.fromRotationVector([Math.PI, 0, 0]);
+  const half = Rotation.fromQuaternion({ w: 0, x: 1, y: 0, z: 0 });
   assert.throws(() => half.toRodrigues(), (e) => e instanceof RangeError && e.code === "half-turn" && e.message.startsWith("toRodrigues: a half turn"));
   const p32 = convert(new Float32Array([0, 0, 0, 1]), "quaternion", "modified-rodrigues");
   assert.ok(p32 instanceof Float32Array);

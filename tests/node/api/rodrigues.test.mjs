@@ -6,7 +6,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { Rotation, convert } from "../../../pkg/dist/node.js";
-import { close, rangeError, typeErrorStarting } from "./common.mjs";
+import { close, rangeError, SEQUENCES, typeErrorStarting } from "./common.mjs";
 
 const xyzw = (r) => {
   const q = r.toQuaternion();
@@ -130,4 +130,49 @@ test("convert to rodrigues: a half turn is a RangeError at its index", () => {
   );
   assert.equal(bad.index, 1);
   typeErrorStarting(() => convert(new Float64Array(4), "rodrigues", "quaternion"), "convert: input has 4 numbers, not a multiple of 3");
+});
+
+test("every format pair with a new format agrees with the object API, Float64Array and Float32Array", () => {
+  const formats = [
+    "quaternion", "quaternion-wxyz", "matrix", "matrix-column-major", "rotation-vector", "axis-angle",
+    "modified-rodrigues", "rodrigues", ...SEQUENCES.map((s) => `euler-${s}`),
+  ];
+  /** One rotation in a format, by the object API. */
+  const encode = (format, r) => {
+    switch (format) {
+      case "quaternion": return r.toQuaternionArray();
+      case "quaternion-wxyz": return r.toQuaternionArray("wxyz");
+      case "matrix": return Array.from(r.toMatrixArray());
+      case "matrix-column-major": return Array.from(r.toMatrixArray("column-major"));
+      case "rotation-vector": return r.toRotationVector();
+      case "axis-angle": { const { axis, angle } = r.toAxisAngle(); return [...axis, angle]; }
+      case "modified-rodrigues": return r.toModifiedRodrigues();
+      case "rodrigues": return r.toRodrigues();
+      default: return r.toEuler(format.slice("euler-".length)).angles;
+    }
+  };
+  const rotations = [0, 1, 2, 3, 4, 5].map((i) => Rotation.fromRotationVector([0.5 * i - 1.2, 0.3, -0.45 * i]));
+  for (const from of formats) {
+    const input = rotations.flatMap((r) => encode(from, r));
+    for (const to of formats) {
+      if (![from, to].some((f) => f.endsWith("rodrigues"))) continue;
+      const want = rotations.flatMap((r) => encode(to, r));
+      const got = convert(new Float64Array(input), from, to);
+      assert.ok(got instanceof Float64Array);
+      close(Array.from(got), want, 1e-14);
+      const got32 = convert(new Float32Array(input), from, to);
+      assert.ok(got32 instanceof Float32Array);
+      close(Array.from(got32), want, 3e-6);
+    }
+  }
+});
+
+test("convert to rodrigues in Float32Array: a Gibbs vector beyond 3.4e38 is a RangeError of its element", () => {
+  // x = 1, w = 1e-39: |g| = 1e39.
+  const q = new Float32Array([0, 0, 0, 1, 1, 0, 0, 1e-39]);
+  const e = rangeError(() => convert(q, "quaternion", "rodrigues"), "convert: element 1: result is beyond the range of a 32-bit float (above 3.4e38); use a Float64Array");
+  assert.equal(e.code, "overflow");
+  assert.equal(e.index, 1);
+  const g = convert(new Float64Array(q), "quaternion", "rodrigues");
+  assert.equal(g[3], 1 / Math.fround(1e-39));
 });
