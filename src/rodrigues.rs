@@ -151,10 +151,11 @@ impl Rotation {
     /// [`Error::NoRodriguesVector`].
     ///
     /// ```
-    /// use rotations::{Error, Rotation};
+    /// use rotations::{Error, Quaternion, Rotation};
     /// let g = Rotation::from_rotation_vector([0.0, 0.0, std::f64::consts::FRAC_PI_2])?.to_rodrigues()?;
     /// assert!((g[2] - 1.0).abs() < 1e-15);
-    /// let half_turn = Rotation::from_rotation_vector([std::f64::consts::PI, 0.0, 0.0])?;
+    /// // Exactly a half turn (w = 0; the rotation vector (π, 0, 0) has w = cos(π/2) = 6e-17).
+    /// let half_turn = Rotation::from_quaternion(Quaternion { w: 0.0, x: 1.0, y: 0.0, z: 0.0 })?;
     /// assert!(matches!(half_turn.to_rodrigues(), Err(Error::NoRodriguesVector { .. })));
     /// # Ok::<(), rotations::Error>(())
     /// ```
