@@ -6,10 +6,11 @@
 mod js_common;
 
 use js_common::*;
-use rotations::ffi::batch::convert_f64;
+use rotations::batch::{self, ConvertOptions, Format};
+use rotations::ffi::batch::{convert_f32, convert_f64};
 use rotations::ffi::codes::{format_stride, parse_format};
 use rotations::ffi::rodrigues::*;
-use rotations::{QuaternionOrder, Rotation};
+use rotations::{AngleUnit, QuaternionOrder, Rotation};
 use std::f64::consts::PI;
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -122,4 +123,81 @@ fn batch_rodrigues_of_a_half_turn_names_the_element() {
         &[0.0, 0.0, 0.0, 0.0, 0.0, 0.75],
         2.3e-16,
     );
+}
+
+/// `convert` through the export, as batch.ts calls it (no matrix options).
+fn convert_through_export<T: Number + 'static>(
+    input: &[T],
+    from: u32,
+    to: u32,
+    degrees: u32,
+) -> Vec<T> {
+    let out_length = input.len() / format_stride(from) * format_stride(to);
+    let a = stage(&[input], out_length);
+    let run = if std::mem::size_of::<T>() == 4 {
+        convert_f32
+    } else {
+        convert_f64
+    };
+    done(run(
+        a[0],
+        input.len(),
+        a[1],
+        out_length,
+        from,
+        to,
+        degrees,
+        0,
+        None,
+    ));
+    read(a[1], out_length)
+}
+
+#[wasm_bindgen_test]
+fn every_format_pair_with_a_new_format_is_the_core_for_both_element_types() {
+    let mut names = format_names();
+    names.extend(["modified-rodrigues".to_owned(), "rodrigues".to_owned()]);
+    let rotations: Vec<Rotation> = (0..5)
+        .map(|i| {
+            let t = f64::from(i);
+            Rotation::from_rotation_vector([0.4 * t - 0.9, 0.3, -0.2 * t]).unwrap()
+        })
+        .collect();
+    for (unit, degrees) in [(AngleUnit::Radians, 0), (AngleUnit::Degrees, 1)] {
+        let options = ConvertOptions {
+            unit,
+            ..ConvertOptions::default()
+        };
+        for from_name in &names {
+            let from = Format::parse(from_name).unwrap();
+            let mut input = vec![0.0; from.stride() * rotations.len()];
+            for (r, chunk) in rotations.iter().zip(input.chunks_mut(from.stride())) {
+                from.write(r, &options, chunk).unwrap();
+            }
+            for to_name in &names {
+                if !from_name.ends_with("rodrigues") && !to_name.ends_with("rodrigues") {
+                    continue;
+                }
+                let to = Format::parse(to_name).unwrap();
+                let (f, t) = (format_code(from_name), format_code(to_name));
+                let wide = convert_through_export(&input, f, t, degrees);
+                assert_eq!(
+                    wide,
+                    batch::convert(&input, from, to, &options).unwrap(),
+                    "{from_name} -> {to_name}"
+                );
+                for (got, want) in wide.chunks(to.stride()).zip(&rotations) {
+                    let got = to.read(got, &options).unwrap();
+                    assert!(got.angle_to(want) < 1e-14, "{from_name} -> {to_name}");
+                }
+                let narrow_input: Vec<f32> = input.iter().map(|v| *v as f32).collect();
+                let narrow = convert_through_export(&narrow_input, f, t, degrees);
+                assert_eq!(
+                    narrow,
+                    batch::convert(&narrow_input, from, to, &options).unwrap(),
+                    "{from_name} -> {to_name} f32"
+                );
+            }
+        }
+    }
 }
