@@ -217,6 +217,19 @@ pub enum Error {
         /// wasm32's address space is still reported with its size).
         bytes: u64,
     },
+    // Davenport angles (issue 13).
+    /// Two consecutive Davenport axes (the first and second, or the second
+    /// and third) that are not perpendicular within the tolerance.
+    AxesNotPerpendicular {
+        /// The index of the first of the two axes (0 or 1).
+        first: usize,
+        /// The index of the second (1 or 2).
+        second: usize,
+        /// 90° minus the angle between them, in radians (either sign).
+        deviation: f64,
+        /// The largest |deviation| allowed, in radians.
+        tolerance: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -246,7 +259,8 @@ impl Error {
             | Error::OutOfRange { .. }
             | Error::Undefined { .. }
             | Error::NotWholeNumber { .. }
-            | Error::OutOfMemory { .. } => ErrorClass::Range,
+            | Error::OutOfMemory { .. }
+            | Error::AxesNotPerpendicular { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -297,6 +311,7 @@ impl Error {
             Error::Unreadable { .. } => "unreadable",
             Error::NotWholeNumber { .. } => "not-whole-number",
             Error::OutOfMemory { .. } => "out-of-memory",
+            Error::AxesNotPerpendicular { .. } => "not-orthogonal",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -474,6 +489,15 @@ impl fmt::Display for Error {
                 f,
                 "{} MB could not be allocated; convert fewer rotations at a time",
                 crate::number_text::fixed(*bytes as f64 / 1e6, 1)
+            ),
+            Error::AxesNotPerpendicular { first, second, deviation, tolerance } => write!(
+                f,
+                "axes[{first}] and axes[{second}] are not perpendicular: the angle between them is \
+                 90° {} {} rad (more than the tolerance {} rad); give a second axis \
+                 perpendicular to the first and to the third (the first and third may make any angle)",
+                if *deviation < 0.0 { "+" } else { "−" },
+                crate::number_text::exponential(deviation.abs(), Some(1)),
+                crate::number_text::exponential(*tolerance, None)
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
