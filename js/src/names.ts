@@ -27,6 +27,8 @@ export const formatCode = cache((name) => glue.parse_format(name));
 export const orderCode = cache((name) => glue.parse_order(name));
 /** The code of a matrix layout (`"row-major"` 0, `"column-major"` 1). */
 export const layoutCode = cache((name) => glue.parse_layout(name));
+/** The code of a Davenport order (`"intrinsic"` 0, `"extrinsic"` 1). */
+export const davenportOrderCode = cache((name) => glue.parse_davenport_order(name));
 
 const strides = new Map<number, number>();
 

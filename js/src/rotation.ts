@@ -27,9 +27,13 @@ import {
   stringOption,
 } from "./read.js";
 import { layoutCode, orderCode, sequenceCode } from "./names.js";
+import * as davenport from "./davenport.js";
 import type {
   AngleOptions,
   AxisAngle,
+  Davenport,
+  DavenportAxes,
+  DavenportOrder,
   Euler,
   MatrixLayout,
   MatrixOptions,
@@ -354,6 +358,28 @@ export class Rotation {
   }
 
   /**
+   * From Davenport angles: Euler angles about any three axes (scipy's `from_davenport`).
+   * The axes may have any non-zero length (they are normalised); the second must be
+   * perpendicular to the first and to the third within 1e-7 rad, the first and third
+   * may make any angle. `"intrinsic"`: `R = R(n₀, a)·R(n₁, b)·R(n₂, c)` (each axis
+   * moved by the rotations before it); `"extrinsic"`: `R = R(n₂, c)·R(n₁, b)·R(n₀, a)`
+   * (fixed axes, `n₀` first). With the coordinate axes this is `fromEuler`
+   * (`[z, y, x]` intrinsic is `"ZYX"`). Radians unless `{ degrees: true }`.
+   *
+   * @example
+   * Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 1]], "extrinsic", [90, 45, 30], { degrees: true });
+   */
+  static fromDavenport(
+    axes: DavenportAxes,
+    order: DavenportOrder,
+    angles: Vec3Like,
+    options?: AngleOptions,
+  ): Rotation {
+    davenport.fromDavenport("fromDavenport", axes, order, angles, options);
+    return fromScratch();
+  }
+
+  /**
    * The shortest-arc rotation turning the direction of `from` onto the direction of
    * `to`. Exact even for nearly opposite vectors; for exactly opposite ones it turns
    * 180° about `from × eₖ` (`eₖ` the coordinate axis least aligned with `from`).
@@ -503,6 +529,26 @@ export class Rotation {
     const code = sequenceOf(F, sequence);
     formulas.toEuler(r.#q, code, degrees);
     return { sequence, angles: [out[0]!, out[1]!, out[2]!], gimbalLock: out[3] === 1, lockDistance: out[4]! };
+  }
+
+  /**
+   * Davenport angles about three axes (scipy's `as_davenport`), in the order given:
+   * axes and order as in `fromDavenport`. The first and third angles lie in [−π, π];
+   * the middle one in [−λ, π − λ] when λ ≥ 0 and in [−(π − |λ|), |λ|] when λ < 0 (the
+   * ranges scipy 1.17 returns), λ being the angle from the first to the third axis of
+   * the extrinsic form, signed about the second (`atan2(n₂·(n₀×n₁), n₂·n₀)` for
+   * `"extrinsic"`, `n₀` and `n₂` swapped for `"intrinsic"`). `gimbalLock` is true within
+   * 4ε of an end of that range (as `toEuler`): the third angle is then exactly 0 and the
+   * first carries the rotation. With the coordinate axes these are `toEuler`'s angles.
+   *
+   * @example
+   * Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true })
+   *   .toDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], "intrinsic", { degrees: true }).angles; // [30, 20, 10]
+   */
+  toDavenport(axes: DavenportAxes, order: DavenportOrder, options?: AngleOptions): Davenport {
+    const F = "toDavenport";
+    const r = receiver(F, this);
+    return davenport.toDavenport(F, r.#q, axes, order, options);
   }
 
   /**

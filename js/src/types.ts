@@ -205,6 +205,44 @@ export type ArrayOf<T extends ElementType | FloatArray> = T extends "float32" | 
   : Float64Array<ArrayBuffer>;
 
 /**
+ * The order of Davenport angles: `"intrinsic"` (rotating axes, `R = R(n₀, α)·R(n₁, β)·R(n₂, γ)`)
+ * or `"extrinsic"` (fixed axes, `n₀` first: `R = R(n₂, γ)·R(n₁, β)·R(n₀, α)`).
+ *
+ * @example
+ * const order: DavenportOrder = "extrinsic";
+ */
+export type DavenportOrder = "intrinsic" | "extrinsic";
+
+/**
+ * Three rotation axes for Davenport angles, each of any non-zero length: the second
+ * perpendicular to the first and to the third (within 1e-7 rad), the first and third at
+ * any angle.
+ *
+ * @example
+ * const axes: DavenportAxes = [[0, 0, 1], [0, 1, 0], [1, 0, 1]];
+ */
+export type DavenportAxes = readonly [Vec3Like, Vec3Like, Vec3Like];
+
+/**
+ * Davenport angles about three axes, with the gimbal-lock flag.
+ *
+ * @example
+ * const d: Davenport = Rotation.identity().toDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 1]], "extrinsic");
+ */
+export type Davenport = {
+  /**
+   * The three angles, about the three axes in the order given.
+   * @example Rotation.identity().toDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], "intrinsic").angles; // [0, 0, 0]
+   */
+  angles: Vec3;
+  /**
+   * True within 4ε of an end of the middle angle's range; the third angle is then exactly 0.
+   * @example Rotation.fromEuler("ZYX", [0, Math.PI / 2, 0]).toDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], "intrinsic").gimbalLock; // true
+   */
+  gimbalLock: boolean;
+};
+
+/**
  * The `{ degrees }` option of functions that take or give angles.
  *
  * @example

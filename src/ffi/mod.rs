@@ -11,6 +11,7 @@
 
 pub mod batch;
 pub mod codes;
+pub mod davenport;
 pub mod fitting;
 pub mod keyframes;
 pub mod memory;
