@@ -19,6 +19,8 @@ Rotation.fromEuler("XY", [0, 0, 0]); // error TS2345: Argument of type '"XY"' is
 InlineRotation.identity().toEuler("zyxz"); // error TS2345: Argument of type '"zyxz"' is not assignable to parameter of type 'Sequence'
 Rotation.fromQuaternion([0, 0, 0, 1], { order: "zyxw" }); // error TS2322: Type '"zyxw"' is not assignable to type 'QuaternionOrder | undefined'
 r.toMatrixArray("col-major"); // error TS2345: Argument of type '"col-major"' is not assignable to parameter of type 'MatrixLayout | undefined'
+Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], "fixed", [0, 0, 0]); // error TS2345: Argument of type '"fixed"' is not assignable to parameter of type 'DavenportOrder'
+r.toDavenport([[0, 0, 1], [0, 1, 0]], "intrinsic"); // error TS2345: Source has 2 element(s) but target requires 3.
 new WasmArray(4, "float16"); // error TS2345: Argument of type '"float16"' is not assignable to parameter of type 'ElementType'
 
 // Element types: a Float32Array in gives a Float32Array out, and no other.

@@ -25,6 +25,9 @@ import init, {
   type QuaternionLike,
   type RotationsErrorFields,
   type Sequence,
+  type Davenport,
+  type DavenportAxes,
+  type DavenportOrder,
 } from "rotations";
 import { Rotation as InlineRotation, convert as inlineConvert } from "rotations/inline";
 
@@ -55,6 +58,12 @@ export async function main(): Promise<number> {
   const continuous = continuousQuaternions(qs);
   const unwrapped = unwrapEulerAngles(new Float64Array(3), { degrees: true });
   const long: Rotation = r.slerpLong(back, 0.5).nlerp(mean, 0.5).pow(2);
+  // Davenport angles: any three axes (Vec3Like each), an order, the angles.
+  const axes: DavenportAxes = [[0, 0, 1], { x: 0, y: 1, z: 0 }, new Float64Array([1, 0, 1])];
+  const order: DavenportOrder = "extrinsic";
+  const dav: Rotation = Rotation.fromDavenport(axes, order, [90, 45, 30], { degrees: true });
+  const davAngles: Davenport = dav.toDavenport(axes, "intrinsic", { degrees: true });
+  const davLock: boolean = davAngles.gimbalLock && davAngles.angles[0] > 0;
   r.free();
 
   // Element types: Float32Array in, Float32Array out (a WebGL upload takes it as is).
@@ -106,7 +115,7 @@ export async function main(): Promise<number> {
   }
   const extras = m32.length + m64.length + product32.length + either.length + named.length + view.length + view64.length + fromTemplate.length + fromObject[0] + asQuaternion.w + inline.w + inlineBatch.length + code.length;
 
-  return extras + w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
+  return (davLock ? 1 : 0) + extras + w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
 }
 
 // @ts-expect-error: Rotation has no public constructor
