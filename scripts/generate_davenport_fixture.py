@@ -40,6 +40,9 @@ inputs and the exact rotation they denote:
     (``quaternion_to_davenport`` only) true exactly for the ``at_lock`` cases, whose
     exact middle angle is asserted to be within 2.5e-16 of an end of its range (and
     every other case more than 1e-13 from both ends).
+``middle_range``
+    (``quaternion_to_davenport`` only) the ends of the middle angle's range (below),
+    in radians.
 ``truth_hi``, ``truth_lo``
     the exact rotation, a canonical unit quaternion ``[w, x, y, z]`` as a
     double-double: for ``davenport_to_quaternion`` the product of the three rotations
@@ -76,11 +79,11 @@ ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_OUTPUT = ROOT / "tests" / "fixtures" / "davenport.json"
 GENERATOR = "scripts/generate_davenport_fixture.py"
 
-CATEGORIES = ("random", "near_lock", "at_lock")
-FAMILIES = ("coordinate", "integer", "random", "near_parallel", "near_opposite")
+CATEGORIES = ("random", "near_lock", "at_lock", "degrees")
+FAMILIES = ("coordinate", "integer", "random", "near_parallel", "near_opposite", "scaled")
 OPERATIONS = ("davenport_to_quaternion", "quaternion_to_davenport")
 ORDERS = ("intrinsic", "extrinsic")
-PER_CELL = 40  # cases per (category, family, operation)
+PER_CELL = 12  # cases per (category, family, operation)
 AT_LOCK_MAX = mpf("2.5e-16")
 NOT_LOCK_MIN = mpf("1e-13")
 UNIT_TOL = mpf("1e-35")
@@ -116,7 +119,12 @@ def frame(axes9, order):
 
     u1, u3 = perp(e1), perp(e3)
     w = cross(u1, u2)
-    lam = mp.atan2(dot(u3, w), dot(u3, u1))
+    sin = dot(u3, w)
+    if abs(sin) < mpf("1e-30"):
+        # Parallel or opposite f64 axes (the integer family): λ is exactly 0 or
+        # π, not ± the 40-digit rounding of the normalisation.
+        sin = mpf(0)
+    lam = mp.atan2(sin, dot(u3, u1))
     return u1, u2, w, lam
 
 
@@ -185,7 +193,7 @@ def coordinate_axes(rng):
     return axes
 
 
-def real_axes(rng, lam):
+def real_axes(rng, lam, exponents=(-3, 3)):
     """Unit e1, e2 ⟂ e1, e3 at λ from e1 (about −e2 for the extrinsic form), rounded, scaled."""
     e2 = base.rand_unit_vector(rng)
     v = base.rand_unit_vector(rng)
@@ -193,7 +201,7 @@ def real_axes(rng, lam):
     e1 = unit(tuple(v[i] - d * e2[i] for i in range(3)))
     w = cross(e1, e2)
     e3 = tuple(mp.cos(lam) * e1[i] + mp.sin(lam) * w[i] for i in range(3))
-    scales = [mpf(10) ** rng.uniform(-3, 3) for _ in range(3)]
+    scales = [mpf(10) ** rng.uniform(*exponents) for _ in range(3)]
     return [f64(c * scales[i]) for i, axis in enumerate((e1, e2, e3)) for c in axis]
 
 
@@ -207,6 +215,12 @@ def axes_for(rng, family):
             lam = mpf(rng.uniform(-math.pi, math.pi))
             if abs(lam) > 1e-3 and abs(abs(lam) - mp.pi) > 1e-3:
                 return real_axes(rng, lam)
+    if family == "scaled":
+        # Lengths from 1e-300 to 1e300 (each axis its own), any λ: the
+        # normalisation must neither overflow nor underflow.
+        lam = mpf(rng.uniform(-math.pi, math.pi))
+        side = rng.choice([(-300, -150), (150, 300), (-300, 300)])
+        return real_axes(rng, lam, side)
     small = mpf(10) ** rng.uniform(-9, -6) * rng.choice([1, -1])
     if family == "near_parallel":
         return real_axes(rng, small)
@@ -240,29 +254,76 @@ def draw_angles(rng, category, lam):
     return first, middle, third
 
 
+SPECIAL_DEGREES = (1e20, -1e20, 720000.5, -3.6e9 + 0.25, 1e15 + 0.5, 7.2e17 + 90.0, -2.5e-300)
+
+
+def degree_angles(rng, lam):
+    """(first, middle, third) in degrees, each an f64 taken exactly: in (−180, 180),
+    whole multiples of 45°, huge (reduced modulo 360 first) or subnormal-small; the middle in its
+    range, at an end of it (the f64 nearest; exact for the coordinate axes), or at
+    an end plus many whole turns."""
+
+    def outer():
+        r = rng.random()
+        if r < 0.5:
+            return rng.uniform(-180, 180)
+        if r < 0.7:
+            return float(45 * rng.randint(-8, 8))
+        if r < 0.85:
+            return rng.choice(SPECIAL_DEGREES)
+        return rng.uniform(-1e12, 1e12)
+
+    low, high = (x * 180 / mp.pi for x in middle_range(lam))
+    r = rng.random()
+    if r < 0.5:
+        middle = f64(low + mpf("1e-4") + (high - low - mpf("2e-4")) * mpf(rng.random()))
+    else:
+        end = low if rng.random() < 0.5 else high
+        turns = 0 if r < 0.8 else 360 * rng.choice([1, -1, 7, -1000, 10**6])
+        middle = f64(end + turns)
+    return outer(), middle, outer()
+
+
 def make_case(rng, category, family, operation):
     order = rng.choice(ORDERS)
     axes9 = axes_for(rng, family)
     check_axes(axes9)
     lam = frame(axes9, order)[3]
-    first, middle, third = draw_angles(rng, category, lam)
     case = {"category": category, "axes_family": family, "operation": operation, "order": order,
             "axes": axes9}
+    if category == "degrees":
+        case["degrees"] = True
+        degrees = degree_angles(rng, lam)
+        exact = [mpf(a) * mp.pi / 180 for a in degrees]
+        first, middle, third = exact
+    else:
+        first, middle, third = draw_angles(rng, category, lam)
     if operation == "davenport_to_quaternion":
-        angles = [first, f64(middle), third]
-        q = davenport_quat(axes9, order, [mpf(a) for a in angles])
+        if category == "degrees":
+            angles = list(degrees)
+            q = davenport_quat(axes9, order, exact)
+        else:
+            angles = [first, f64(middle), third]
+            q = davenport_quat(axes9, order, [mpf(a) for a in angles])
         case["input"] = angles
     else:
         exact_q = davenport_quat(axes9, order, [mpf(first), middle, mpf(third)])
         inputs = base.maybe_negate(rng, base.rounded(exact_q))
         q = qnormalize(tuple(base.exact(c) for c in inputs))
         d = lock_distance(q, axes9, order)
-        if category == "at_lock":
+        if category == "degrees":
+            if NOT_LOCK_MIN >= d >= AT_LOCK_MAX:
+                return None  # neither clearly at lock nor clearly off it: draw again
+            locked = d < AT_LOCK_MAX
+        elif category == "at_lock":
             if d >= AT_LOCK_MAX:
                 return None  # the rounding moved it too far: draw again
+            locked = True
         else:
             assert d > NOT_LOCK_MIN, (category, family, d)
-        case["gimbal_lock"] = category == "at_lock"
+            locked = False
+        case["gimbal_lock"] = locked
+        case["middle_range"] = [f64(x) for x in middle_range(lam)]
         case["input"] = inputs
     q = canonical(base.clean(q))
     assert abs(qnorm(q) - 1) < UNIT_TOL
@@ -309,11 +370,15 @@ def main():
                     if case is not None:
                         cases.append(case)
                         made += 1
-    fixture = {"generator": GENERATOR, "digits": DIGITS, "seed": SEED, "cases": cases}
-    args.output.write_text(json.dumps(fixture, indent=1) + "\n")
+    header = {"generator": GENERATOR, "digits": DIGITS, "seed": SEED}
+    text = (json.dumps(header)[:-1] + ', "cases": [\n'
+            + ",\n".join(json.dumps(c, allow_nan=False) for c in cases) + "\n]}\n")
+    args.output.write_text(text, encoding="utf-8")
     counts = Counter((c["category"], c["operation"]) for c in cases)
     for key, n in sorted(counts.items()):
         print(f"{key[0]:<10} {key[1]:<26} {n}")
+    locked = Counter((c["category"], c.get("gimbal_lock")) for c in cases if "gimbal_lock" in c)
+    print("gimbal_lock:", dict(sorted(locked.items(), key=str)))
     print(f"{len(cases)} cases -> {args.output}")
 
 

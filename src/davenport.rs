@@ -204,8 +204,10 @@ impl Solver {
         let mut w = cross(u1, u2);
         let cos = dot(u3, u1);
         // u₃·w as (u₃ × u₁)·u₂: exactly 0 for a third axis equal or opposite
-        // to the first, so that λ is then exactly 0 or π (never ∓ a rounding).
-        let mut sin = dot(cross(u3, u1), u2);
+        // to the first, so that λ is then exactly 0 or π (never ∓ a rounding);
+        // `+ 0.0` makes a −0 +0, else atan2(−0, −1) would give λ = −π and
+        // the middle angle the range [0, π] (scipy's is [−π, 0] there).
+        let mut sin = dot(cross(u3, u1), u2) + 0.0;
         // scipy's choice: for λ < 0 solve about −e₂ with |λ|, then negate
         // the middle angle.
         let flipped = sin < 0.0;

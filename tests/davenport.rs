@@ -634,3 +634,40 @@ fn order_names_are_intrinsic_and_extrinsic() {
         );
     }
 }
+
+#[test]
+fn opposite_first_and_third_axes_give_the_middle_angle_in_minus_pi_to_zero() {
+    // The unit third axis is the first negated only up to rounding here, so
+    // the sine of λ comes out −0: λ must still be π, and the middle angle in
+    // scipy's [−π, 0] (it came out as π + 1.25e-10 before the fix).
+    let axes = [[68.0, 34.0, 0.0], [-4.0, 8.0, -2.0], [-204.0, -102.0, 0.0]];
+    let q = Rotation::from_quaternion(rotations::Quaternion {
+        w: -4.822150334070279e-11,
+        x: -0.4117123090814636,
+        y: 0.8234246182521171,
+        z: 0.39046750518726225,
+    })
+    .unwrap();
+    for order in ORDERS {
+        let d = q.to_davenport(axes, order).unwrap();
+        assert!(
+            (-PI..=0.0).contains(&d.angles[1]),
+            "{order:?}: middle {}",
+            d.angles[1]
+        );
+        assert!((d.angles[1] + PI - 1.2516e-10).abs() < 1e-13, "{d:?}");
+        let back = Rotation::from_davenport(axes, order, d.angles).unwrap();
+        assert!(back.angle_to(&q) < 1e-15);
+    }
+    // scipy: as_davenport([x, y, −x], order, from_davenport(…, [0.3, −3, 0.2]))
+    // gives [0.3, −3, 0.2] back.
+    let (x, y) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+    for order in ORDERS {
+        let axes = [x, y, [-1.0, 0.0, 0.0]];
+        let r = Rotation::from_davenport(axes, order, [0.3, -3.0, 0.2]).unwrap();
+        let d = r.to_davenport(axes, order).unwrap();
+        for (got, want) in d.angles.iter().zip([0.3, -3.0, 0.2]) {
+            assert!((got - want).abs() < 1e-14, "{order:?}: {:?}", d.angles);
+        }
+    }
+}
