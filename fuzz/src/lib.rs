@@ -13,6 +13,7 @@
 
 pub mod batch;
 pub mod check;
+pub mod davenport;
 pub mod interpolate;
 pub mod parse;
 pub mod rotation;
