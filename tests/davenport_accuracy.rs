@@ -69,8 +69,12 @@ impl Case {
     /// export converts them.
     fn from_angles(&self, angles: [f64; 3]) -> Rotation {
         let unit = self.unit();
-        Rotation::from_davenport(self.axes(), self.order(), angles.map(|a| unit.to_radians(a)))
-            .unwrap()
+        Rotation::from_davenport(
+            self.axes(),
+            self.order(),
+            angles.map(|a| unit.to_radians(a)),
+        )
+        .unwrap()
     }
 }
 
@@ -98,7 +102,10 @@ fn run(case: &Case) -> (Rotation, Vec<String>) {
                 ));
             }
             if d.gimbal_lock && d.angles[2] != 0.0 {
-                problems.push(format!("at lock the third angle is {:e}, not 0", d.angles[2]));
+                problems.push(format!(
+                    "at lock the third angle is {:e}, not 0",
+                    d.angles[2]
+                ));
             }
             for i in [0, 2] {
                 if !(d.angles[i].abs() <= PI) {
@@ -159,12 +166,7 @@ fn every_davenport_case_is_within_2e_15_radians() {
         let describe = || {
             format!(
                 "case {index} ({} {} {} {}, axes {:?}, input {:?})",
-                case.category,
-                case.axes_family,
-                case.operation,
-                case.order,
-                case.axes,
-                case.input
+                case.category, case.axes_family, case.operation, case.order, case.axes, case.input
             )
         };
         if error.is_nan() || error > BUDGET {

@@ -3,13 +3,11 @@
 //! with any angle λ between the first and third and any lengths), with an
 //! oracle for acceptance (finite, non-zero, consecutive axes perpendicular
 //! within `DAVENPORT_TOLERANCE`), an independent reference product, the
-//! ranges, the lock flag and the round trip; with the coordinate axes the
-//! bits of `from_euler` / `to_euler`. [`coordinate_agreement`] is also run
-//! on every rotation of the `rotation` target.
+//! ranges, the lock flag and the round trip; with the coordinate axes
+//! `from_euler`'s bits and `to_euler`'s angles. [`coordinate_agreement`] is
+//! also run on every rotation of the `rotation` target.
 
-use rotations::{
-    EulerKind, EulerSequence, Rotation, DAVENPORT_TOLERANCE, GIMBAL_LOCK_TOLERANCE,
-};
+use rotations::{EulerKind, EulerSequence, Rotation, DAVENPORT_TOLERANCE, GIMBAL_LOCK_TOLERANCE};
 use std::f64::consts::PI;
 
 use crate::check::*;
@@ -63,10 +61,17 @@ pub fn coordinate_agreement(r: &Rotation) {
             e.angles,
             wxyz(r)
         );
-        assert_eq!(d.gimbal_lock, e.gimbal_lock, "lock flag vs to_euler {sequence:?}");
+        assert_eq!(
+            d.gimbal_lock, e.gimbal_lock,
+            "lock flag vs to_euler {sequence:?}"
+        );
         let from = Rotation::from_davenport(axes, sequence.kind(), e.angles).unwrap();
         let euler = Rotation::from_euler(sequence, e.angles).unwrap();
-        assert_eq!(wxyz(&from), wxyz(&euler), "from_davenport vs from_euler {sequence:?}");
+        assert_eq!(
+            wxyz(&from),
+            wxyz(&euler),
+            "from_davenport vs from_euler {sequence:?}"
+        );
     }
 }
 
@@ -160,8 +165,15 @@ pub fn run(data: &[u8]) {
     let result = Rotation::from_davenport(axes, order, angles);
     match &result {
         Ok(r) => {
-            assert_ne!(axes_ok, Some(false), "from_davenport accepted axes {axes:?}");
-            assert!(all_finite(&angles), "from_davenport accepted angles {angles:?}");
+            assert_ne!(
+                axes_ok,
+                Some(false),
+                "from_davenport accepted axes {axes:?}"
+            );
+            assert!(
+                all_finite(&angles),
+                "from_davenport accepted angles {angles:?}"
+            );
             check_unit(r, "from_davenport");
             let u = units.map(Option::unwrap);
             let truth = reference(u, order, angles);
@@ -184,7 +196,11 @@ pub fn run(data: &[u8]) {
         // Positive multiples of the coordinate axes: the Euler bits.
         let euler = Rotation::from_euler(sequence, angles).unwrap();
         let d = Rotation::from_davenport(axes, sequence.kind(), angles).unwrap();
-        assert_eq!(wxyz(&d), wxyz(&euler), "from_davenport vs from_euler {sequence:?}");
+        assert_eq!(
+            wxyz(&d),
+            wxyz(&euler),
+            "from_davenport vs from_euler {sequence:?}"
+        );
     }
 
     // to_davenport of that rotation (or of a fuzzed one) about the same axes.
@@ -197,7 +213,10 @@ pub fn run(data: &[u8]) {
             assert_ne!(axes_ok, Some(false), "to_davenport accepted axes {axes:?}");
             let u = units.map(Option::unwrap);
             let ctx = format!("axes {axes:?}, {order:?}, q = {:?}: {d:?}", wxyz(&r));
-            assert!(all_finite(&d.angles), "to_davenport: non-finite angles ({ctx})");
+            assert!(
+                all_finite(&d.angles),
+                "to_davenport: non-finite angles ({ctx})"
+            );
             assert!(
                 d.angles[0].abs() <= PI && d.angles[2].abs() <= PI,
                 "to_davenport: first or third angle outside [-π, π] ({ctx})"
@@ -206,28 +225,49 @@ pub fn run(data: &[u8]) {
                 (0.0..=PI / 2.0).contains(&d.lock_distance),
                 "to_davenport: lock distance ({ctx})"
             );
-            assert_eq!(d.gimbal_lock, d.lock_distance <= GIMBAL_LOCK_TOLERANCE, "lock flag ({ctx})");
+            assert_eq!(
+                d.gimbal_lock,
+                d.lock_distance <= GIMBAL_LOCK_TOLERANCE,
+                "lock flag ({ctx})"
+            );
             if d.gimbal_lock {
-                assert_eq!(d.angles[2], 0.0, "to_davenport: third angle at lock ({ctx})");
+                assert_eq!(
+                    d.angles[2], 0.0,
+                    "to_davenport: third angle at lock ({ctx})"
+                );
             }
             // scipy's range for the middle angle; near λ = 0 and ±π the sign
             // of λ is a rounding, and either range, [−π, 0] or [0, π], fits.
             let l = lambda(u, order);
             let slack = 1e-12 + 4.0 * deviation(u[0], u[1]).max(deviation(u[1], u[2]));
-            let (low, high) = if l >= 0.0 { (-l, PI - l) } else { (-(PI + l), -l) };
+            let (low, high) = if l >= 0.0 {
+                (-l, PI - l)
+            } else {
+                (-(PI + l), -l)
+            };
             let inside = d.angles[1] >= low - slack && d.angles[1] <= high + slack;
             let either = (l.abs() < 1e-9 || PI - l.abs() < 1e-9) && d.angles[1].abs() <= PI + slack;
-            assert!(inside || either, "middle angle outside [{low}, {high}] (λ = {l}; {ctx})");
+            assert!(
+                inside || either,
+                "middle angle outside [{low}, {high}] (λ = {l}; {ctx})"
+            );
             // The round trip: exact for the axes made perpendicular, so
             // off by about the deviation the tolerance lets through.
             let back = Rotation::from_davenport(axes, order, d.angles).unwrap();
             let allowed = ROUND_TRIP + 8.0 * (deviation(u[0], u[1]) + deviation(u[1], u[2]));
             let error = angle_between(&r, &back);
-            assert!(error <= allowed, "to_davenport round trip off by {error:e} rad ({ctx})");
+            assert!(
+                error <= allowed,
+                "to_davenport round trip off by {error:e} rad ({ctx})"
+            );
         }
         Err(e) => {
             check_error(&e);
-            assert_ne!(axes_ok, Some(true), "to_davenport refused axes {axes:?}: {e}");
+            assert_ne!(
+                axes_ok,
+                Some(true),
+                "to_davenport refused axes {axes:?}: {e}"
+            );
         }
     }
 }

@@ -2,6 +2,7 @@
 // values against scipy 1.17.1 and toEuler, degrees, ranges, gimbal lock and bad input.
 import { test } from "node:test";
 import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
 import { Rotation } from "../../../pkg/dist/node.js";
 import { close, rangeError, SEQUENCES, typeError } from "./common.mjs";
 
@@ -140,4 +141,55 @@ test("bad input: classes, codes and messages", () => {
   typeError(() => Rotation.identity().toDavenport(axes, "fixed"),
     'toDavenport: order "fixed" is not known; use "intrinsic" (rotating axes) or "extrinsic" (fixed axes)');
   typeError(() => Rotation.prototype.toDavenport.call({}, axes, "intrinsic"), "toDavenport: called on an object, not on a Rotation");
+});
+
+test("opposite first and third axes: λ = π and the middle angle in [−π, 0], as scipy", () => {
+  // The unit third axis is the first negated only to rounding: the sine of λ is −0.
+  const axes = [[68, 34, 0], [-4, 8, -2], [-204, -102, 0]];
+  const r = Rotation.fromQuaternion({ w: -4.822150334070279e-11, x: -0.4117123090814636, y: 0.8234246182521171, z: 0.39046750518726225 });
+  for (const order of ["intrinsic", "extrinsic"]) {
+    const d = r.toDavenport(axes, order);
+    assert.ok(d.angles[1] >= -Math.PI && d.angles[1] <= 0, `${order}: ${d.angles}`);
+    assert.ok(Rotation.fromDavenport(axes, order, d.angles).angleTo(r) < 1e-15);
+  }
+  // scipy 1.17.1: as_davenport([x, y, −x], order) of from_davenport(…, [0.3, −3, 0.2]) is [0.3, −3, 0.2].
+  for (const order of ["intrinsic", "extrinsic"]) {
+    const axes = [X, Y, [-1, 0, 0]];
+    close(Rotation.fromDavenport(axes, order, [0.3, -3, 0.2]).toDavenport(axes, order).angles, [0.3, -3, 0.2], 1e-14);
+  }
+});
+
+test("every case of the mpmath fixture through the JS API is within 2e-15 rad", () => {
+  // tests/fixtures/davenport.json (scripts/generate_davenport_fixture.py): both directions,
+  // near and at lock, degrees, non-orthogonal first/third axes, lengths 1e-300 … 1e300.
+  const url = new URL("../../fixtures/davenport.json", import.meta.url);
+  const cases = JSON.parse(readFileSync(url, "utf8")).cases;
+  assert.ok(cases.length >= 500);
+  /** The geodesic angle from a rotation to the double-double truth [w, x, y, z]. */
+  const error = (r, hi, lo) => {
+    let o = [r.w, r.x, r.y, r.z];
+    if (o.reduce((s, c, i) => s + c * hi[i], 0) < 0) o = o.map((c) => -c);
+    const difference = Math.hypot(...o.map((c, i) => (c - hi[i]) - lo[i]));
+    const sum = Math.hypot(...o.map((c, i) => (c + hi[i]) + lo[i]));
+    return 4 * Math.atan2(difference, sum);
+  };
+  let worst = 0;
+  for (const [index, c] of cases.entries()) {
+    const axes = [c.axes.slice(0, 3), c.axes.slice(3, 6), c.axes.slice(6, 9)];
+    const options = { degrees: c.degrees === true };
+    let r;
+    if (c.operation === "davenport_to_quaternion") {
+      r = Rotation.fromDavenport(axes, c.order, c.input, options);
+    } else {
+      const [w, x, y, z] = c.input;
+      const d = Rotation.fromQuaternion({ w, x, y, z }).toDavenport(axes, c.order, options);
+      assert.equal(d.gimbalLock, c.gimbal_lock, `case ${index}`);
+      if (d.gimbalLock) assert.equal(d.angles[2], 0, `case ${index}`);
+      r = Rotation.fromDavenport(axes, c.order, d.angles, options);
+    }
+    const e = error(r, c.truth_hi, c.truth_lo);
+    worst = Math.max(worst, e);
+    assert.ok(e <= 2e-15, `case ${index} (${c.category} ${c.axes_family} ${c.operation}): ${e} rad`);
+  }
+  assert.ok(worst > 0);
 });
