@@ -67,7 +67,7 @@ impl Case {
 
     /// The rotation of angles in the case's unit, converted as the wasm
     /// export converts them.
-    fn from_angles(&self, angles: [f64; 3]) -> Rotation {
+    fn rotation_of(&self, angles: [f64; 3]) -> Rotation {
         let unit = self.unit();
         Rotation::from_davenport(
             self.axes(),
@@ -84,7 +84,7 @@ fn run(case: &Case) -> (Rotation, Vec<String>) {
     let x = &case.input;
     let mut problems = Vec::new();
     let rotation = match case.operation.as_str() {
-        "davenport_to_quaternion" => case.from_angles([x[0], x[1], x[2]]),
+        "davenport_to_quaternion" => case.rotation_of([x[0], x[1], x[2]]),
         "quaternion_to_davenport" => {
             let q = Rotation::from_quaternion(Quaternion {
                 w: x[0],
@@ -108,7 +108,7 @@ fn run(case: &Case) -> (Rotation, Vec<String>) {
                 ));
             }
             for i in [0, 2] {
-                if !(d.angles[i].abs() <= PI) {
+                if d.angles[i].is_nan() || d.angles[i].abs() > PI {
                     problems.push(format!("angle {i} = {} is outside [-pi, pi]", d.angles[i]));
                 }
             }
@@ -125,7 +125,7 @@ fn run(case: &Case) -> (Rotation, Vec<String>) {
             // The angles as a JavaScript caller with { degrees } gets them.
             let unit = case.unit();
             let out = d.angles.map(|a| unit.from_radians(a));
-            case.from_angles(out)
+            case.rotation_of(out)
         }
         other => panic!("unknown operation {other}"),
     };
