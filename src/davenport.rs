@@ -319,7 +319,7 @@ impl Rotation {
     /// let (x, y, z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
     /// let d = Rotation::from_davenport([z, y, x], EulerKind::Intrinsic, [0.1, 0.2, 0.3])?;
     /// let e = Rotation::from_euler(EulerSequence::parse("ZYX")?, [0.1, 0.2, 0.3])?;
-    /// assert_eq!(d, e);
+    /// assert_eq!(d.to_quaternion(), e.to_quaternion()); // the same bits
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn from_davenport(
