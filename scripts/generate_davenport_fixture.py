@@ -21,13 +21,17 @@ inputs and the exact rotation they denote:
     the angles: ``random`` (middle angle anywhere in its range, more than 1e-6
     from its ends), ``near_lock`` (1e-10 to 1e-9 inside an end) or ``at_lock`` (the
     exact end: the f64 middle angle nearest it for ``davenport_to_quaternion``, the
-    exact rotation rounded to f64 for ``quaternion_to_davenport``).
+    exact rotation rounded to f64 for ``quaternion_to_davenport``), or ``degrees``
+    (the angles in degrees, ``"degrees": true``: in (−180, 180), whole multiples of
+    45°, huge such as 1e20 or 720000.5, the middle one also at an end of its range
+    plus whole turns; the truth uses the exact value times π/180).
 ``axes_family``
     ``coordinate`` (the Euler sequences' axes, scaled by a random integer),
     ``integer`` (small integer axes, the second exactly perpendicular to the first and
     third, those two at any angle, parallel and opposite included), ``random`` (unit
     axes at a random angle λ between the first and third, rounded to f64 and scaled),
-    ``near_parallel`` (λ of 1e-9 to 1e-6) and ``near_opposite`` (π − λ of 1e-9 to 1e-6).
+    ``near_parallel`` (λ of 1e-9 to 1e-6), ``near_opposite`` (π − λ of 1e-9 to 1e-6) and
+    ``scaled`` (random axes at any λ, each of length 1e-300 to 1e300).
 ``operation``
     ``davenport_to_quaternion`` (input: 3 angles, radians) or
     ``quaternion_to_davenport`` (input: a quaternion ``[w, x, y, z]``).
