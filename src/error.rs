@@ -225,6 +225,19 @@ pub enum Error {
         /// for an exact half turn).
         distance: f64,
     },
+    // Davenport angles (issue 13).
+    /// Two consecutive Davenport axes (the first and second, or the second
+    /// and third) that are not perpendicular within the tolerance.
+    AxesNotPerpendicular {
+        /// The index of the first of the two axes (0 or 1).
+        first: usize,
+        /// The index of the second (1 or 2).
+        second: usize,
+        /// 90° minus the angle between them, in radians (either sign).
+        deviation: f64,
+        /// The largest |deviation| allowed, in radians.
+        tolerance: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -255,7 +268,8 @@ impl Error {
             | Error::Undefined { .. }
             | Error::NotWholeNumber { .. }
             | Error::OutOfMemory { .. }
-            | Error::NoRodriguesVector { .. } => ErrorClass::Range,
+            | Error::NoRodriguesVector { .. }
+            | Error::AxesNotPerpendicular { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -307,6 +321,7 @@ impl Error {
             Error::NotWholeNumber { .. } => "not-whole-number",
             Error::OutOfMemory { .. } => "out-of-memory",
             Error::NoRodriguesVector { .. } => "half-turn",
+            Error::AxesNotPerpendicular { .. } => "not-orthogonal",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -498,6 +513,15 @@ impl fmt::Display for Error {
                 }
                 write!(f, "use a rotation vector or modified Rodrigues parameters")
             }
+            Error::AxesNotPerpendicular { first, second, deviation, tolerance } => write!(
+                f,
+                "axes[{first}] and axes[{second}] are not perpendicular: the angle between them is \
+                 90° {} {} rad (more than the tolerance {} rad); give a second axis \
+                 perpendicular to the first and to the third (the first and third may make any angle)",
+                if *deviation < 0.0 { "+" } else { "−" },
+                crate::number_text::exponential(deviation.abs(), Some(1)),
+                crate::number_text::exponential(*tolerance, None)
+            ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
     }
