@@ -112,9 +112,15 @@ impl Rotation {
     /// weighted least-squares sense, `min Σ wᵢ |bᵢ − R aᵢ|²` (Wahba's problem,
     /// as Kabsch): the Davenport q-method, the dominant eigenvector of a 4×4
     /// symmetric matrix, which always gives a proper rotation. Weights
-    /// default to 1. With one pair it is [`Rotation::between`]; when all
-    /// pairs are parallel the rotation about that direction is not determined
-    /// and one of the optimal rotations is returned.
+    /// default to 1. With one pair it is [`Rotation::between`] (the shortest
+    /// arc); when all pairs are parallel the rotation about that direction is
+    /// not determined and one of the optimal rotations is returned.
+    ///
+    /// One weight may be `f64::INFINITY` (scipy's `align_vectors`): that pair
+    /// is aligned exactly (the shortest arc between its directions) and the
+    /// rotation about it is fitted to the other pairs, the limit of the fit as
+    /// that weight grows; the RMS is then over the other pairs. Two or more
+    /// infinite weights are an error ([`Error::TooManyInfiniteWeights`]).
     ///
     /// ```
     /// use rotations::Rotation;
@@ -147,6 +153,18 @@ impl Rotation {
         for (i, (va, vb)) in a.iter().zip(b).enumerate() {
             check_vector("a", *va).map_err(|e| e.at_index(i))?;
             check_vector("b", *vb).map_err(|e| e.at_index(i))?;
+        }
+        if let Some(w) = weights {
+            let mut infinite = w.iter().enumerate().filter(|(_, v)| **v == f64::INFINITY);
+            if let Some((primary, _)) = infinite.next() {
+                if let Some((second, _)) = infinite.next() {
+                    return Err(Error::TooManyInfiniteWeights {
+                        first: primary,
+                        second,
+                    });
+                }
+                return align_with_primary(a, b, w, primary);
+            }
         }
         let (weights, weight_sum) = check_weights(weights, a.len(), "a")?;
         let rotation = if a.len() == 1 {
@@ -181,33 +199,132 @@ impl Rotation {
         // 1, so that neither the rotated vectors, the differences nor the
         // squares can overflow; each square is taken relative to the largest
         // residual so that none underflows.
-        let scale = power_of_two_scale(a.iter().chain(b).fold([0.0; 3], |m, v| {
-            std::array::from_fn(|k| m[k].max(v[k].abs()))
-        }));
-        let mut residuals = Vec::with_capacity(a.len());
-        for (va, vb) in a.iter().zip(b) {
-            let r = rotation.apply(va.map(|x| x * scale))?;
-            residuals.push(norm::norm(&std::array::from_fn::<f64, 3, _>(|k| {
-                vb[k] * scale - r[k]
-            })));
-        }
-        let largest = residuals.iter().fold(0.0_f64, |m, r| m.max(*r));
-        let rms = if largest == 0.0 {
-            0.0
-        } else {
-            let mean: f64 = residuals
-                .iter()
-                .zip(&weights)
-                .map(|(r, w)| w * (r / largest).powi(2))
-                .sum::<f64>()
-                / weight_sum;
-            largest * mean.sqrt() / scale
-        };
-        if !rms.is_finite() {
-            return Err(Error::Overflow {
-                argument: "RMS residual",
-            });
-        }
+        let rms = weighted_rms(&rotation, a, b, &weights, weight_sum)?;
         Ok(Alignment { rotation, rms })
     }
+}
+
+/// The weighted RMS of the residuals `|bᵢ − R aᵢ|`, computed on every vector
+/// scaled by one power of two (exact) that brings the largest component near
+/// 1, so that neither the rotated vectors, the differences nor the squares
+/// can overflow; each square is taken relative to the largest residual so
+/// that none underflows. `weights` are finite, `weight_sum` their sum (> 0).
+fn weighted_rms(
+    rotation: &Rotation,
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    weights: &[f64],
+    weight_sum: f64,
+) -> Result<f64, Error> {
+    let scale = power_of_two_scale(a.iter().chain(b).fold([0.0; 3], |m, v| {
+        std::array::from_fn(|k| m[k].max(v[k].abs()))
+    }));
+    let mut residuals = Vec::with_capacity(a.len());
+    for (va, vb) in a.iter().zip(b) {
+        let r = rotation.apply(va.map(|x| x * scale))?;
+        residuals.push(norm::norm(&std::array::from_fn::<f64, 3, _>(|k| {
+            vb[k] * scale - r[k]
+        })));
+    }
+    let largest = residuals.iter().fold(0.0_f64, |m, r| m.max(*r));
+    let rms = if largest == 0.0 {
+        0.0
+    } else {
+        let mean: f64 = residuals
+            .iter()
+            .zip(weights)
+            .map(|(r, w)| w * (r / largest).powi(2))
+            .sum::<f64>()
+            / weight_sum;
+        largest * mean.sqrt() / scale
+    };
+    if !rms.is_finite() {
+        return Err(Error::Overflow {
+            argument: "RMS residual",
+        });
+    }
+    Ok(rms)
+}
+
+/// `align_vectors` with `weights[primary]` infinite (scipy's semantics): the
+/// shortest arc turning `a[primary]` onto `b[primary]`, then the rotation
+/// about `b[primary]` that best aligns the other pairs (weighted least
+/// squares in the plane perpendicular to it, a closed-form angle), composed.
+/// This is the limit of the ordinary fit as that weight grows. The primary
+/// pair is aligned exactly in direction and left out of the RMS (which is
+/// over the other pairs, 0 when there are none or all their weights are 0).
+fn align_with_primary(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    weights: &[f64],
+    primary: usize,
+) -> Result<Alignment, Error> {
+    if weights.len() != a.len() {
+        return Err(Error::UnequalCounts {
+            first: "weights",
+            first_count: weights.len(),
+            second: "a",
+            second_count: a.len(),
+        });
+    }
+    for (i, value) in weights.iter().enumerate() {
+        if i == primary {
+            continue;
+        }
+        finite(|| format!("weights[{i}]"), *value)?;
+        if *value < 0.0 {
+            return Err(Error::OutOfRange {
+                argument: format!("weights[{i}]"),
+                value: *value,
+                min: 0.0,
+                max: f64::INFINITY,
+            });
+        }
+    }
+    for (argument, v) in [("a", a[primary]), ("b", b[primary])] {
+        if v.iter().all(|x| *x == 0.0) {
+            return Err(Error::ZeroLength { argument }.at_index(primary));
+        }
+    }
+    let first = Rotation::between(a[primary], b[primary])?;
+    // The others, each scaled by one power of two per side (the angle below
+    // does not depend on a positive scale of all a or all b) so that the
+    // products cannot overflow.
+    let others: Vec<usize> = (0..a.len()).filter(|i| *i != primary).collect();
+    let largest = |v: &[[f64; 3]]| {
+        others
+            .iter()
+            .flat_map(|i| v[*i])
+            .fold(0.0_f64, |m, x| m.max(x.abs()))
+    };
+    let (la, lb) = (largest(a), largest(b));
+    let unit = norm::normalize(b[primary].map(|x| x * power_of_two_scale(b[primary])))
+        .ok_or(Error::ZeroLength { argument: "b" })?;
+    let largest_weight = others.iter().fold(0.0_f64, |m, i| m.max(weights[*i]));
+    let (mut sin_sum, mut cos_sum) = (0.0, 0.0);
+    if la > 0.0 && lb > 0.0 && largest_weight > 0.0 {
+        let (sa, sb) = (power_of_two_scale([la, 0.0, 0.0]), power_of_two_scale([lb, 0.0, 0.0]));
+        for &i in &others {
+            let w = weights[i] / largest_weight;
+            let c = first.apply(a[i].map(|x| x * sa))?;
+            let t = b[i].map(|x| x * sb);
+            // The angle φ about `unit` turning c's projection onto t's:
+            // sin ∝ (c × t)·n, cos ∝ c·t − (c·n)(t·n).
+            sin_sum += w * dot(cross(c, t), unit);
+            cos_sum += w * (dot(c, t) - dot(c, unit) * dot(t, unit));
+        }
+    }
+    // atan2(0, 0) = 0: no information about the twist keeps the shortest arc.
+    let phi = sin_sum.atan2(cos_sum);
+    let rotation = Rotation::from_axis_angle(unit, phi)?.compose(&first);
+    let rms = if largest_weight == 0.0 {
+        0.0
+    } else {
+        let oa: Vec<[f64; 3]> = others.iter().map(|i| a[*i]).collect();
+        let ob: Vec<[f64; 3]> = others.iter().map(|i| b[*i]).collect();
+        let normalized: Vec<f64> = others.iter().map(|i| weights[*i] / largest_weight).collect();
+        let sum = normalized.iter().sum();
+        weighted_rms(&rotation, &oa, &ob, &normalized, sum)?
+    };
+    Ok(Alignment { rotation, rms })
 }

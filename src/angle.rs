@@ -45,6 +45,42 @@ impl AngleUnit {
         }
     }
 
+    /// Converts a rotation vector in this unit to radians. In degrees its
+    /// length is first reduced exactly modulo 360 (like [`to_radians`](Self::to_radians)
+    /// does for an angle) and the direction kept, so a long vector loses no
+    /// accuracy: (0, 0, 1e20)° is 280° (−80°) about z, (0, 0, 720000.5)° is
+    /// exactly 0.5°. The reduced length lies in (−180°, 180°] (a negative one
+    /// turns the other way about the same direction). Vectors shorter than
+    /// 360°, and non-finite ones (left to the constructor to refuse), are
+    /// converted component by component.
+    ///
+    /// ```
+    /// use rotations::AngleUnit;
+    /// assert_eq!(AngleUnit::Degrees.rotation_vector_to_radians([0.0, 0.0, 720000.5]), [0.0, 0.0, 0.5f64.to_radians()]);
+    /// assert_eq!(AngleUnit::Degrees.rotation_vector_to_radians([0.0, 0.0, 1e20]), [0.0, 0.0, (-80f64).to_radians()]);
+    /// ```
+    pub fn rotation_vector_to_radians(self, vector: [f64; 3]) -> [f64; 3] {
+        match self {
+            AngleUnit::Radians => vector,
+            AngleUnit::Degrees => {
+                let length = if vector.iter().all(|v| v.is_finite()) {
+                    crate::norm::norm(&vector)
+                } else {
+                    f64::NAN
+                };
+                if !(length.is_finite() && length >= 360.0) {
+                    return vector.map(f64::to_radians);
+                }
+                // `%` and the turn subtracted are exact; the result in
+                // (−180°, 180°] is the shortest angle to convert (its radians
+                // rounded the least); v / length is the unit direction to an ulp.
+                let reduced = length % 360.0;
+                let reduced = if reduced > 180.0 { reduced - 360.0 } else { reduced };
+                vector.map(|v| (v / length * reduced).to_radians())
+            }
+        }
+    }
+
     /// Converts an angle in radians to this unit.
     pub fn from_radians(self, angle: f64) -> f64 {
         match self {

@@ -217,6 +217,24 @@ pub enum Error {
         /// wasm32's address space is still reported with its size).
         bytes: u64,
     },
+    // Issue 13, angular velocities, alignVectors and the fixes (branch `samples`).
+    /// A matrix so large that `R Rᵀ` overflows: far from every rotation.
+    FarFromRotation {
+        /// Its largest absolute entry (a rotation's are at most 1).
+        largest: f64,
+    },
+    /// Two or more infinite weights (only one pair can be aligned exactly).
+    TooManyInfiniteWeights {
+        /// The first infinite weight's index.
+        first: usize,
+        /// The second's.
+        second: usize,
+    },
+    /// Fewer than two orientation samples (a velocity needs a step).
+    TooFewSamples {
+        /// How many samples were given.
+        count: usize,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -246,7 +264,9 @@ impl Error {
             | Error::OutOfRange { .. }
             | Error::Undefined { .. }
             | Error::NotWholeNumber { .. }
-            | Error::OutOfMemory { .. } => ErrorClass::Range,
+            | Error::OutOfMemory { .. }
+            | Error::FarFromRotation { .. }
+            | Error::TooManyInfiniteWeights { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -259,7 +279,8 @@ impl Error {
             | Error::WrongType { .. }
             | Error::TooFewKeys { .. }
             | Error::Empty { .. }
-            | Error::Unreadable { .. } => ErrorClass::Type,
+            | Error::Unreadable { .. }
+            | Error::TooFewSamples { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -297,6 +318,9 @@ impl Error {
             Error::Unreadable { .. } => "unreadable",
             Error::NotWholeNumber { .. } => "not-whole-number",
             Error::OutOfMemory { .. } => "out-of-memory",
+            Error::FarFromRotation { .. } => "not-orthogonal",
+            Error::TooManyInfiniteWeights { .. } => "too-many-infinite-weights",
+            Error::TooFewSamples { .. } => "too-few-samples",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -376,7 +400,13 @@ impl fmt::Display for Error {
                 "{argument} is beyond the range of a 32-bit float (above 3.4e38); use a Float64Array"
             ),
             Error::BadDeterminant { determinant } => {
-                let kind = if *determinant < 0.0 { "a reflection" } else { "singular" };
+                let kind = if *determinant < 0.0 {
+                    "a reflection"
+                } else if *determinant == 0.0 {
+                    "singular"
+                } else {
+                    "nearly singular: its rows are almost dependent"
+                };
                 write!(
                     f,
                     "not a rotation: det = {} ({kind}); rotations have det = +1",
@@ -474,6 +504,23 @@ impl fmt::Display for Error {
                 f,
                 "{} MB could not be allocated; convert fewer rotations at a time",
                 crate::number_text::fixed(*bytes as f64 / 1e6, 1)
+            ),
+            Error::FarFromRotation { largest } => write!(
+                f,
+                "not orthogonal: an entry is {} (a rotation's entries lie in [-1, 1]), so RRᵀ overflows \
+                 and the matrix is far from every rotation; pass {{ orthonormalize: true }} for the nearest rotation",
+                js_number(*largest)
+            ),
+            Error::TooManyInfiniteWeights { first, second } => write!(
+                f,
+                "weights[{first}] and weights[{second}] are both Infinity; only one pair can be aligned \
+                 exactly, give the other pairs finite weights"
+            ),
+            Error::TooFewSamples { count } => write!(
+                f,
+                "{} {} given; angular velocities need at least 2 samples (one step)",
+                Count(*count, "sample"),
+                if *count == 1 { "is" } else { "are" }
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

@@ -107,7 +107,7 @@ impl Format {
                 Rotation::from_matrix_rounded(&layout.read(&flat), options.matrix, rounding)
             }
             Format::RotationVector => Rotation::from_rotation_vector(
-                [values[0], values[1], values[2]].map(|v| unit.to_radians_unreduced(v)),
+                unit.rotation_vector_to_radians([values[0], values[1], values[2]]),
             ),
             Format::AxisAngle => Rotation::from_axis_angle(
                 [values[0], values[1], values[2]],

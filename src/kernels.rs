@@ -829,7 +829,7 @@ pub(crate) fn compose_loop<T: Element>(
             raw_quaternion(&a[if na == 1 { 0 } else { i }]),
             raw_quaternion(&b[if nb == 1 { 0 } else { i }]),
         );
-        let product = qa * qb;
+        let product = crate::rotation::product(qa, qb);
         let r = if plain_norm(product) {
             Rotation::from_dquat(product).map_err(|e| e.at_index(i))?
         } else {

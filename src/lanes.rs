@@ -206,14 +206,19 @@ pub(crate) struct Quat<R> {
 }
 
 impl<R: Real> Quat<R> {
-    /// `self · other` (Hamilton).
+    /// `self · other` (Hamilton). Each vector component is grouped as
+    /// `(w·v' + v·w') + (cross term)` and the scalar as `w·w' − (v·v')`: for
+    /// `other` the conjugate of `self` (or `self` the conjugate of `other`)
+    /// both groups cancel exactly, so `q · q⁻¹` has a vector part of exactly 0
+    /// (and renormalises to exactly the identity). The same operations as
+    /// glam's product, regrouped: no slower.
     #[inline(always)]
     pub(crate) fn mul(self, o: Quat<R>) -> Quat<R> {
         Quat {
-            w: self.w * o.w - self.x * o.x - self.y * o.y - self.z * o.z,
-            x: self.w * o.x + self.x * o.w + self.y * o.z - self.z * o.y,
-            y: self.w * o.y - self.x * o.z + self.y * o.w + self.z * o.x,
-            z: self.w * o.z + self.x * o.y - self.y * o.x + self.z * o.w,
+            w: self.w * o.w - (self.x * o.x + self.y * o.y + self.z * o.z),
+            x: (self.w * o.x + self.x * o.w) + (self.y * o.z - self.z * o.y),
+            y: (self.w * o.y + self.y * o.w) + (self.z * o.x - self.x * o.z),
+            z: (self.w * o.z + self.z * o.w) + (self.x * o.y - self.y * o.x),
         }
     }
 

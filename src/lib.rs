@@ -34,6 +34,7 @@
 mod align;
 mod allocation;
 mod angle;
+mod angular_velocity;
 mod axis_angle;
 pub mod batch;
 mod eigen;
@@ -57,6 +58,7 @@ mod weights;
 
 pub use align::Alignment;
 pub use angle::AngleUnit;
+pub use angular_velocity::{angular_velocities, VelocityFrame};
 pub use axis_angle::AxisAngle;
 pub use error::{Error, ErrorClass};
 pub use euler::{Axis, EulerAngles, EulerKind, EulerSequence, GIMBAL_LOCK_TOLERANCE};

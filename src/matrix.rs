@@ -479,18 +479,35 @@ impl Rotation {
     fn from_unusual_matrix(m: &Matrix3, options: MatrixOptions) -> Result<Rotation, Error> {
         let tolerance = check_tolerance(options.tolerance)?;
         let check = check_matrix(m)?;
-        // The sign of the determinant is scale-free; decide on a scaled copy so
-        // that huge or tiny matrices neither overflow nor underflow.
-        let scale = max_abs(m);
-        let scaled_determinant = if scale > 0.0 {
-            determinant(&m.map(|row| row.map(|v| v / scale)))
-        } else {
-            0.0
-        };
+        // The sign of the determinant is scale-free; decide on a copy whose
+        // rows are each scaled by their largest entry (positive factors), so
+        // that huge or tiny matrices neither overflow nor underflow and one
+        // huge entry does not flush the other rows to zero.
+        let scaled_determinant = determinant(&m.map(|row| {
+            let largest = row.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+            if largest > 0.0 {
+                row.map(|v| v / largest)
+            } else {
+                row
+            }
+        }));
         if scaled_determinant.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return Err(Error::BadDeterminant {
                 determinant: check.determinant,
             });
+        }
+        let scale = max_abs(m);
+        if !check.orthogonality_error.is_finite() {
+            // R Rᵀ overflowed: entries near 1e154 and above. The nearest
+            // rotation does not depend on a positive scale: fit m / scale.
+            if !options.orthonormalize {
+                return Err(Error::FarFromRotation { largest: scale });
+            }
+            let scaled = m.map(|row| row.map(|v| v / scale));
+            let error = check_matrix(&scaled)?.orthogonality_error;
+            return Ok(Rotation::from_unit(quaternion_of_nearest_rotation(
+                &scaled, error,
+            )));
         }
         if check.orthogonality_error > tolerance && !options.orthonormalize {
             return Err(Error::NotOrthogonal {

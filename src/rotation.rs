@@ -324,7 +324,7 @@ impl Rotation {
     /// ```
     pub fn compose(&self, other: &Rotation) -> Rotation {
         Rotation {
-            quaternion: renormalize(self.quaternion * other.quaternion),
+            quaternion: renormalize(product(self.quaternion, other.quaternion)),
         }
     }
 
@@ -502,6 +502,27 @@ pub(crate) fn rotate_lanes<R: Real>(q: Quat<R>, v: [R; 3]) -> [R; 3] {
     let uv = cross(u, v);
     let uuv = cross(u, uv);
     [0, 1, 2].map(|k| v[k] + (uv[k] * q.w + uuv[k]) * s)
+}
+
+/// `a · b` (Hamilton) with the grouping of [`Quat::mul`]: `q · q⁻¹` and
+/// `q⁻¹ · q` have a vector part of exactly 0. Every product of rotations in
+/// the crate (compose, difference, the batch kernels, the JS layer's copy in
+/// `js/src/formulas.ts`) uses this grouping, so their bits agree.
+#[inline(always)]
+pub(crate) fn product(a: DQuat, b: DQuat) -> DQuat {
+    let p = Quat {
+        w: a.w,
+        x: a.x,
+        y: a.y,
+        z: a.z,
+    }
+    .mul(Quat {
+        w: b.w,
+        x: b.x,
+        y: b.y,
+        z: b.z,
+    });
+    DQuat::from_xyzw(p.x, p.y, p.z, p.w)
 }
 
 /// Restores unit norm after a product (rounding drift only, never zero).

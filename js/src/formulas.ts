@@ -161,17 +161,19 @@ export function fromQuaternion(q: number[]): boolean {
 }
 
 /**
- * `a · b` (glam's product, renormalised, canonical), with a's vector part
+ * `a · b` (the core's `product`, renormalised, canonical), with a's vector part
  * times `sign` first: 1 for compose, −1 (the conjugate: exact) for difference.
  */
 function product(a: number[], b: number[], sign: number): number[] | null {
   const ax = a[0]! * sign, ay = a[1]! * sign, az = a[2]! * sign, aw = a[3]!;
   const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
   const q = quaternion();
-  q[0] = aw * bx + ax * bw + ay * bz - az * by;
-  q[1] = aw * by - ax * bz + ay * bw + az * bx;
-  q[2] = aw * bz + ax * by - ay * bx + az * bw;
-  q[3] = aw * bw - ax * bx - ay * by - az * bz;
+  // The core's grouping (`Quat::mul`, src/lanes.rs): (w·v' + v·w') + cross, and
+  // w·w' − v·v', so that a · a⁻¹ has a vector part of exactly 0.
+  q[0] = aw * bx + ax * bw + (ay * bz - az * by);
+  q[1] = aw * by + ay * bw + (az * bx - ax * bz);
+  q[2] = aw * bz + az * bw + (ax * by - ay * bx);
+  q[3] = aw * bw - (ax * bx + ay * by + az * bz);
   return finish(q, true) ? q : null;
 }
 

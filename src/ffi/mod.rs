@@ -18,3 +18,4 @@ pub mod numbers;
 pub mod rotation;
 pub mod scratch;
 pub mod status;
+pub mod velocities;

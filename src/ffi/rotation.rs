@@ -81,9 +81,8 @@ pub fn rotation_from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: u32
 /// From a rotation vector (axis × angle).
 #[wasm_bindgen]
 pub fn rotation_from_rotation_vector(x: f64, y: f64, z: f64, degrees: u32) -> u32 {
-    let unit = unit(degrees);
     put_result(Rotation::from_rotation_vector(
-        [x, y, z].map(|c| unit.to_radians_unreduced(c)),
+        unit(degrees).rotation_vector_to_radians([x, y, z]),
     ))
 }
 
