@@ -1,6 +1,6 @@
 //! Accuracy of `angular_velocities` against the committed high-precision
 //! fixture (`tests/fixtures/angular_velocity.json`, written by
-//! `scripts/generate_velocity_fixture.py` with mpmath at 40 digits from the
+//! `scripts/generate_angular_velocity_fixture.py` with mpmath at 40 digits from the
 //! samples' floats exactly as given): random steps, steps of 1e-12 rad,
 //! steps π − 1e-3 … π − 1e-12, samples with flipped signs and samples of
 //! norm 1e-150 … 1e150. The error of each interval is the relative error of

@@ -12,6 +12,8 @@ export {
 export { WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto } from "./wasm-array.js";
 export type { ArrayOf } from "./wasm-array.js";
 export { alignVectors, randomQuaternions } from "./fitting.js";
+export { angularVelocities } from "./velocities.js";
+export type { VelocityFrame, AngularVelocityOptions } from "./velocities.js";
 export type { RotationsErrorFields } from "./errors.js";
 export type {
   Vec3,

@@ -40,10 +40,16 @@ function weightsOf(fn: string, weights: unknown): Float64Array | undefined {
  * The rotation `R` that best maps vectors `a[i]` onto `b[i]`: `min Σ wᵢ |bᵢ − R aᵢ|²`
  * (Wahba / Kabsch, Davenport's q-method; always a proper rotation), and its weighted
  * RMS residual. Vectors as `[x, y, z]` arrays, `{x, y, z}` objects or flat numbers;
- * `weights` default to 1.
+ * `weights` (finite, non-negative) default to 1. A single pair gives the shortest-arc
+ * rotation between its directions. One weight may be `Infinity` (scipy's
+ * `align_vectors`): that pair is aligned exactly and the rotation about it is fitted
+ * to the other pairs; `rms` is then over the other pairs. Two infinite weights are a
+ * `RangeError`.
  *
  * @example
  * const { rotation, rms } = alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]); // 90° about z, rms 0
+ * // the first pair exactly (x onto y), the second as well as the first allows
+ * alignVectors([[1, 0, 0], [0, 0, 1]], [[0, 1, 0], [1, 0, 1]], [Infinity, 1]).rotation.apply([1, 0, 0]); // [0, 1, 0]
  */
 export function alignVectors(
   a: readonly Vec3Like[] | ArrayLike<number>,
@@ -56,7 +62,8 @@ export function alignVectors(
    */
   rotation: Rotation;
   /**
-   * The weighted RMS residual `√(Σ wᵢ |bᵢ − R aᵢ|² / Σ wᵢ)`, 0 for an exact fit.
+   * The weighted RMS residual `√(Σ wᵢ |bᵢ − R aᵢ|² / Σ wᵢ)`, 0 for an exact fit (with one
+   * infinite weight: over the other pairs, 0 when there are none).
    * @example alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]).rms; // 0 (to rounding)
    */
   rms: number;

@@ -14,7 +14,7 @@ Categories: "random" (steps up to 3 rad), "tiny_steps" (1e-12 rad and 1e-9),
 "near_half_turn" (π − 1e-3 … π − 1e-12), "sign_flips" (samples negated at
 random), "unnormalised" (samples scaled by 1e-150 … 1e150 and off unit norm).
 
-Run: /work/main/bench/.venv/bin/python scripts/generate_velocity_fixture.py
+Run: /work/main/bench/.venv/bin/python scripts/generate_angular_velocity_fixture.py
 """
 
 from __future__ import annotations
@@ -114,7 +114,7 @@ def main(argv=None):
                         lo.append(l)
                 cases.append({"category": category, "frame": frame, "quaternions": flat, "times": times,
                               "hi": hi, "lo": lo})
-    header = {"generator": "scripts/generate_velocity_fixture.py", "digits": mp.dps, "seed": SEED}
+    header = {"generator": "scripts/generate_angular_velocity_fixture.py", "digits": mp.dps, "seed": SEED}
     text = json.dumps(header)[:-1] + ', "cases": [\n' + ",\n".join(json.dumps(c, allow_nan=False) for c in cases) + "\n]}\n"
     args.output.write_text(text, encoding="utf-8")
     assert json.loads(args.output.read_text(encoding="utf-8"))["cases"] == cases
