@@ -314,9 +314,14 @@ fn align_with_primary(
             cos_sum += w * (dot(c, t) - dot(c, unit) * dot(t, unit));
         }
     }
-    // atan2(0, 0) = 0: no information about the twist keeps the shortest arc.
+    // atan2(0, 0) = 0: no information about the twist keeps the shortest arc
+    // (exactly: not composed with an identity, which would round it again).
     let phi = sin_sum.atan2(cos_sum);
-    let rotation = Rotation::from_axis_angle(unit, phi)?.compose(&first);
+    let rotation = if phi == 0.0 {
+        first
+    } else {
+        Rotation::from_axis_angle(unit, phi)?.compose(&first)
+    };
     let rms = if largest_weight == 0.0 {
         0.0
     } else {

@@ -145,3 +145,24 @@ fn random_quaternions_and_random_share_one_stream() {
         "not-whole-number"
     );
 }
+
+/// Issue 13: one infinite weight aligns its pair exactly, the rest fitted
+/// about it; two are refused.
+#[wasm_bindgen_test]
+fn an_infinite_weight_aligns_its_pair_exactly() {
+    let a = [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    let b = [[0.0, 2.0, 0.0], [1.0, 0.0, 1.0]];
+    let w = [f64::INFINITY, 1.0];
+    done(rotation_align_vectors(a.as_flattened(), b.as_flattened(), &w, 1));
+    let fit = Rotation::align_vectors(&a, &b, Some(&w)).unwrap();
+    let s = scratch_n(5);
+    assert_eq!(s[..4], xyzw(&fit.rotation));
+    assert_eq!(s[4], fit.rms);
+    close(&fit.rotation.apply([1.0, 0.0, 0.0]).unwrap(), &[0.0, 1.0, 0.0], 3e-16);
+    range_error(
+        rotation_align_vectors(a.as_flattened(), b.as_flattened(), &[f64::INFINITY; 2], 1),
+        "weights[0] and weights[1] are both Infinity; only one pair can be aligned exactly, \
+         give the other pairs finite weights",
+        "too-many-infinite-weights",
+    );
+}

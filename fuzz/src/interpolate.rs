@@ -1,8 +1,10 @@
-//! Keyframes and fitting: `KeyframeSlerp`, `RotationSpline`, `Rotation::mean`
-//! and `Rotation::align_vectors`, with oracles for which inputs are valid,
-//! exactness at the keys, and optimality of the mean and of the fit.
+//! Keyframes and fitting: `KeyframeSlerp`, `RotationSpline`, `Rotation::mean`,
+//! `Rotation::align_vectors` (infinite weights included) and
+//! `angular_velocities`, with oracles for which inputs are valid, exactness
+//! at the keys, optimality of the mean and of the fit, and steps that
+//! reproduce the samples.
 
-use rotations::{KeyframeSlerp, QuaternionOrder, Rotation, RotationSpline};
+use rotations::{angular_velocities, KeyframeSlerp, QuaternionOrder, Rotation, RotationSpline, VelocityFrame};
 
 use crate::check::*;
 use crate::Input;
@@ -65,11 +67,13 @@ pub fn run(data: &[u8]) {
     let times = times(&mut input, n);
     let keys: Vec<Rotation> = (0..count).map(|_| rotation(&mut input)).collect();
     let t = input.number();
-    match op % 4 {
-        0 => keyframe_slerp(times, keys, t),
-        1 => spline(times, keys, t),
-        2 => mean(&keys, &mut input),
-        _ => align(&mut input, n),
+    // (op % 8 == 7 was `align` before issue 13; the other ops keep their meaning.)
+    match op % 8 {
+        0 | 4 => keyframe_slerp(times, keys, t),
+        1 | 5 => spline(times, keys, t),
+        2 | 6 => mean(&keys, &mut input),
+        3 => align(&mut input, n),
+        _ => velocities(&mut input, times, count),
     }
 }
 
@@ -289,12 +293,23 @@ fn align(input: &mut Input, n: usize) {
         })
         .collect();
     let weights: Option<Vec<f64>> = if input.bool() {
-        Some((0..n).map(|_| f64::from(input.byte())).collect())
+        // Byte 255 is an infinite weight (issue 13: that pair aligned exactly).
+        Some(
+            (0..n)
+                .map(|_| match input.byte() {
+                    255 => f64::INFINITY,
+                    w => f64::from(w),
+                })
+                .collect(),
+        )
     } else {
         None
     };
     let finite = a.iter().chain(&b).all(|v| all_finite(v));
     let result = Rotation::align_vectors(&a, &b, weights.as_deref());
+    if let Some(w) = weights.as_ref().filter(|w| w.contains(&f64::INFINITY)) {
+        return align_primary(&a, &b, w, result);
+    }
     let must_fail = a.len() != b.len() || a.is_empty() || !finite;
     match result {
         Ok(fit) => {
@@ -348,6 +363,104 @@ fn align(input: &mut Input, n: usize) {
                 && weights.as_ref().is_none_or(|w| w[0] > 0.0)
             {
                 panic!("align_vectors refused one valid pair {a:?} → {b:?}: {e}");
+            }
+        }
+    }
+}
+
+/// `align_vectors` with an infinite weight: exactly one may be infinite, and
+/// that pair is then aligned exactly in direction (the others fitted about it).
+fn align_primary(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    w: &[f64],
+    result: Result<rotations::Alignment, rotations::Error>,
+) {
+    let infinite: Vec<usize> = (0..w.len()).filter(|i| w[*i] == f64::INFINITY).collect();
+    let valid = a.len() == b.len()
+        && !a.is_empty()
+        && a.iter().chain(b).all(|v| all_finite(v))
+        && infinite.len() == 1
+        && unit(a[infinite[0]]).is_some()
+        && unit(b[infinite[0]]).is_some();
+    match result {
+        Ok(fit) => {
+            assert!(valid, "align_vectors accepted weights {w:?}: {a:?} → {b:?}");
+            check_unit(&fit.rotation, "align_vectors (infinite weight)");
+            assert!(fit.rms.is_finite() && fit.rms >= 0.0, "align_vectors rms {}", fit.rms);
+            let p = infinite[0];
+            let turned = unit(fit.rotation.apply(a[p]).unwrap()).unwrap();
+            let target = unit(b[p]).unwrap();
+            let miss = (0..3).map(|k| (turned[k] - target[k]).abs()).fold(0.0, f64::max);
+            assert!(miss < 1e-14, "the primary pair {p} is missed by {miss:e}: {a:?} → {b:?}, {w:?}");
+        }
+        Err(e) => {
+            check_error(&e);
+            if valid {
+                // Only an RMS too large for a float may fail a valid call.
+                assert_eq!(e.code(), "overflow", "align_vectors refused {a:?} → {b:?}, {w:?}: {e}");
+            }
+            if infinite.len() > 1 && a.len() == b.len() && a.iter().chain(b).all(|v| all_finite(v)) {
+                assert!(
+                    e.code() == "too-many-infinite-weights" || e.code() == "length-mismatch",
+                    "{e}"
+                );
+            }
+        }
+    }
+}
+
+/// `angular_velocities` over fuzzed samples and times, both frames: which
+/// inputs are refused, and each velocity times its duration is a step of at
+/// most half a turn that carries its sample onto the next.
+fn velocities(input: &mut Input, times: Vec<f64>, count: usize) {
+    let quaternions: Vec<[f64; 4]> = (0..count)
+        .map(|_| {
+            let q: [f64; 4] = input.numbers();
+            if input.bool() {
+                q
+            } else {
+                // A proper sample, maybe negated.
+                let r = rotation(input).to_quaternion_array(QuaternionOrder::Xyzw);
+                if input.bool() { r.map(|c| -c) } else { r }
+            }
+        })
+        .collect();
+    let frame = if input.bool() { VelocityFrame::Body } else { VelocityFrame::World };
+    let valid = valid_keys(&times, quaternions.len())
+        && quaternions.iter().all(|q| all_finite(q) && unit(*q).is_some());
+    match angular_velocities(&quaternions, &times, frame) {
+        Ok(v) => {
+            assert!(valid, "angular_velocities accepted {quaternions:?} at {times:?}");
+            assert_eq!(v.len(), times.len() - 1);
+            for (i, w) in v.iter().enumerate() {
+                assert!(all_finite(w), "angular velocity {w:?}");
+                let dt = times[i + 1] - times[i];
+                let step = w.map(|c| c * dt);
+                if !all_finite(&step) || !(1e-3..=1e3).contains(&dt) {
+                    continue;
+                }
+                let angle = norm(&step);
+                assert!(angle <= std::f64::consts::PI * (1.0 + 1e-15), "step of {angle} rad");
+                let (Some(p), Some(q)) = (unit(quaternions[i]), unit(quaternions[i + 1])) else {
+                    unreachable!()
+                };
+                let as_rotation = |q: [f64; 4]| Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw).unwrap();
+                let (p, q) = (as_rotation(p), as_rotation(q));
+                let d = Rotation::from_rotation_vector(step).unwrap();
+                let next = match frame {
+                    VelocityFrame::World => d.compose(&p),
+                    VelocityFrame::Body => p.compose(&d),
+                };
+                let miss = angle_between(&next, &q);
+                assert!(miss < 1e-12, "step {i} misses the next sample by {miss:e}");
+            }
+        }
+        Err(e) => {
+            check_error(&e);
+            if valid {
+                // Only a duration or a velocity too large for a float may fail.
+                assert_eq!(e.code(), "overflow", "angular_velocities refused {quaternions:?} at {times:?}: {e}");
             }
         }
     }
