@@ -129,6 +129,14 @@ impl Rotation {
     /// let b = a.map(|v| truth.apply(v).unwrap());
     /// let fit = Rotation::align_vectors(&a, &b, None)?;
     /// assert!(fit.rotation.angle_to(&truth) < 1e-15 && fit.rms < 1e-15);
+    /// // x onto y exactly (a primary pair), z turned about y as near (1, 0, 1) as it can go.
+    /// let primary = Rotation::align_vectors(
+    ///     &[[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]],
+    ///     &[[0.0, 1.0, 0.0], [1.0, 0.0, 1.0]],
+    ///     Some(&[f64::INFINITY, 1.0]),
+    /// )?;
+    /// let x = primary.rotation.apply([1.0, 0.0, 0.0])?;
+    /// assert!(x[0].abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15);
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn align_vectors(

@@ -5,7 +5,8 @@
 //! steps π − 1e-3 … π − 1e-12, samples with flipped signs and samples of
 //! norm 1e-150 … 1e150. The error of each interval is the relative error of
 //! the velocity vector, `|ω − ω_true| / |ω_true|`, within 4ε; `--nocapture`
-//! prints the worst per category and frame.
+//! prints the worst per category and frame, with the worst error of the step
+//! itself in radians, `|ω − ω_true| · (t_{i+1} − t_i)` (budget 2e-15 rad).
 #![cfg(not(target_arch = "wasm32"))]
 
 mod reference;
@@ -32,12 +33,13 @@ struct Case {
 }
 
 const BUDGET: f64 = 4.0 * f64::EPSILON;
+const STEP_BUDGET: f64 = 2e-15;
 
 #[test]
 fn angular_velocities_match_the_high_precision_reference() {
     let fixture: Fixture = read_fixture("angular_velocity.json");
     assert_eq!(fixture.cases.len(), 400);
-    let mut worst: BTreeMap<(String, String), (f64, usize)> = BTreeMap::new();
+    let mut worst: BTreeMap<(String, String), (f64, usize, f64, usize)> = BTreeMap::new();
     let mut failures = Vec::new();
     for (index, case) in fixture.cases.iter().enumerate() {
         let quaternions: Vec<[f64; 4]> = case
@@ -50,7 +52,8 @@ fn angular_velocities_match_the_high_precision_reference() {
         assert_eq!(velocities.len(), case.times.len() - 1);
         let entry = worst
             .entry((case.category.clone(), case.frame.clone()))
-            .or_insert((0.0, 0));
+            .or_insert((0.0, 0, 0.0, 0));
+        entry.3 += velocities.len();
         for (i, v) in velocities.iter().enumerate() {
             let difference: f64 = (0..3)
                 .map(|k| ((v[k] - case.hi[3 * i + k]) - case.lo[3 * i + k]).powi(2))
@@ -59,9 +62,12 @@ fn angular_velocities_match_the_high_precision_reference() {
             let length: f64 = (0..3).map(|k| case.hi[3 * i + k].powi(2)).sum::<f64>().sqrt();
             let error = difference / length;
             if error > entry.0 {
-                *entry = (error, index);
+                (entry.0, entry.1) = (error, index);
             }
-            if error > BUDGET {
+            // The step's error in radians (the duration as the fixture has it: exact).
+            let step_error = difference * (case.times[i + 1] - case.times[i]);
+            entry.2 = entry.2.max(step_error);
+            if error > BUDGET || step_error > STEP_BUDGET {
                 failures.push(format!(
                     "case {index} ({}, {}) interval {i}: relative error {error:e}, {v:?} vs {:?}",
                     case.category,
@@ -71,9 +77,10 @@ fn angular_velocities_match_the_high_precision_reference() {
             }
         }
     }
-    for ((category, frame), (error, index)) in &worst {
+    for ((category, frame), (error, index, step_error, intervals)) in &worst {
         println!(
-            "{category:>15} {frame:>5}: worst relative error {error:.2e} ({:.2} ε, case {index})",
+            "{category:>15} {frame:>5}: {intervals} intervals, worst relative error {error:.2e} ({:.2} ε, case {index}), \
+             worst step error {step_error:.1e} rad",
             error / f64::EPSILON
         );
     }

@@ -495,6 +495,13 @@ fn every_error_has_a_stable_code() {
             "not-whole-number",
         ),
         (Error::OutOfMemory { bytes: 1 << 33 }, "out-of-memory"),
+        // Issue 13 (samples).
+        (Error::FarFromRotation { largest: 1e308 }, "not-orthogonal"),
+        (
+            Error::TooManyInfiniteWeights { first: 0, second: 2 },
+            "too-many-infinite-weights",
+        ),
+        (Error::TooFewSamples { count: 1 }, "too-few-samples"),
     ];
     for (error, code) in cases {
         assert_eq!(error.code(), code, "{error}");

@@ -469,3 +469,17 @@ test("views of wasm memory (a WasmArray's array) as input and out; wasm memory d
     for (const a of [input, other, matrices, four, three, vectors]) a.free();
   }
 });
+
+test("issue 13: batch rotation vectors in degrees are reduced exactly", () => {
+  const out = convert(new Float64Array([0, 0, 1e20, 720000.5, 0, 0]), "rotation-vector", "rotation-vector", { degrees: true });
+  assert.ok(Math.abs(out[2] + 80) < 1e-13, `${out}`);
+  assert.equal(out[3], 0.5);
+  const q = convert(new Float64Array([0, 0, 1e20]), "rotation-vector", "quaternion", { degrees: true });
+  assert.deepEqual([...q], Rotation.fromRotationVector([0, 0, 1e20], { degrees: true }).toQuaternionArray());
+  // compose with the inverse: exactly the identity in the batch kernels too
+  const a = Rotation.fromRotationVector([0.1, 0.2, 0.3]);
+  const many = new Float64Array(Array.from({ length: 9 }, () => a.toQuaternionArray()).flat());
+  const inverses = new Float64Array(Array.from({ length: 9 }, () => a.inverse().toQuaternionArray()).flat());
+  const product = composeQuaternions(many, inverses);
+  for (let i = 0; i < 9; i++) assert.deepEqual([...product.subarray(4 * i, 4 * i + 4)], [0, 0, 0, 1]);
+});

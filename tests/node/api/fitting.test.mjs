@@ -63,3 +63,24 @@ test("randomQuaternions: seeded like Rotation.random, unit, canonical", () => {
   );
   typeError(() => randomQuaternions("3", 1), "randomQuaternions: count must be a number, got a string");
 });
+
+test("issue 13: alignVectors with one pair is the shortest arc; an infinite weight aligns its pair exactly", () => {
+  const arc = Rotation.between([1, 2, 3], [-2, 0.5, 1]);
+  const one = alignVectors([[1, 2, 3]], [[-2, 0.5, 1]]);
+  assert.deepEqual(one.rotation.toQuaternionArray(), arc.toQuaternionArray());
+  assert.deepEqual(alignVectors([[1, 2, 3]], [[-2, 0.5, 1]], [Infinity]).rotation.toQuaternionArray(), arc.toQuaternionArray());
+  // x onto y exactly, then z turned about y towards (1, 0, 1): 45°
+  const fit = alignVectors([[1, 0, 0], [0, 0, 1]], [[0, 2, 0], [1, 0, 1]], [Infinity, 1]);
+  close(fit.rotation.apply([1, 0, 0]), [0, 1, 0], 3e-16);
+  close(fit.rotation.apply([0, 0, 1]), [Math.SQRT1_2, 0, Math.SQRT1_2], 3e-16);
+  assert.ok(Math.abs(fit.rms - (Math.SQRT2 - 1)) < 1e-15);
+  const e = rangeError(
+    () => alignVectors([[1, 0, 0], [0, 0, 1]], [[0, 2, 0], [1, 0, 1]], [Infinity, Infinity]),
+    "alignVectors: weights[0] and weights[1] are both Infinity; only one pair can be aligned exactly, give the other pairs finite weights",
+  );
+  assert.equal(e.code, "too-many-infinite-weights");
+  rangeError(
+    () => alignVectors([[1, 0, 0], [0, 0, 1]], [[0, 2, 0], [1, 0, 1]], [Infinity, NaN]),
+    "alignVectors: weights[1] is NaN; every number must be finite",
+  );
+});

@@ -341,3 +341,19 @@ test("the Rotation methods give the core's bits (formula or core, the caller can
     assert.deepEqual(a.toEuler(s), { sequence: s, angles: e.slice(0, 3), gimbalLock: e[3] === 1, lockDistance: e[4] });
   }
 });
+
+test("issue 13: a · a⁻¹ is exactly the identity, in the formulas and in the core alike", () => {
+  const identity = [0, 0, 0, 1];
+  for (let i = 0; i < 2000; i++) {
+    const a = held(...randomUnit());
+    const qa = doubles(a);
+    const inverse = F.inverse(qa);
+    assert.deepEqual([...F.difference(qa, qa)], identity);
+    assert.deepEqual([...F.compose(qa, inverse)], identity);
+    assert.deepEqual([...F.compose(inverse, qa)], identity);
+    assert.deepEqual(core.difference(a, a), identity);
+    assert.deepEqual(core.compose(a, core.inverse(a)), identity);
+    checkPair(a, a);
+    checkPair(a, core.inverse(a));
+  }
+});

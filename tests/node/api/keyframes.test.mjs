@@ -99,3 +99,13 @@ test("free() releases a track; a freed track is refused; freeing twice does noth
   );
   typeError(() => Slerp.prototype.at.call(spline, 0.5), "Slerp.at: called on a RotationSpline, not on a Slerp");
 });
+
+test("issue 13: a spline through equal keys does not move (angular velocity exactly 0)", () => {
+  const a = rv([0.3, -1.2, 0.7]);
+  const spline = new RotationSpline([0, 1, 2.5, 3], [a, a, a, a]);
+  for (const t of [0, 0.25, 1, 1.7, 3]) {
+    assert.deepEqual(spline.angularVelocity(t), [0, 0, 0]);
+    assert.deepEqual(spline.angularAcceleration(t), [0, 0, 0]);
+    assert.equal(spline.at(t).angleTo(a), 0);
+  }
+});

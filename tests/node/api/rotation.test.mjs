@@ -198,3 +198,52 @@ test("free() and [Symbol.dispose] are no-ops: the rotation stays usable", () => 
   r[Symbol.dispose]();
   close(vectorOf(r), [0, 0, 0.5], 1e-16);
 });
+
+test("issue 13: a.difference(a) and a.compose(a.inverse()) are exactly the identity", () => {
+  const identity = [0, 0, 0, 1];
+  for (let seed = 1; seed <= 2000; seed++) {
+    const a = Rotation.random(seed);
+    assert.deepEqual(a.difference(a).toQuaternionArray(), identity);
+    assert.deepEqual(a.compose(a.inverse()).toQuaternionArray(), identity);
+    assert.deepEqual(a.inverse().compose(a).toQuaternionArray(), identity);
+    assert.equal(a.angleTo(a), 0);
+  }
+  // The reported case: (0, 2.8e-17, 0, 1) before.
+  const a = Rotation.fromRotationVector([0.1, 0.2, 0.3]);
+  assert.deepEqual(a.difference(a).toQuaternionArray(), identity);
+});
+
+test("issue 13: fromRotationVector in degrees reduces a long angle exactly", () => {
+  // 162.175° before (1e20° converted unreduced); exactly −80° worth.
+  const r = Rotation.fromRotationVector([0, 0, 1e20], { degrees: true });
+  assert.ok(r.angleTo(Rotation.fromAxisAngle([0, 0, 1], -80, { degrees: true })) <= 2.5e-16);
+  assert.ok(Math.abs(r.toRotationVector({ degrees: true })[2] + 80) < 1e-13);
+  // 0.5000000000135° before.
+  const half = Rotation.fromRotationVector([720000.5, 0, 0], { degrees: true });
+  assert.ok(Math.abs(half.toRotationVector({ degrees: true })[0] - 0.5) < 1e-15);
+  assert.deepEqual(half.toQuaternionArray(), Rotation.fromRotationVector([0.5, 0, 0], { degrees: true }).toQuaternionArray());
+  assert.deepEqual(
+    Rotation.fromRotationVector({ x: 0, y: -720000.5, z: 0 }, { degrees: true }).toQuaternionArray(),
+    Rotation.fromRotationVector([0, -0.5, 0], { degrees: true }).toQuaternionArray(),
+  );
+  // length 5e5° = 1389 turns − 40°, about (0.6, 0.8, 0)
+  const long = Rotation.fromRotationVector([3e5, 4e5, 0], { degrees: true });
+  assert.ok(long.angleTo(Rotation.fromAxisAngle([0.6, 0.8, 0], -40, { degrees: true })) <= 4e-16);
+});
+
+test("issue 13: a matrix with an entry of 1e308 is not called singular", () => {
+  const m = [[1e308, 0, 0], [0, 1, 0], [0, 0, 1]];
+  const e = rangeError(
+    () => Rotation.fromMatrix(m),
+    "fromMatrix: not orthogonal: an entry is 1e+308 (a rotation's entries lie in [-1, 1]), so RRᵀ overflows and the matrix is far from every rotation; pass { orthonormalize: true } for the nearest rotation",
+  );
+  assert.equal(e.code, "not-orthogonal");
+  rangeError(
+    () => Rotation.fromMatrix(new Float64Array([1e308, 0, 0, 0, 1, 0, 0, 0, 1])),
+    "fromMatrix: not orthogonal: an entry is 1e+308 (a rotation's entries lie in [-1, 1]), so RRᵀ overflows and the matrix is far from every rotation; pass { orthonormalize: true } for the nearest rotation",
+  );
+  // Its advice works.
+  assert.ok(Rotation.fromMatrix(m, { orthonormalize: true }).angleTo(Rotation.identity()) < 1e-15);
+  // A huge reflection is still a reflection.
+  assert.throws(() => Rotation.fromMatrix([[1e308, 0, 0], [0, 1, 0], [0, 0, -1]]), { name: "RangeError", message: /^fromMatrix: not a rotation: det = .* \(a reflection\)/ });
+});
