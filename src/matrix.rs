@@ -492,9 +492,14 @@ impl Rotation {
             }
         }));
         if scaled_determinant.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-            return Err(Error::BadDeterminant {
-                determinant: check.determinant,
-            });
+            // The determinant itself may overflow to NaN (∞ − ∞): report it
+            // by the sign the scaled copy decided (−∞, or 0 when singular).
+            let determinant = match check.determinant {
+                d if !d.is_nan() => d,
+                _ if scaled_determinant < 0.0 => f64::NEG_INFINITY,
+                _ => 0.0,
+            };
+            return Err(Error::BadDeterminant { determinant });
         }
         let scale = max_abs(m);
         if !check.orthogonality_error.is_finite() {

@@ -152,3 +152,18 @@ fn a_huge_matrix_is_not_called_singular() {
     let m = [[1e100, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     assert!(matches!(Rotation::from_matrix(&m).unwrap_err(), Error::NotOrthogonal { .. }));
 }
+
+/// Huge matrices whose determinant overflows are still named by its sign.
+#[test]
+fn a_huge_singular_or_reflected_matrix_is_named_correctly() {
+    let message = |m: [[f64; 3]; 3]| Rotation::from_matrix(&m).unwrap_err().to_string();
+    let singular = message([[1e308, 1e308, 0.0], [1e308, 1e308, 0.0], [0.0, 0.0, 1e308]]);
+    assert!(singular.ends_with("(singular); rotations have det = +1"), "{singular}");
+    let reflection = message([[1e200, 0.0, 0.0], [0.0, 1e200, 0.0], [0.0, 0.0, -1e200]]);
+    assert!(reflection.ends_with("(a reflection); rotations have det = +1"), "{reflection}");
+    let nan = message([[1e308, 1e308, 1e308], [1e308, -1e308, 0.0], [1e308, 0.0, -1e308]]);
+    assert!(!nan.contains("NaN"), "{nan}");
+    // Not singular and not huge: a nearly singular matrix is named so.
+    let near = message([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-300]]);
+    assert!(near.contains("not orthogonal") || near.contains("nearly singular"), "{near}");
+}
