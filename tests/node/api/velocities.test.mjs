@@ -29,7 +29,7 @@ test("angularVelocities: one velocity per interval, the short way, world or body
   assert.deepEqual(angularVelocities(arrays, [0, 1], { frame: "body" }), angularVelocities([yaw, turned], [0, 1], { frame: "body" }));
   // Sign flips and norms change nothing; equal samples give exactly 0.
   const q = turned.toQuaternionArray();
-  assert.deepEqual(angularVelocities([...q, ...q.map((c) => -1e-200 * c)], [0, 1]), new Float64Array([0, 0, 0]));
+  assert.deepEqual(angularVelocities([...q, ...q.map((c) => -(2 ** -600) * c)], [0, 1]), new Float64Array([0, 0, 0]));
   // The step reproduces the next sample.
   const a = Rotation.random(1), b = Rotation.random(2);
   const v = angularVelocities([a, b], [0, 0.25]);
@@ -61,8 +61,8 @@ test("angularVelocities: bad input gets typed errors", () => {
   typeError(() => angularVelocities([[0, 0, 0, 1], "x"], [0, 1]), `${F}: quaternions[1] must be a Rotation, an object {x, y, z, w} or an array [x, y, z, w], got a string`);
   typeError(() => angularVelocities([{ x: 0, y: 0, z: 0 }, [0, 0, 0, 1]], [0, 1]), `${F}: quaternions[0].w must be a number, got undefined`);
   typeError(() => angularVelocities([[0, 0, 0, 1], [0, 0, 1]], [0, 1]), `${F}: quaternions[1] needs 4 numbers, got 3`);
-  typeError(() => angularVelocities(q, 3), `${F}: times must be a Float64Array or an array of numbers (one time per sample), got 3`);
+  typeError(() => angularVelocities(q, 3), `${F}: times must be a Float64Array or an array of numbers (one time per sample), got the number 3`);
   e = typeError(() => angularVelocities(q, [0, 1, 2], { frame: "space" }), `${F}: frame "space" is not known; use "world" (the default) or "body"`);
-  typeError(() => angularVelocities(q, [0, 1, 2], { frame: 1 }), `${F}: options.frame must be a string, got 1`);
+  typeError(() => angularVelocities(q, [0, 1, 2], { frame: 1 }), `${F}: options.frame must be a string, got the number 1`);
   typeError(() => angularVelocities(q, [0, 1, 2], { fram: "body" }), `${F}: unknown option "fram"; the options here are frame`);
 });
