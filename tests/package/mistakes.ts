@@ -3,7 +3,7 @@
 // resolution and compares its diagnostics with the markers). A marker
 // `// error TSnnnn: text` names the code tsc must report on that line and a
 // part of its message; tsc must report nothing else. Never run.
-import { Rotation, WasmArray, convert, convertInto, composeQuaternions, composeQuaternionsInto, rotateVectors, slerpQuaternions, type Vec3 } from "rotations";
+import { Rotation, WasmArray, angularVelocities, convert, convertInto, composeQuaternions, composeQuaternionsInto, rotateVectors, slerpQuaternions, type Vec3 } from "rotations";
 import { Rotation as InlineRotation } from "rotations/inline";
 
 const q64 = new Float64Array([0, 0, 0, 1]);
@@ -44,6 +44,9 @@ rotateVectors(q32, q32, { into: q32 }); // error TS2353: 'into' does not exist i
 Rotation.fromEuler("ZYX", [90, 0, 0], { degress: true }); // error TS2561: 'degress' does not exist in type 'AngleOptions'. Did you mean to write 'degrees'?
 slerpQuaternions(q64, q64); // error TS2554: Expected 3-4 arguments, but got 2.
 r.compose(q64); // error TS2740: Type 'Float64Array<ArrayBuffer>' is missing the following properties from type 'Rotation'
+angularVelocities(q64, [0, 1], { frame: "space" }); // error TS2322: Type '"space"' is not assignable to type 'VelocityFrame | undefined'
+angularVelocities(q64); // error TS2554: Expected 2-3 arguments, but got 1.
+angularVelocities(q64, [0, 1], { frames: "body" }); // error TS2561: 'frames' does not exist in type 'AngularVelocityOptions'. Did you mean to write 'frame'?
 
 // A Rotation is an immutable value with no public constructor.
 new Rotation(); // error TS2673: Constructor of class 'Rotation' is private

@@ -5,6 +5,9 @@ import init, {
   RotationSpline,
   convert,
   alignVectors,
+  angularVelocities,
+  type VelocityFrame,
+  type AngularVelocityOptions,
   randomQuaternions,
   continuousQuaternions,
   unwrapEulerAngles,
@@ -107,6 +110,19 @@ export async function main(): Promise<number> {
   const extras = m32.length + m64.length + product32.length + either.length + named.length + view.length + view64.length + fromTemplate.length + fromObject[0] + asQuaternion.w + inline.w + inlineBatch.length + code.length;
 
   return extras + w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
+}
+
+// Issue 13 (samples): angular velocities from recorded samples, and an infinite alignVectors weight.
+export function velocities(): number {
+  const r = Rotation.random(1), later = Rotation.random(2);
+  const flat: Float64Array = angularVelocities(new Float64Array([0, 0, 0, 1, 0, 0, 1, 0]), [0, 1]);
+  const frame: VelocityFrame = "body";
+  const options: AngularVelocityOptions = { frame };
+  const body: Float64Array = angularVelocities([r, later], new Float64Array([0, 0.5]), options);
+  const objects = angularVelocities([{ x: 0, y: 0, z: 0, w: 1 }, { x: 0, y: 0, z: 1, w: 0 }], [0, 1], { frame: "world" });
+  const arrays = angularVelocities([[0, 0, 0, 1], [0, 0, 1, 0]], [0, 1]);
+  const fit = alignVectors([[1, 0, 0], [0, 0, 1]], [[0, 1, 0], [1, 0, 1]], [Infinity, 1]);
+  return flat[0]! + body[0]! + objects.length + arrays.length + fit.rms;
 }
 
 // @ts-expect-error: Rotation has no public constructor
