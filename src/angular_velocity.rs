@@ -36,7 +36,15 @@ pub enum VelocityFrame {
 }
 
 impl VelocityFrame {
-    /// Parses `"world"` or `"body"`.
+    /// Parses `"world"` or `"body"`; any other name is an
+    /// [`Error::UnknownOption`] that lists both.
+    ///
+    /// ```
+    /// use rotations::VelocityFrame;
+    /// assert_eq!(VelocityFrame::parse("world")?, VelocityFrame::World);
+    /// assert!(VelocityFrame::parse("space").is_err());
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
     pub fn parse(name: &str) -> Result<VelocityFrame, Error> {
         match name {
             "world" => Ok(VelocityFrame::World),
@@ -49,7 +57,12 @@ impl VelocityFrame {
         }
     }
 
-    /// The name `parse` accepts.
+    /// The name [`parse`](Self::parse) accepts.
+    ///
+    /// ```
+    /// use rotations::VelocityFrame;
+    /// assert_eq!(VelocityFrame::Body.name(), "body");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             VelocityFrame::World => "world",
