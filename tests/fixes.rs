@@ -167,3 +167,27 @@ fn a_huge_singular_or_reflected_matrix_is_named_correctly() {
     let near = message([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-300]]);
     assert!(near.contains("not orthogonal") || near.contains("nearly singular"), "{near}");
 }
+
+/// The batch path names a huge matrix the same way (Float64 and Float32).
+#[test]
+fn a_huge_matrix_in_a_batch_is_not_called_singular() {
+    let m = [1e308f64, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let e = rotations::batch::convert(
+        &m,
+        Format::parse("matrix").unwrap(),
+        Format::parse("quaternion").unwrap(),
+        &Default::default(),
+    )
+    .unwrap_err();
+    assert!(!e.to_string().contains("singular"), "{e}");
+    assert!(e.to_string().contains("far from every rotation"), "{e}");
+    let m32 = [3e38f32, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let e = rotations::batch::convert(
+        &m32,
+        Format::parse("matrix").unwrap(),
+        Format::parse("quaternion").unwrap(),
+        &Default::default(),
+    )
+    .unwrap_err();
+    assert!(!e.to_string().contains("singular"), "{e}");
+}
