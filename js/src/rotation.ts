@@ -318,10 +318,12 @@ export class Rotation {
 
   /**
    * From a rotation vector `θ·axis` (the exponential map): direction = axis, length =
-   * angle, radians unless `{ degrees: true }`.
+   * angle, radians unless `{ degrees: true }` (a length in degrees is first reduced
+   * exactly modulo 360°, so `[0, 0, 720000.5]` is exactly 0.5° about z).
    *
    * @example
    * Rotation.fromRotationVector([Math.PI / 2, 0, 0]);
+   * Rotation.fromRotationVector([0, 0, 1e20], { degrees: true }); // −80° about z
    */
   static fromRotationVector(vector: Vec3Like, options?: AngleOptions): Rotation {
     const F = "fromRotationVector";
