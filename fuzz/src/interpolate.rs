@@ -389,7 +389,8 @@ fn align_primary(
             check_unit(&fit.rotation, "align_vectors (infinite weight)");
             assert!(fit.rms.is_finite() && fit.rms >= 0.0, "align_vectors rms {}", fit.rms);
             let p = infinite[0];
-            let turned = unit(fit.rotation.apply(a[p]).unwrap()).unwrap();
+            // (The direction: a huge vector itself may rotate to an overflow.)
+            let turned = unit(fit.rotation.apply(unit(a[p]).unwrap()).unwrap()).unwrap();
             let target = unit(b[p]).unwrap();
             let miss = (0..3).map(|k| (turned[k] - target[k]).abs()).fold(0.0, f64::max);
             assert!(miss < 1e-14, "the primary pair {p} is missed by {miss:e}: {a:?} → {b:?}, {w:?}");
