@@ -311,7 +311,10 @@ fn align_with_primary(
     let largest_weight = others.iter().fold(0.0_f64, |m, i| m.max(weights[*i]));
     let (mut sin_sum, mut cos_sum) = (0.0, 0.0);
     if la > 0.0 && lb > 0.0 && largest_weight > 0.0 {
-        let (sa, sb) = (power_of_two_scale([la, 0.0, 0.0]), power_of_two_scale([lb, 0.0, 0.0]));
+        let (sa, sb) = (
+            power_of_two_scale([la, 0.0, 0.0]),
+            power_of_two_scale([lb, 0.0, 0.0]),
+        );
         for &i in &others {
             let w = weights[i] / largest_weight;
             let c = first.apply(a[i].map(|x| x * sa))?;
@@ -335,7 +338,10 @@ fn align_with_primary(
     } else {
         let oa: Vec<[f64; 3]> = others.iter().map(|i| a[*i]).collect();
         let ob: Vec<[f64; 3]> = others.iter().map(|i| b[*i]).collect();
-        let normalized: Vec<f64> = others.iter().map(|i| weights[*i] / largest_weight).collect();
+        let normalized: Vec<f64> = others
+            .iter()
+            .map(|i| weights[*i] / largest_weight)
+            .collect();
         let sum = normalized.iter().sum();
         weighted_rms(&rotation, &oa, &ob, &normalized, sum)?
     };

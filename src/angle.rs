@@ -75,7 +75,11 @@ impl AngleUnit {
                 // (−180°, 180°] is the shortest angle to convert (its radians
                 // rounded the least); v / length is the unit direction to an ulp.
                 let reduced = length % 360.0;
-                let reduced = if reduced > 180.0 { reduced - 360.0 } else { reduced };
+                let reduced = if reduced > 180.0 {
+                    reduced - 360.0
+                } else {
+                    reduced
+                };
                 vector.map(|v| (v / length * reduced).to_radians())
             }
         }

@@ -215,7 +215,12 @@ pub fn angular_velocities(
         .iter()
         .enumerate()
         .map(|(i, q)| {
-            scaled(*q).ok_or_else(|| Error::ZeroLength { argument: "quaternion" }.at_index(i))
+            scaled(*q).ok_or_else(|| {
+                Error::ZeroLength {
+                    argument: "quaternion",
+                }
+                .at_index(i)
+            })
         })
         .collect::<Result<Vec<_>, Error>>()?;
     let mut velocities = crate::allocation::reserved(units.len() - 1)?;

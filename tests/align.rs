@@ -175,10 +175,22 @@ fn an_infinite_weight_aligns_that_pair_exactly_and_fits_the_rest_about_it() {
     let expected = Rotation::from_axis_angle([0.0, 1.0, 0.0], std::f64::consts::FRAC_PI_4)
         .unwrap()
         .compose(&Rotation::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap());
-    assert!(fit.rotation.angle_to(&expected) < 4e-16, "{:e}", fit.rotation.angle_to(&expected));
-    close(fit.rotation.apply([1.0, 0.0, 0.0]).unwrap(), [0.0, 1.0, 0.0], 3e-16);
+    assert!(
+        fit.rotation.angle_to(&expected) < 4e-16,
+        "{:e}",
+        fit.rotation.angle_to(&expected)
+    );
+    close(
+        fit.rotation.apply([1.0, 0.0, 0.0]).unwrap(),
+        [0.0, 1.0, 0.0],
+        3e-16,
+    );
     let h = std::f64::consts::FRAC_1_SQRT_2;
-    close(fit.rotation.apply([0.0, 0.0, 1.0]).unwrap(), [h, 0.0, h], 3e-16);
+    close(
+        fit.rotation.apply([0.0, 0.0, 1.0]).unwrap(),
+        [h, 0.0, h],
+        3e-16,
+    );
     // The RMS is over the other pair: |(1, 0, 1) − (1, 0, 1)/√2| = √2 − 1.
     assert!((fit.rms - (2f64.sqrt() - 1.0)).abs() < 1e-15, "{}", fit.rms);
     // The primary pair may be anywhere; the order of the others does not matter.
@@ -192,8 +204,18 @@ fn an_infinite_weight_aligns_that_pair_exactly_and_fits_the_rest_about_it() {
 
     // The limit of ever larger finite weights, on a noisy fit.
     let truth = Rotation::from_rotation_vector([0.4, -1.1, 0.6]).unwrap();
-    let a = [[1.0, 2.0, 3.0], [-1.0, 0.5, 0.2], [0.3, -0.7, 1.0], [2.0, 0.0, -1.0]];
-    let noise = [[0.0, 0.0, 0.0], [0.02, -0.01, 0.03], [-0.03, 0.02, 0.01], [0.01, 0.04, -0.02]];
+    let a = [
+        [1.0, 2.0, 3.0],
+        [-1.0, 0.5, 0.2],
+        [0.3, -0.7, 1.0],
+        [2.0, 0.0, -1.0],
+    ];
+    let noise = [
+        [0.0, 0.0, 0.0],
+        [0.02, -0.01, 0.03],
+        [-0.03, 0.02, 0.01],
+        [0.01, 0.04, -0.02],
+    ];
     let b: Vec<[f64; 3]> = a
         .iter()
         .zip(noise)
@@ -225,11 +247,17 @@ fn an_infinite_weight_aligns_that_pair_exactly_and_fits_the_rest_about_it() {
             w * (0..3).map(|k| (b[*i][k] - r[k]).powi(2)).sum::<f64>()
         })
         .sum();
-    assert!((exact.rms - (sum / 3.5).sqrt()).abs() < 1e-15, "{} vs {}", exact.rms, (sum / 3.5).sqrt());
+    assert!(
+        (exact.rms - (sum / 3.5).sqrt()).abs() < 1e-15,
+        "{} vs {}",
+        exact.rms,
+        (sum / 3.5).sqrt()
+    );
 
     // One pair, or others of weight 0: the shortest arc, RMS 0.
     let arc = Rotation::between([1.0, 2.0, 3.0], [-2.0, 0.5, 1.0]).unwrap();
-    let one = Rotation::align_vectors(&[[1.0, 2.0, 3.0]], &[[-2.0, 0.5, 1.0]], Some(&[inf])).unwrap();
+    let one =
+        Rotation::align_vectors(&[[1.0, 2.0, 3.0]], &[[-2.0, 0.5, 1.0]], Some(&[inf])).unwrap();
     assert_eq!(one.rotation.to_quaternion(), arc.to_quaternion());
     assert_eq!(one.rms, 0.0);
     let zero = Rotation::align_vectors(
@@ -255,8 +283,16 @@ fn an_infinite_weight_aligns_that_pair_exactly_and_fits_the_rest_about_it() {
         Some(&[inf, 1.0]),
     )
     .unwrap();
-    close(flip.rotation.apply([1.0, 0.0, 0.0]).unwrap(), [-1.0, 0.0, 0.0], 3e-16);
-    close(flip.rotation.apply([0.0, 1.0, 0.0]).unwrap(), [0.0, 0.0, 1.0], 3e-16);
+    close(
+        flip.rotation.apply([1.0, 0.0, 0.0]).unwrap(),
+        [-1.0, 0.0, 0.0],
+        3e-16,
+    );
+    close(
+        flip.rotation.apply([0.0, 1.0, 0.0]).unwrap(),
+        [0.0, 0.0, 1.0],
+        3e-16,
+    );
     assert!(flip.rms < 1e-15);
     // Huge and tiny vectors: lengths do not matter.
     let scaled = Rotation::align_vectors(
@@ -273,7 +309,13 @@ fn infinite_weights_are_refused_when_they_cannot_be_honoured() {
     let inf = f64::INFINITY;
     let a = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let e = Rotation::align_vectors(&a, &a, Some(&[1.0, inf, inf])).unwrap_err();
-    assert_eq!(e, Error::TooManyInfiniteWeights { first: 1, second: 2 });
+    assert_eq!(
+        e,
+        Error::TooManyInfiniteWeights {
+            first: 1,
+            second: 2
+        }
+    );
     assert_eq!(e.code(), "too-many-infinite-weights");
     assert_eq!(
         e.to_string(),
@@ -283,7 +325,10 @@ fn infinite_weights_are_refused_when_they_cannot_be_honoured() {
     let e = Rotation::align_vectors(&a, &a, Some(&[inf, 1.0])).unwrap_err();
     assert!(matches!(e, Error::UnequalCounts { .. }), "{e:?}");
     let e = Rotation::align_vectors(&a, &a, Some(&[inf, f64::NAN, 1.0])).unwrap_err();
-    assert_eq!(e.to_string(), "weights[1] is NaN; every number must be finite");
+    assert_eq!(
+        e.to_string(),
+        "weights[1] is NaN; every number must be finite"
+    );
     let e = Rotation::align_vectors(&a, &a, Some(&[inf, -1.0, 1.0])).unwrap_err();
     assert!(matches!(e, Error::OutOfRange { .. }), "{e:?}");
     let e = Rotation::align_vectors(&a, &a, Some(&[-inf, 1.0, 1.0])).unwrap_err();
@@ -295,5 +340,8 @@ fn infinite_weights_are_refused_when_they_cannot_be_honoured() {
         Some(&[1.0, inf]),
     )
     .unwrap_err();
-    assert_eq!(e.to_string(), "element 1: a has zero length; give a non-zero a (it is normalised)");
+    assert_eq!(
+        e.to_string(),
+        "element 1: a has zero length; give a non-zero a (it is normalised)"
+    );
 }

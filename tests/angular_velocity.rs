@@ -76,7 +76,11 @@ fn sign_flips_and_norms_change_nothing() {
                 VelocityFrame::World => step.compose(&rs[i]),
                 VelocityFrame::Body => rs[i].compose(&step),
             };
-            assert!(next.angle_to(&rs[i + 1]) < 2e-15, "{:e}", next.angle_to(&rs[i + 1]));
+            assert!(
+                next.angle_to(&rs[i + 1]) < 2e-15,
+                "{:e}",
+                next.angle_to(&rs[i + 1])
+            );
         }
     }
 }
@@ -85,25 +89,45 @@ fn sign_flips_and_norms_change_nothing() {
 fn equal_samples_give_exactly_zero_and_tiny_steps_keep_their_accuracy() {
     let q = xyzw(&Rotation::from_rotation_vector([0.3, -1.2, 0.7]).unwrap());
     let minus = q.map(|c| -c);
-    let w = angular_velocities(&[q, q, minus, q], &[0.0, 1.0, 2.0, 3.0], VelocityFrame::World).unwrap();
+    let w = angular_velocities(
+        &[q, q, minus, q],
+        &[0.0, 1.0, 2.0, 3.0],
+        VelocityFrame::World,
+    )
+    .unwrap();
     for v in &w {
         assert_eq!(*v, [0.0; 3]);
         assert!(v.iter().all(|c| c.is_sign_positive()), "no −0: {v:?}");
     }
     // 1e-13 rad about x from the identity in 1e-3 s.
     let tiny = [5e-14, 0.0, 0.0, 1.0];
-    let w = angular_velocities(&[[0.0, 0.0, 0.0, 1.0], tiny], &[0.0, 1e-3], VelocityFrame::Body).unwrap();
+    let w = angular_velocities(
+        &[[0.0, 0.0, 0.0, 1.0], tiny],
+        &[0.0, 1e-3],
+        VelocityFrame::Body,
+    )
+    .unwrap();
     assert!((w[0][0] - 1e-10).abs() <= 2e-26, "{:e}", w[0][0]);
     // A half turn exactly: either sign, at π.
-    let w = angular_velocities(&[[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0]], &[0.0, 2.0], VelocityFrame::World).unwrap();
+    let w = angular_velocities(
+        &[[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0]],
+        &[0.0, 2.0],
+        VelocityFrame::World,
+    )
+    .unwrap();
     assert_eq!(w[0][2].abs(), PI / 2.0);
 }
 
 #[test]
 fn bad_input_is_refused_with_typed_errors() {
-    let q = [[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.1, 1.0], [0.0, 0.1, 0.0, 1.0]];
+    let q = [
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, 0.0, 0.1, 1.0],
+        [0.0, 0.1, 0.0, 1.0],
+    ];
     let world = VelocityFrame::World;
-    let message = |q: &[[f64; 4]], t: &[f64]| angular_velocities(q, t, world).unwrap_err().to_string();
+    let message =
+        |q: &[[f64; 4]], t: &[f64]| angular_velocities(q, t, world).unwrap_err().to_string();
     let e = angular_velocities(&q, &[0.0, 1.0, 1.0], world).unwrap_err();
     assert_eq!(e.code(), "not-increasing");
     assert_eq!(e.class(), rotations::ErrorClass::Range);
@@ -166,7 +190,11 @@ fn bad_input_is_refused_with_typed_errors() {
     );
     let e = angular_velocities(&q[..2], &[0.0, 5e-324], world).unwrap_err();
     assert_eq!(e.code(), "overflow");
-    assert!(e.to_string().starts_with("element 0: angular velocity overflows"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("element 0: angular velocity overflows"),
+        "{e}"
+    );
     let e = VelocityFrame::parse("space").unwrap_err();
     assert_eq!(e.code(), "unknown-option-value");
     assert_eq!(

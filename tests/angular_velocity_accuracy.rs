@@ -59,7 +59,10 @@ fn angular_velocities_match_the_high_precision_reference() {
                 .map(|k| ((v[k] - case.hi[3 * i + k]) - case.lo[3 * i + k]).powi(2))
                 .sum::<f64>()
                 .sqrt();
-            let length: f64 = (0..3).map(|k| case.hi[3 * i + k].powi(2)).sum::<f64>().sqrt();
+            let length: f64 = (0..3)
+                .map(|k| case.hi[3 * i + k].powi(2))
+                .sum::<f64>()
+                .sqrt();
             let error = difference / length;
             if error > entry.0 {
                 (entry.0, entry.1) = (error, index);

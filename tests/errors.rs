@@ -498,7 +498,10 @@ fn every_error_has_a_stable_code() {
         // Issue 13 (samples).
         (Error::FarFromRotation { largest: 1e308 }, "not-orthogonal"),
         (
-            Error::TooManyInfiniteWeights { first: 0, second: 2 },
+            Error::TooManyInfiniteWeights {
+                first: 0,
+                second: 2,
+            },
             "too-many-infinite-weights",
         ),
         (Error::TooFewSamples { count: 1 }, "too-few-samples"),

@@ -2,12 +2,19 @@
 //! exactly, and the message for a huge matrix.
 
 use rotations::batch::Format;
-use rotations::{AngleUnit, Error, MatrixOptions, Quaternion, QuaternionOrder, Rotation, RotationSpline};
+use rotations::{
+    AngleUnit, Error, MatrixOptions, Quaternion, QuaternionOrder, Rotation, RotationSpline,
+};
 
 fn identity_exactly(r: &Rotation) {
     assert_eq!(
         r.to_quaternion(),
-        Quaternion { w: 1.0, x: 0.0, y: 0.0, z: 0.0 },
+        Quaternion {
+            w: 1.0,
+            x: 0.0,
+            y: 0.0,
+            z: 0.0
+        },
         "{r:?}"
     );
 }
@@ -23,8 +30,13 @@ fn difference_of_a_rotation_with_itself_is_exactly_the_identity() {
         (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
     };
     for _ in 0..10_000 {
-        let a = Rotation::from_quaternion(Quaternion { w: next(), x: next(), y: next(), z: next() })
-            .unwrap();
+        let a = Rotation::from_quaternion(Quaternion {
+            w: next(),
+            x: next(),
+            y: next(),
+            z: next(),
+        })
+        .unwrap();
         identity_exactly(&a.difference(&a));
         identity_exactly(&a.compose(&a.inverse()));
         identity_exactly(&a.inverse().compose(&a));
@@ -76,7 +88,11 @@ fn a_long_rotation_vector_in_degrees_is_reduced_exactly() {
         AngleUnit::Degrees.rotation_vector_to_radians([0.0, 0.0, 1e20]),
         [0.0, 0.0, (-80f64).to_radians()]
     );
-    assert!(r.angle_to(&expected) <= 2.5e-16, "{:e}", r.angle_to(&expected));
+    assert!(
+        r.angle_to(&expected) <= 2.5e-16,
+        "{:e}",
+        r.angle_to(&expected)
+    );
     let v = r.to_rotation_vector();
     assert!((v[2].to_degrees() + 80.0).abs() < 1e-13, "{v:?}");
     // 0.5000000000135° before.
@@ -93,13 +109,20 @@ fn a_long_rotation_vector_in_degrees_is_reduced_exactly() {
     );
     let r = degrees_vector([3e5, 4e5, 0.0]); // length 5e5 = 1389·360 − 40
     let expected = Rotation::from_axis_angle([0.6, 0.8, 0.0], (-40f64).to_radians()).unwrap();
-    assert!(r.angle_to(&expected) <= 4e-16, "{:e}", r.angle_to(&expected));
+    assert!(
+        r.angle_to(&expected) <= 4e-16,
+        "{:e}",
+        r.angle_to(&expected)
+    );
     // Short vectors are converted as before.
     assert_eq!(
         AngleUnit::Degrees.rotation_vector_to_radians([90.0, -45.0, 1.0]),
         [90f64.to_radians(), (-45f64).to_radians(), 1f64.to_radians()]
     );
-    assert_eq!(AngleUnit::Radians.rotation_vector_to_radians([1e20, 0.0, 0.0]), [1e20, 0.0, 0.0]);
+    assert_eq!(
+        AngleUnit::Radians.rotation_vector_to_radians([1e20, 0.0, 0.0]),
+        [1e20, 0.0, 0.0]
+    );
 }
 
 #[test]
@@ -133,7 +156,10 @@ fn a_huge_matrix_is_not_called_singular() {
     );
     assert!(!e.to_string().contains("singular"));
     // The message's advice works: the nearest rotation of diag(1e308, 1, 1) is the identity.
-    let options = MatrixOptions { orthonormalize: true, ..MatrixOptions::default() };
+    let options = MatrixOptions {
+        orthonormalize: true,
+        ..MatrixOptions::default()
+    };
     let r = Rotation::from_matrix_with(&m, options).unwrap();
     assert!(r.angle_to(&Rotation::identity()) < 1e-15);
     // Entries of 1e308 everywhere in a proper arrangement.
@@ -145,12 +171,21 @@ fn a_huge_matrix_is_not_called_singular() {
     assert!(r.angle_to(&expected) < 1e-15, "{:e}", r.angle_to(&expected));
     // A huge reflection is still a reflection, a huge singular matrix still singular.
     let m = [[1e308, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
-    assert!(Rotation::from_matrix(&m).unwrap_err().to_string().contains("(a reflection)"));
+    assert!(Rotation::from_matrix(&m)
+        .unwrap_err()
+        .to_string()
+        .contains("(a reflection)"));
     let m = [[1e308, 0.0, 0.0], [1e308, 0.0, 0.0], [0.0, 0.0, 1.0]];
-    assert!(Rotation::from_matrix(&m).unwrap_err().to_string().contains("(singular)"));
+    assert!(Rotation::from_matrix(&m)
+        .unwrap_err()
+        .to_string()
+        .contains("(singular)"));
     // Moderately large entries: the orthogonality error is measured.
     let m = [[1e100, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    assert!(matches!(Rotation::from_matrix(&m).unwrap_err(), Error::NotOrthogonal { .. }));
+    assert!(matches!(
+        Rotation::from_matrix(&m).unwrap_err(),
+        Error::NotOrthogonal { .. }
+    ));
 }
 
 /// Huge matrices whose determinant overflows are still named by its sign.
@@ -158,14 +193,27 @@ fn a_huge_matrix_is_not_called_singular() {
 fn a_huge_singular_or_reflected_matrix_is_named_correctly() {
     let message = |m: [[f64; 3]; 3]| Rotation::from_matrix(&m).unwrap_err().to_string();
     let singular = message([[1e308, 1e308, 0.0], [1e308, 1e308, 0.0], [0.0, 0.0, 1e308]]);
-    assert!(singular.ends_with("(singular); rotations have det = +1"), "{singular}");
+    assert!(
+        singular.ends_with("(singular); rotations have det = +1"),
+        "{singular}"
+    );
     let reflection = message([[1e200, 0.0, 0.0], [0.0, 1e200, 0.0], [0.0, 0.0, -1e200]]);
-    assert!(reflection.ends_with("(a reflection); rotations have det = +1"), "{reflection}");
-    let nan = message([[1e308, 1e308, 1e308], [1e308, -1e308, 0.0], [1e308, 0.0, -1e308]]);
+    assert!(
+        reflection.ends_with("(a reflection); rotations have det = +1"),
+        "{reflection}"
+    );
+    let nan = message([
+        [1e308, 1e308, 1e308],
+        [1e308, -1e308, 0.0],
+        [1e308, 0.0, -1e308],
+    ]);
     assert!(!nan.contains("NaN"), "{nan}");
     // Not singular and not huge: a nearly singular matrix is named so.
     let near = message([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-300]]);
-    assert!(near.contains("not orthogonal") || near.contains("nearly singular"), "{near}");
+    assert!(
+        near.contains("not orthogonal") || near.contains("nearly singular"),
+        "{near}"
+    );
 }
 
 /// The batch path names a huge matrix the same way (Float64 and Float32).

@@ -28,7 +28,12 @@ fn frame_names_parse_to_codes() {
 fn velocities_are_the_cores_in_both_frames() {
     let yaw = Rotation::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
     let roll = Rotation::from_axis_angle([1.0, 0.0, 0.0], 0.3).unwrap();
-    let rs = [yaw, yaw.compose(&roll), roll.compose(&yaw), Rotation::random(5)];
+    let rs = [
+        yaw,
+        yaw.compose(&roll),
+        roll.compose(&yaw),
+        Rotation::random(5),
+    ];
     let mut flat: Vec<f64> = rs.iter().flat_map(xyzw).collect();
     // A sign flip on the way changes nothing.
     for c in &mut flat[4..8] {

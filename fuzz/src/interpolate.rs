@@ -4,7 +4,9 @@
 //! at the keys, optimality of the mean and of the fit, and steps that
 //! reproduce the samples.
 
-use rotations::{angular_velocities, KeyframeSlerp, QuaternionOrder, Rotation, RotationSpline, VelocityFrame};
+use rotations::{
+    angular_velocities, KeyframeSlerp, QuaternionOrder, Rotation, RotationSpline, VelocityFrame,
+};
 
 use crate::check::*;
 use crate::Input;
@@ -387,21 +389,35 @@ fn align_primary(
         Ok(fit) => {
             assert!(valid, "align_vectors accepted weights {w:?}: {a:?} → {b:?}");
             check_unit(&fit.rotation, "align_vectors (infinite weight)");
-            assert!(fit.rms.is_finite() && fit.rms >= 0.0, "align_vectors rms {}", fit.rms);
+            assert!(
+                fit.rms.is_finite() && fit.rms >= 0.0,
+                "align_vectors rms {}",
+                fit.rms
+            );
             let p = infinite[0];
             // (The direction: a huge vector itself may rotate to an overflow.)
             let turned = unit(fit.rotation.apply(unit(a[p]).unwrap()).unwrap()).unwrap();
             let target = unit(b[p]).unwrap();
-            let miss = (0..3).map(|k| (turned[k] - target[k]).abs()).fold(0.0, f64::max);
-            assert!(miss < 1e-14, "the primary pair {p} is missed by {miss:e}: {a:?} → {b:?}, {w:?}");
+            let miss = (0..3)
+                .map(|k| (turned[k] - target[k]).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                miss < 1e-14,
+                "the primary pair {p} is missed by {miss:e}: {a:?} → {b:?}, {w:?}"
+            );
         }
         Err(e) => {
             check_error(&e);
             if valid {
                 // Only an RMS too large for a float may fail a valid call.
-                assert_eq!(e.code(), "overflow", "align_vectors refused {a:?} → {b:?}, {w:?}: {e}");
+                assert_eq!(
+                    e.code(),
+                    "overflow",
+                    "align_vectors refused {a:?} → {b:?}, {w:?}: {e}"
+                );
             }
-            if infinite.len() > 1 && a.len() == b.len() && a.iter().chain(b).all(|v| all_finite(v)) {
+            if infinite.len() > 1 && a.len() == b.len() && a.iter().chain(b).all(|v| all_finite(v))
+            {
                 assert!(
                     e.code() == "too-many-infinite-weights" || e.code() == "length-mismatch",
                     "{e}"
@@ -423,16 +439,29 @@ fn velocities(input: &mut Input, times: Vec<f64>, count: usize) {
             } else {
                 // A proper sample, maybe negated.
                 let r = rotation(input).to_quaternion_array(QuaternionOrder::Xyzw);
-                if input.bool() { r.map(|c| -c) } else { r }
+                if input.bool() {
+                    r.map(|c| -c)
+                } else {
+                    r
+                }
             }
         })
         .collect();
-    let frame = if input.bool() { VelocityFrame::Body } else { VelocityFrame::World };
+    let frame = if input.bool() {
+        VelocityFrame::Body
+    } else {
+        VelocityFrame::World
+    };
     let valid = valid_keys(&times, quaternions.len())
-        && quaternions.iter().all(|q| all_finite(q) && unit(*q).is_some());
+        && quaternions
+            .iter()
+            .all(|q| all_finite(q) && unit(*q).is_some());
     match angular_velocities(&quaternions, &times, frame) {
         Ok(v) => {
-            assert!(valid, "angular_velocities accepted {quaternions:?} at {times:?}");
+            assert!(
+                valid,
+                "angular_velocities accepted {quaternions:?} at {times:?}"
+            );
             assert_eq!(v.len(), times.len() - 1);
             for (i, w) in v.iter().enumerate() {
                 assert!(all_finite(w), "angular velocity {w:?}");
@@ -442,11 +471,16 @@ fn velocities(input: &mut Input, times: Vec<f64>, count: usize) {
                     continue;
                 }
                 let angle = norm(&step);
-                assert!(angle <= std::f64::consts::PI * (1.0 + 1e-15), "step of {angle} rad");
+                assert!(
+                    angle <= std::f64::consts::PI * (1.0 + 1e-15),
+                    "step of {angle} rad"
+                );
                 let (Some(p), Some(q)) = (unit(quaternions[i]), unit(quaternions[i + 1])) else {
                     unreachable!()
                 };
-                let as_rotation = |q: [f64; 4]| Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw).unwrap();
+                let as_rotation = |q: [f64; 4]| {
+                    Rotation::from_quaternion_array(q, QuaternionOrder::Xyzw).unwrap()
+                };
                 let (p, q) = (as_rotation(p), as_rotation(q));
                 let d = Rotation::from_rotation_vector(step).unwrap();
                 let next = match frame {
@@ -461,7 +495,11 @@ fn velocities(input: &mut Input, times: Vec<f64>, count: usize) {
             check_error(&e);
             if valid {
                 // Only a duration or a velocity too large for a float may fail.
-                assert_eq!(e.code(), "overflow", "angular_velocities refused {quaternions:?} at {times:?}: {e}");
+                assert_eq!(
+                    e.code(),
+                    "overflow",
+                    "angular_velocities refused {quaternions:?} at {times:?}: {e}"
+                );
             }
         }
     }

@@ -37,9 +37,7 @@ pub fn angular_velocities_of(quaternions: &[f64], times: &[f64], frame_code: u32
     let result = element_count("quaternions", quaternions.len(), 4, || {
         "a quaternion (x,y,z,w)".to_owned()
     })
-    .and_then(|_| {
-        angular_velocities(quaternions.as_chunks::<4>().0, times, frame(frame_code))
-    });
+    .and_then(|_| angular_velocities(quaternions.as_chunks::<4>().0, times, frame(frame_code)));
     match result {
         Ok(v) => put_groups(v.len(), v.into_iter()),
         Err(e) => fail(e),
