@@ -163,6 +163,24 @@ impl Rotation {
             check_vector("b", *vb).map_err(|e| e.at_index(i))?;
         }
         if let Some(w) = weights {
+            if w.len() != a.len() {
+                return Err(Error::UnequalCounts {
+                    first: "weights",
+                    first_count: w.len(),
+                    second: "a",
+                    second_count: a.len(),
+                });
+            }
+            // Infinity is a valid weight here, so NaN and negative ones (−∞
+            // included) are out of [0, Infinity] rather than "not finite".
+            if let Some((i, value)) = w.iter().enumerate().find(|(_, v)| v.is_nan() || **v < 0.0) {
+                return Err(Error::OutOfRange {
+                    argument: format!("weights[{i}]"),
+                    value: *value,
+                    min: 0.0,
+                    max: f64::INFINITY,
+                });
+            }
             let mut infinite = w.iter().enumerate().filter(|(_, v)| **v == f64::INFINITY);
             if let Some((primary, _)) = infinite.next() {
                 if let Some((second, _)) = infinite.next() {

@@ -327,12 +327,22 @@ fn infinite_weights_are_refused_when_they_cannot_be_honoured() {
     let e = Rotation::align_vectors(&a, &a, Some(&[inf, f64::NAN, 1.0])).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "weights[1] is NaN; every number must be finite"
+        "weights[1] = NaN is outside [0, Infinity]; give a value in that range"
     );
     let e = Rotation::align_vectors(&a, &a, Some(&[inf, -1.0, 1.0])).unwrap_err();
     assert!(matches!(e, Error::OutOfRange { .. }), "{e:?}");
     let e = Rotation::align_vectors(&a, &a, Some(&[-inf, 1.0, 1.0])).unwrap_err();
-    assert!(matches!(e, Error::NonFinite { .. }), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "weights[0] = -Infinity is outside [0, Infinity]; give a value in that range"
+    );
+    // The same without an infinite weight: Infinity is allowed, so NaN is out of range.
+    let e = Rotation::align_vectors(&a, &a, Some(&[1.0, 1.0, f64::NAN])).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "weights[2] = NaN is outside [0, Infinity]; give a value in that range"
+    );
+    assert_eq!(e.code(), "out-of-range");
     // A zero primary vector has no direction to align.
     let e = Rotation::align_vectors(
         &[[1.0, 0.0, 0.0], [0.0; 3]],

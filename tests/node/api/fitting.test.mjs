@@ -81,6 +81,6 @@ test("issue 13: alignVectors with one pair is the shortest arc; an infinite weig
   assert.equal(e.code, "too-many-infinite-weights");
   rangeError(
     () => alignVectors([[1, 0, 0], [0, 0, 1]], [[0, 2, 0], [1, 0, 1]], [Infinity, NaN]),
-    "alignVectors: weights[1] is NaN; every number must be finite",
+    "alignVectors: weights[1] = NaN is outside [0, Infinity]; give a value in that range",
   );
 });
