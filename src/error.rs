@@ -238,6 +238,24 @@ pub enum Error {
         /// The largest |deviation| allowed, in radians.
         tolerance: f64,
     },
+    // Issue 13, angular velocities, alignVectors and the fixes (branch `samples`).
+    /// A matrix so large that `R Rᵀ` overflows: far from every rotation.
+    FarFromRotation {
+        /// Its largest absolute entry (a rotation's are at most 1).
+        largest: f64,
+    },
+    /// Two or more infinite weights (only one pair can be aligned exactly).
+    TooManyInfiniteWeights {
+        /// The first infinite weight's index.
+        first: usize,
+        /// The second's.
+        second: usize,
+    },
+    /// Fewer than two orientation samples (a velocity needs a step).
+    TooFewSamples {
+        /// How many samples were given.
+        count: usize,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -269,7 +287,9 @@ impl Error {
             | Error::NotWholeNumber { .. }
             | Error::OutOfMemory { .. }
             | Error::NoRodriguesVector { .. }
-            | Error::AxesNotPerpendicular { .. } => ErrorClass::Range,
+            | Error::AxesNotPerpendicular { .. }
+            | Error::FarFromRotation { .. }
+            | Error::TooManyInfiniteWeights { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -282,7 +302,8 @@ impl Error {
             | Error::WrongType { .. }
             | Error::TooFewKeys { .. }
             | Error::Empty { .. }
-            | Error::Unreadable { .. } => ErrorClass::Type,
+            | Error::Unreadable { .. }
+            | Error::TooFewSamples { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -322,6 +343,9 @@ impl Error {
             Error::OutOfMemory { .. } => "out-of-memory",
             Error::NoRodriguesVector { .. } => "half-turn",
             Error::AxesNotPerpendicular { .. } => "not-orthogonal",
+            Error::FarFromRotation { .. } => "not-orthogonal",
+            Error::TooManyInfiniteWeights { .. } => "too-many-infinite-weights",
+            Error::TooFewSamples { .. } => "too-few-samples",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -401,7 +425,13 @@ impl fmt::Display for Error {
                 "{argument} is beyond the range of a 32-bit float (above 3.4e38); use a Float64Array"
             ),
             Error::BadDeterminant { determinant } => {
-                let kind = if *determinant < 0.0 { "a reflection" } else { "singular" };
+                let kind = if *determinant < 0.0 {
+                    "a reflection"
+                } else if *determinant == 0.0 {
+                    "singular"
+                } else {
+                    "nearly singular: its rows are almost dependent"
+                };
                 write!(
                     f,
                     "not a rotation: det = {} ({kind}); rotations have det = +1",
@@ -521,6 +551,23 @@ impl fmt::Display for Error {
                 if *deviation < 0.0 { "+" } else { "−" },
                 crate::number_text::exponential(deviation.abs(), Some(1)),
                 crate::number_text::exponential(*tolerance, None)
+            ),
+            Error::FarFromRotation { largest } => write!(
+                f,
+                "not orthogonal: an entry is {} (a rotation's entries lie in [-1, 1]), so RRᵀ overflows \
+                 and the matrix is far from every rotation; pass {{ orthonormalize: true }} for the nearest rotation",
+                js_number(*largest)
+            ),
+            Error::TooManyInfiniteWeights { first, second } => write!(
+                f,
+                "weights[{first}] and weights[{second}] are both Infinity; only one pair can be aligned \
+                 exactly, give the other pairs finite weights"
+            ),
+            Error::TooFewSamples { count } => write!(
+                f,
+                "{} {} given; angular velocities need at least 2 samples (one step)",
+                Count(*count, "sample"),
+                if *count == 1 { "is" } else { "are" }
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

@@ -34,6 +34,7 @@
 mod align;
 mod allocation;
 mod angle;
+mod angular_velocity;
 mod axis_angle;
 pub mod batch;
 mod davenport;
@@ -59,6 +60,7 @@ mod weights;
 
 pub use align::Alignment;
 pub use angle::AngleUnit;
+pub use angular_velocity::{angular_velocities, VelocityFrame};
 pub use axis_angle::AxisAngle;
 pub use davenport::{DavenportAngles, DAVENPORT_TOLERANCE};
 pub use error::{Error, ErrorClass};

@@ -20,3 +20,4 @@ pub mod rodrigues;
 pub mod rotation;
 pub mod scratch;
 pub mod status;
+pub mod velocities;
