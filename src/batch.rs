@@ -139,8 +139,8 @@ fn chunked<T: Element>(
 }
 
 /// Numbers the widened chunks of [`chunked`] can take: [`CHUNK`] elements of
-/// the largest strides (9 in, 4 in, 9 out).
-const WIDE_LENGTH: usize = CHUNK * 22;
+/// the largest strides (a conversion from and to 4×4 matrices: 16 in, 16 out).
+const WIDE_LENGTH: usize = CHUNK * 32;
 
 thread_local! {
     /// The widened chunks of [`chunked`] (zeros: in wasm, static memory).
@@ -261,7 +261,9 @@ fn convert_f64(
 
 /// The conversion loop of the formats without a tight kernel: each element
 /// read into the scalar core and written out (one instance for all
-/// strides; the reads and writes are calls, which dominate its time).
+/// strides up to nine; the reads and writes are calls, which dominate its
+/// time). 4×4 output (16 numbers) has its own instance, so that the others
+/// keep their nine-number writes.
 fn convert_loop(
     input: &[f64],
     from: Format,
@@ -270,14 +272,36 @@ fn convert_loop(
     rounding: f64,
     output: &mut [f64],
 ) -> Result<(), Error> {
+    if let Format::Matrix4(layout) = to {
+        return convert_elements(input, from, options, rounding, output, 16, |r| {
+            r.to_matrix4(layout, [0.0; 3])
+        });
+    }
+    convert_elements(input, from, options, rounding, output, to.stride(), |r| {
+        to.write_padded(r, options)
+    })
+}
+
+/// The loop of [`convert_loop`], writing each rotation's `write(rotation)`
+/// (at least `stride` numbers) into its `stride` numbers of `output`.
+#[inline(always)]
+fn convert_elements<const N: usize>(
+    input: &[f64],
+    from: Format,
+    options: &ConvertOptions,
+    rounding: f64,
+    output: &mut [f64],
+    stride: usize,
+    write: impl Fn(&crate::Rotation) -> [f64; N],
+) -> Result<(), Error> {
     let elements = input
         .chunks_exact(from.stride())
-        .zip(output.chunks_exact_mut(to.stride()));
+        .zip(output.chunks_exact_mut(stride));
     for (i, (source, target)) in elements.enumerate() {
         let rotation = from
             .read_rounded(source, options, rounding)
             .map_err(|e| e.at_index(i))?;
-        let written = to.write_padded(&rotation, options);
+        let written = write(&rotation);
         for (t, v) in target.iter_mut().zip(written) {
             *t = v;
         }

@@ -217,6 +217,30 @@ pub enum Error {
         /// wasm32's address space is still reported with its size).
         bytes: u64,
     },
+    // 4×4 transforms (issue 13: `fromMatrix4`, batch formats "matrix4…").
+    /// A 4×4 matrix whose last row is not exactly `(0, 0, 0, 1)`.
+    NotAffine {
+        /// The last row given.
+        row: [f64; 4],
+    },
+    /// A 4×4 transform with a zero column in its 3×3 part (a zero scale).
+    ZeroScale {
+        /// The column, from 0.
+        column: usize,
+    },
+    /// A 4×4 transform whose 3×3 part mirrors: its normalised columns have
+    /// a determinant ≤ 0 (a negative scale, or coplanar columns).
+    ReflectedTransform {
+        /// The determinant of the normalised columns.
+        determinant: f64,
+    },
+    /// A 4×4 transform whose normalised columns are not orthogonal: a shear.
+    Shear {
+        /// `max |cᵢ·cⱼ|` (i ≠ j) of the normalised columns.
+        error: f64,
+        /// The tolerance it was checked against.
+        tolerance: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -246,7 +270,11 @@ impl Error {
             | Error::OutOfRange { .. }
             | Error::Undefined { .. }
             | Error::NotWholeNumber { .. }
-            | Error::OutOfMemory { .. } => ErrorClass::Range,
+            | Error::OutOfMemory { .. }
+            | Error::NotAffine { .. }
+            | Error::ZeroScale { .. }
+            | Error::ReflectedTransform { .. }
+            | Error::Shear { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -297,6 +325,10 @@ impl Error {
             Error::Unreadable { .. } => "unreadable",
             Error::NotWholeNumber { .. } => "not-whole-number",
             Error::OutOfMemory { .. } => "out-of-memory",
+            Error::NotAffine { .. } => "not-affine",
+            Error::ZeroScale { .. } => "zero-scale",
+            Error::ReflectedTransform { .. } => "not-a-rotation",
+            Error::Shear { .. } => "not-orthogonal",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -405,7 +437,8 @@ impl fmt::Display for Error {
                 f,
                 "unknown format {}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
                  \"matrix\" (row-major), \"matrix-column-major\", \"rotation-vector\", \
-                 \"axis-angle\" or \"euler-<SEQ>\" such as \"euler-ZYX\"",
+                 \"axis-angle\", \"matrix4\" (4×4, row-major), \"matrix4-column-major\" \
+                 or \"euler-<SEQ>\" such as \"euler-ZYX\"",
                 Quoted(format)
             ),
             Error::UnknownOption { option, value, allowed } => {
@@ -474,6 +507,42 @@ impl fmt::Display for Error {
                 f,
                 "{} MB could not be allocated; convert fewer rotations at a time",
                 crate::number_text::fixed(*bytes as f64 / 1e6, 1)
+            ),
+            Error::NotAffine { row } => write!(
+                f,
+                "the last row of the 4×4 matrix is ({}, {}, {}, {}), not (0, 0, 0, 1): it is not an \
+                 affine transform; give a matrix whose last row is exactly 0, 0, 0, 1 (if the numbers \
+                 are column-major, as three.js Matrix4.elements and gl-matrix mat4 are, say so with \
+                 the column-major layout)",
+                js_number(row[0]),
+                js_number(row[1]),
+                js_number(row[2]),
+                js_number(row[3])
+            ),
+            Error::ZeroScale { column } => write!(
+                f,
+                "column {column} of the 3×3 part is zero (a zero scale), so the matrix has no rotation; \
+                 give a transform whose scales are all non-zero"
+            ),
+            Error::ReflectedTransform { determinant } => {
+                let kind = if *determinant < 0.0 {
+                    "a reflection: a negative scale mirrors, which no rotation does"
+                } else {
+                    "singular: its columns are coplanar"
+                };
+                write!(
+                    f,
+                    "not a rotation with scale: the normalised columns of the 3×3 part have det = {} \
+                     ({kind}); a rotation times positive scales has det > 0",
+                    crate::number_text::fixed(*determinant, 3)
+                )
+            }
+            Error::Shear { error, tolerance } => write!(
+                f,
+                "the 3×3 part has a shear: its normalised columns are not orthogonal \
+                 (max |cᵢ·cⱼ| = {} > tolerance {}); pass {{ orthonormalize: true }} for the nearest rotation",
+                crate::number_text::exponential(*error, Some(1)),
+                crate::number_text::exponential(*tolerance, None)
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

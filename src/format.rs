@@ -22,6 +22,12 @@ pub enum Format {
     AxisAngle,
     /// 3 numbers, `"euler-ZYX"`, `"euler-zyz"`, …: the angles of a sequence.
     Euler(EulerSequence),
+    /// 16 numbers, `"matrix4"` (row-major) or `"matrix4-column-major"`
+    /// (three.js `Matrix4.elements`, gl-matrix `mat4`): an affine 4×4
+    /// transform `T·R·S`; read with the translation ignored and the scale
+    /// removed (see [`Rotation::from_matrix4`]), written with translation 0
+    /// and last row (0, 0, 0, 1).
+    Matrix4(MatrixLayout),
 }
 
 impl Format {
@@ -44,6 +50,8 @@ impl Format {
             "matrix-column-major" => Format::Matrix(MatrixLayout::ColumnMajor),
             "rotation-vector" => Format::RotationVector,
             "axis-angle" => Format::AxisAngle,
+            "matrix4" | "matrix4-row-major" => Format::Matrix4(MatrixLayout::RowMajor),
+            "matrix4-column-major" => Format::Matrix4(MatrixLayout::ColumnMajor),
             _ => match name.strip_prefix("euler-") {
                 Some(sequence) => Format::Euler(EulerSequence::parse(sequence)?),
                 None => {
@@ -65,6 +73,8 @@ impl Format {
             Format::RotationVector => "rotation-vector".to_owned(),
             Format::AxisAngle => "axis-angle".to_owned(),
             Format::Euler(sequence) => format!("euler-{sequence}"),
+            Format::Matrix4(MatrixLayout::RowMajor) => "matrix4".to_owned(),
+            Format::Matrix4(MatrixLayout::ColumnMajor) => "matrix4-column-major".to_owned(),
         }
     }
 
@@ -74,6 +84,7 @@ impl Format {
             Format::Quaternion(_) | Format::AxisAngle => 4,
             Format::Matrix(_) => 9,
             Format::RotationVector | Format::Euler(_) => 3,
+            Format::Matrix4(_) => 16,
         }
     }
 
@@ -117,11 +128,21 @@ impl Format {
                 sequence,
                 [values[0], values[1], values[2]].map(|v| unit.to_radians(v)),
             ),
+            Format::Matrix4(layout) => {
+                let flat: [f64; 16] = std::array::from_fn(|k| values[k]);
+                Rotation::from_matrix4(&flat, layout, options.matrix)
+            }
         }
     }
 
     /// Writes one rotation into exactly `stride()` numbers.
     pub fn write(&self, rotation: &Rotation, options: &ConvertOptions, out: &mut [f64]) {
+        if let Format::Matrix4(layout) = *self {
+            for (o, v) in out.iter_mut().zip(rotation.to_matrix4(layout, [0.0; 3])) {
+                *o = v;
+            }
+            return;
+        }
         let padded = self.write_padded(rotation, options);
         for (o, v) in out.iter_mut().zip(padded) {
             *o = v;
@@ -130,6 +151,9 @@ impl Format {
 
     /// One rotation as `stride()` numbers, padded with zeros to nine
     /// (fixed-size, so the batch loops copy nothing at run-time lengths).
+    /// [`Format::Matrix4`] (16 numbers) does not fit: its writers call
+    /// [`Rotation::to_matrix4`] instead (`write`, the batch loop), and here it
+    /// gets only its 3×3 part, row-major.
     pub(crate) fn write_padded(&self, rotation: &Rotation, options: &ConvertOptions) -> [f64; 9] {
         let unit = options.unit;
         let mut out = [0.0; 9];
@@ -152,6 +176,7 @@ impl Format {
                 .to_euler(sequence)
                 .angles
                 .map(|v| unit.from_radians(v))),
+            Format::Matrix4(_) => put(&rotation.to_matrix_array(MatrixLayout::RowMajor)),
         }
         out
     }

@@ -38,6 +38,9 @@ pub fn parse_sequence(name: &str) -> i32 {
 /// `EULER + sequence code`.
 const EULER: u32 = 8;
 
+/// The code of `"matrix4"`; `"matrix4-column-major"` is the next.
+const MATRIX4: u32 = 32;
+
 /// The format of a code from [`parse_format`].
 #[inline(always)]
 pub fn format(code: u32) -> Format {
@@ -48,6 +51,8 @@ pub fn format(code: u32) -> Format {
         3 => Format::Matrix(MatrixLayout::ColumnMajor),
         4 => Format::RotationVector,
         5 => Format::AxisAngle,
+        MATRIX4 => Format::Matrix4(MatrixLayout::RowMajor),
+        33 => Format::Matrix4(MatrixLayout::ColumnMajor),
         _ => Format::Euler(sequence(code.saturating_sub(EULER))),
     }
 }
@@ -64,6 +69,8 @@ pub fn parse_format(name: &str) -> i32 {
             Format::RotationVector => 4,
             Format::AxisAngle => 5,
             Format::Euler(s) => EULER as i32 + sequence_code(s),
+            Format::Matrix4(MatrixLayout::RowMajor) => MATRIX4 as i32,
+            Format::Matrix4(MatrixLayout::ColumnMajor) => MATRIX4 as i32 + 1,
         },
         Err(e) => {
             fail(e);

@@ -13,6 +13,7 @@ pub mod batch;
 pub mod codes;
 pub mod fitting;
 pub mod keyframes;
+pub mod matrix4;
 pub mod memory;
 pub mod numbers;
 pub mod rotation;

@@ -1,0 +1,228 @@
+//! 4×4 transforms: the rotation of an affine 4×4 matrix `M = T·R·S` (as
+//! three.js `Matrix4.compose` and glTF build it), with the translation
+//! ignored and the scale removed, and the 4×4 matrix of a rotation and a
+//! translation.
+//!
+//! The scale of `T·R·S` is the column norms of the upper 3×3 part: its
+//! columns, normalised, are the columns of `R`. A matrix whose normalised
+//! columns are not orthogonal has a shear, which no `T·R·S` has: it is
+//! refused unless `orthonormalize` asks for the rotation factor of the polar
+//! decomposition of the whole 3×3 part (the rotation nearest to it in the
+//! Frobenius norm, `R` itself for `T·R·S`).
+
+use crate::error::{check_tolerance, finite, Error};
+use crate::matrix::{nearest_quaternion, Matrix3, MatrixLayout, MatrixOptions};
+use crate::norm;
+use crate::rotation::Rotation;
+
+/// A 4×4 matrix as four rows (`m[row][column]`; acts on column vectors
+/// `(x, y, z, 1)`).
+pub type Matrix4 = [[f64; 4]; 4];
+
+/// Shear up to this (`max |cᵢ·cⱼ|` of the normalised columns) is rounding of
+/// an exact `T·R·S`: the polar factor of the whole 3×3 part is then the
+/// rotation of the normalised columns to rounding (as `matrix.rs` judges).
+const ROUNDING_SHEAR: f64 = 32.0 * f64::EPSILON;
+
+/// The index of `m[row][column]` among 16 flat numbers in `layout`.
+#[inline]
+fn index4(layout: MatrixLayout, row: usize, column: usize) -> usize {
+    match layout {
+        MatrixLayout::RowMajor => 4 * row + column,
+        MatrixLayout::ColumnMajor => 4 * column + row,
+    }
+}
+
+/// Reads 16 flat numbers in `layout` as rows.
+pub fn read_matrix4(values: &[f64; 16], layout: MatrixLayout) -> Matrix4 {
+    let mut m = [[0.0; 4]; 4];
+    for (r, row) in m.iter_mut().enumerate() {
+        for (c, entry) in row.iter_mut().enumerate() {
+            *entry = values[index4(layout, r, c)];
+        }
+    }
+    m
+}
+
+/// Writes rows as 16 flat numbers in `layout`.
+pub fn write_matrix4(m: &Matrix4, layout: MatrixLayout) -> [f64; 16] {
+    let mut out = [0.0; 16];
+    for (r, row) in m.iter().enumerate() {
+        for (c, entry) in row.iter().enumerate() {
+            out[index4(layout, r, c)] = *entry;
+        }
+    }
+    out
+}
+
+fn determinant(m: &Matrix3) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+/// The cofactor matrix (`det · M⁻ᵀ`).
+fn cofactors(m: &Matrix3) -> Matrix3 {
+    let mut out = [[0.0; 3]; 3];
+    for (r, row) in out.iter_mut().enumerate() {
+        for (c, entry) in row.iter_mut().enumerate() {
+            let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
+            let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
+            *entry = m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1];
+        }
+    }
+    out
+}
+
+fn frobenius(m: &Matrix3) -> f64 {
+    norm::norm(&[
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    ])
+}
+
+/// Options that make [`Rotation::from_matrix_with`] return the nearest
+/// rotation of an (almost) orthogonal matrix.
+const NEAREST: MatrixOptions = MatrixOptions {
+    orthonormalize: true,
+    tolerance: f64::MAX,
+};
+
+/// The rotation factor of the polar decomposition of `a` (finite, its
+/// normalised columns with a positive determinant), by Higham's scaled
+/// Newton iteration `X ← (γX + (γX)⁻ᵀ)/2`, `γ = (|X⁻¹|/|X|)^½`, which
+/// converges in a few steps even for scales 1e-6 and 1e6 on one matrix and
+/// keeps each column's relative accuracy (its inverse is formed from
+/// cofactors, products of the other columns). The last steps are those of
+/// [`Rotation::from_matrix_with`] (Newton, then Shepperd). When the iteration
+/// cannot run (a determinant beyond `f64`), the Davenport eigenvector.
+fn polar_rotation(a: &Matrix3, largest_column: f64) -> Result<Rotation, Error> {
+    let mut x = a.map(|row| row.map(|v| v / largest_column));
+    for _ in 0..40 {
+        let det = determinant(&x);
+        let cof = cofactors(&x);
+        let inverse_transpose = cof.map(|row| row.map(|v| v / det));
+        let gamma = (frobenius(&inverse_transpose) / frobenius(&x)).sqrt();
+        if !(det.is_finite() && det > 0.0 && gamma.is_finite() && gamma > 0.0) {
+            break;
+        }
+        let mut next = [[0.0; 3]; 3];
+        let mut change = 0.0_f64;
+        for r in 0..3 {
+            for c in 0..3 {
+                next[r][c] = 0.5 * (gamma * x[r][c] + inverse_transpose[r][c] / gamma);
+                change = change.max((next[r][c] - x[r][c]).abs());
+            }
+        }
+        x = next;
+        if change <= 1e-4 {
+            return Rotation::from_matrix_with(&x, NEAREST);
+        }
+    }
+    Ok(Rotation::from_unit(nearest_quaternion(a)))
+}
+
+impl Rotation {
+    /// The rotation of an affine 4×4 transform `M = T·R·S` given as rows,
+    /// translation ignored, scale (the column norms of the 3×3 part)
+    /// removed. Refused: a non-finite number, a last row other than exactly
+    /// `(0, 0, 0, 1)`, a zero column, a reflection (the normalised columns'
+    /// determinant ≤ 0), and a shear (normalised columns further than
+    /// `options.tolerance` from orthogonal, `max |cᵢ·cⱼ|`) unless
+    /// `options.orthonormalize`, which gives the rotation factor of the polar
+    /// decomposition of the whole 3×3 part.
+    ///
+    /// ```
+    /// use rotations::{MatrixOptions, Rotation};
+    /// // 90° about z, scale (2, 3, 4), translation (5, 6, 7).
+    /// let m = [[0.0, -3.0, 0.0, 5.0], [2.0, 0.0, 0.0, 6.0], [0.0, 0.0, 4.0, 7.0], [0.0, 0.0, 0.0, 1.0]];
+    /// let r = Rotation::from_matrix4_rows(&m, MatrixOptions::default())?;
+    /// assert!((r.to_rotation_vector()[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_matrix4_rows(m: &Matrix4, options: MatrixOptions) -> Result<Rotation, Error> {
+        let tolerance = check_tolerance(options.tolerance)?;
+        for (r, row) in m.iter().enumerate() {
+            for (c, value) in row.iter().enumerate() {
+                finite(|| format!("matrix[{r}][{c}]"), *value)?;
+            }
+        }
+        if m[3] != [0.0, 0.0, 0.0, 1.0] {
+            return Err(Error::NotAffine { row: m[3] });
+        }
+        let a: Matrix3 = [
+            [m[0][0], m[0][1], m[0][2]],
+            [m[1][0], m[1][1], m[1][2]],
+            [m[2][0], m[2][1], m[2][2]],
+        ];
+        let mut columns = [[0.0; 3]; 3];
+        let mut largest = 0.0_f64;
+        for (j, column) in columns.iter_mut().enumerate() {
+            let raw = [a[0][j], a[1][j], a[2][j]];
+            *column = norm::normalize(raw).ok_or(Error::ZeroScale { column: j })?;
+            largest = largest.max(norm::norm(&raw));
+        }
+        // Rows of the normalised matrix C (columns cⱼ).
+        let normalised: Matrix3 = std::array::from_fn(|r| std::array::from_fn(|c| columns[c][r]));
+        let det = determinant(&normalised);
+        if !(det > 0.0) {
+            return Err(Error::ReflectedTransform { determinant: det });
+        }
+        let dot = |i: usize, j: usize| (0..3).map(|k| columns[i][k] * columns[j][k]).sum::<f64>();
+        let shear = dot(0, 1).abs().max(dot(0, 2).abs()).max(dot(1, 2).abs());
+        if options.orthonormalize {
+            if shear <= ROUNDING_SHEAR {
+                return Rotation::from_matrix_with(&normalised, NEAREST);
+            }
+            return polar_rotation(&a, largest);
+        }
+        if shear > tolerance {
+            return Err(Error::Shear {
+                error: shear,
+                tolerance,
+            });
+        }
+        Rotation::from_matrix_with(&normalised, NEAREST)
+    }
+
+    /// [`Rotation::from_matrix4_rows`] of 16 flat numbers in `layout`
+    /// (`ColumnMajor` is three.js `Matrix4.elements` and gl-matrix `mat4`).
+    ///
+    /// ```
+    /// use rotations::{MatrixLayout, MatrixOptions, Rotation};
+    /// // three.js: new Matrix4().makeRotationZ(Math.PI / 2).setPosition(1, 2, 3).elements
+    /// let elements = [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 2.0, 3.0, 1.0];
+    /// let r = Rotation::from_matrix4(&elements, MatrixLayout::ColumnMajor, MatrixOptions::default())?;
+    /// assert!((r.to_rotation_vector()[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn from_matrix4(
+        values: &[f64; 16],
+        layout: MatrixLayout,
+        options: MatrixOptions,
+    ) -> Result<Rotation, Error> {
+        Rotation::from_matrix4_rows(&read_matrix4(values, layout), options)
+    }
+
+    /// The 4×4 transform `T·R` as rows: the rotation matrix, the translation
+    /// in the last column, last row `(0, 0, 0, 1)`.
+    pub fn to_matrix4_rows(&self, translation: [f64; 3]) -> Matrix4 {
+        let r = self.to_matrix();
+        [
+            [r[0][0], r[0][1], r[0][2], translation[0]],
+            [r[1][0], r[1][1], r[1][2], translation[1]],
+            [r[2][0], r[2][1], r[2][2], translation[2]],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    }
+
+    /// The 4×4 transform `T·R` as 16 flat numbers in `layout`.
+    ///
+    /// ```
+    /// use rotations::{MatrixLayout, Rotation};
+    /// let m = Rotation::identity().to_matrix4(MatrixLayout::ColumnMajor, [1.0, 2.0, 3.0]);
+    /// assert_eq!(m[12..], [1.0, 2.0, 3.0, 1.0]);
+    /// ```
+    pub fn to_matrix4(&self, layout: MatrixLayout, translation: [f64; 3]) -> [f64; 16] {
+        write_matrix4(&self.to_matrix4_rows(translation), layout)
+    }
+}
