@@ -11,7 +11,9 @@
 //! Frobenius norm, `R` itself for `T·R·S`).
 
 use crate::error::{check_tolerance, finite, Error};
-use crate::matrix::{nearest_quaternion, Matrix3, MatrixLayout, MatrixOptions};
+use crate::matrix::{
+    nearest_quaternion, quaternion_from_rotation_matrix, Matrix3, MatrixLayout, MatrixOptions,
+};
 use crate::norm;
 use crate::rotation::Rotation;
 
@@ -88,20 +90,26 @@ const NEAREST: MatrixOptions = MatrixOptions {
 };
 
 /// The rotation factor of the polar decomposition of `a` (finite, its
-/// normalised columns with a positive determinant), by Higham's scaled
-/// Newton iteration `X ← (γX + (γX)⁻ᵀ)/2`, `γ = (|X⁻¹|/|X|)^½`, which
-/// converges in a few steps even for scales 1e-6 and 1e6 on one matrix and
-/// keeps each column's relative accuracy (its inverse is formed from
-/// cofactors, products of the other columns). The last steps are those of
-/// [`Rotation::from_matrix_with`] (Newton, then Shepperd). When the iteration
-/// cannot run (a determinant beyond `f64`), the Davenport eigenvector.
-fn polar_rotation(a: &Matrix3, largest_column: f64) -> Result<Rotation, Error> {
+/// normalised columns with a positive determinant; `largest_column` its
+/// largest column norm), by Higham's scaled Newton iteration
+/// `X ← (γX + (γX)⁻ᵀ)/2`, `γ = (|X⁻¹|/|X|)^½`, which converges in a few steps
+/// even for scales 1e-6 and 1e6 on one matrix and keeps each column's
+/// relative accuracy (the inverse is formed from cofactors, products of the
+/// other columns). Near convergence the scaling stops and plain Newton steps
+/// run until the matrix is orthogonal to rounding; then Shepperd. When the
+/// iteration cannot run (a determinant beyond `f64`), the Davenport
+/// eigenvector of the whole part.
+fn polar_rotation(a: &Matrix3, largest_column: f64) -> Rotation {
     let mut x = a.map(|row| row.map(|v| v / largest_column));
-    for _ in 0..40 {
+    let mut plain_steps = 0;
+    for _ in 0..60 {
         let det = determinant(&x);
-        let cof = cofactors(&x);
-        let inverse_transpose = cof.map(|row| row.map(|v| v / det));
-        let gamma = (frobenius(&inverse_transpose) / frobenius(&x)).sqrt();
+        let inverse_transpose = cofactors(&x).map(|row| row.map(|v| v / det));
+        let gamma = if plain_steps > 0 {
+            1.0
+        } else {
+            (frobenius(&inverse_transpose) / frobenius(&x)).sqrt()
+        };
         if !(det.is_finite() && det > 0.0 && gamma.is_finite() && gamma > 0.0) {
             break;
         }
@@ -114,11 +122,14 @@ fn polar_rotation(a: &Matrix3, largest_column: f64) -> Result<Rotation, Error> {
             }
         }
         x = next;
-        if change <= 1e-4 {
-            return Rotation::from_matrix_with(&x, NEAREST);
+        if plain_steps > 0 || change <= 1e-3 {
+            plain_steps += 1;
+        }
+        if plain_steps > 0 && change <= 4.0 * f64::EPSILON || plain_steps > 6 {
+            return Rotation::from_unit(quaternion_from_rotation_matrix(&x));
         }
     }
-    Ok(Rotation::from_unit(nearest_quaternion(a)))
+    Rotation::from_unit(nearest_quaternion(a))
 }
 
 impl Rotation {
@@ -169,11 +180,12 @@ impl Rotation {
         }
         let dot = |i: usize, j: usize| (0..3).map(|k| columns[i][k] * columns[j][k]).sum::<f64>();
         let shear = dot(0, 1).abs().max(dot(0, 2).abs()).max(dot(1, 2).abs());
+        if shear <= ROUNDING_SHEAR {
+            // T·R·S to rounding: R is the normalised columns (and the polar factor).
+            return Rotation::from_matrix_with(&normalised, NEAREST);
+        }
         if options.orthonormalize {
-            if shear <= ROUNDING_SHEAR {
-                return Rotation::from_matrix_with(&normalised, NEAREST);
-            }
-            return polar_rotation(&a, largest);
+            return Ok(polar_rotation(&a, largest));
         }
         if shear > tolerance {
             return Err(Error::Shear {
@@ -181,7 +193,7 @@ impl Rotation {
                 tolerance,
             });
         }
-        Rotation::from_matrix_with(&normalised, NEAREST)
+        Ok(polar_rotation(&normalised, 1.0))
     }
 
     /// [`Rotation::from_matrix4_rows`] of 16 flat numbers in `layout`
