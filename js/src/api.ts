@@ -31,6 +31,8 @@ export type {
   FloatArray,
   AngleOptions,
   MatrixOptions,
+  Matrix4Options,
+  ToMatrix4Options,
   ConvertOptions,
   ConvertOutOptions,
   OutOption,

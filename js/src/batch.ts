@@ -135,7 +135,11 @@ function pairedCount(a: number, b: number): number {
  * Converts N rotations between flat formats in one call: `"quaternion"` (x,y,z,w),
  * `"quaternion-wxyz"`, `"matrix"` (row-major 9), `"matrix-column-major"` (three.js
  * `Matrix3.elements`, WebGL), `"rotation-vector"` (3), `"axis-angle"` (x,y,z,angle),
- * `"euler-<SEQ>"` for any of the 24 sequences. A Float32Array gives a Float32Array, a
+ * `"euler-<SEQ>"` for any of the 24 sequences, `"matrix4"` (a 4×4 transform T·R·S, 16
+ * numbers row-major) and `"matrix4-column-major"` (three.js `Matrix4.elements`, gl-matrix
+ * `mat4`): read as `Rotation.fromMatrix4` does (translation ignored, scale removed, a
+ * shear refused unless `orthonormalize`), written with translation 0 and last row
+ * (0, 0, 0, 1). A Float32Array gives a Float32Array, a
  * Float64Array a Float64Array. Options: `degrees` (angles in and out), `orthonormalize`
  * and `tolerance` (matrix input, as in `Rotation.fromMatrix`), and `out`: a typed array
  * of the input's element type and exactly the result's length to write into and return

@@ -27,6 +27,7 @@ import {
   stringOption,
 } from "./read.js";
 import { layoutCode, orderCode, sequenceCode } from "./names.js";
+import { matrix4Of, rotationFromMatrix4 } from "./matrix4.js";
 import type {
   AngleOptions,
   AxisAngle,
@@ -34,6 +35,8 @@ import type {
   MatrixLayout,
   MatrixOptions,
   Matrix3,
+  Matrix4Options,
+  ToMatrix4Options,
   Quaternion,
   QuaternionLike,
   QuaternionOrder,
@@ -301,6 +304,27 @@ export class Rotation {
   }
 
   /**
+   * From a 4×4 affine transform `M = T·R·S` (three.js `Matrix4.compose`, glTF, gl-matrix
+   * `mat4.fromRotationTranslationScale`): four rows, or 16 numbers in `layout`
+   * (`"row-major"` default; `"column-major"` is three.js `Matrix4.elements` and gl-matrix
+   * `mat4`). The translation is ignored and the scale, the column norms of the upper
+   * 3×3 part, removed. The normalised columns must be orthogonal within `tolerance`
+   * (default 1e-6), else it is a shear (a RangeError) unless `orthonormalize: true`
+   * asks for the rotation factor of the polar decomposition of the 3×3 part. Refused
+   * (RangeError) as well: a reflection (negative scale, det ≤ 0), a zero column, a
+   * non-finite number and a last row other than exactly (0, 0, 0, 1).
+   *
+   * @example
+   * // three.js: const m = new Matrix4().compose(position, quaternion, scale);
+   * Rotation.fromMatrix4(m.elements, { layout: "column-major" }); // the quaternion, scale removed
+   * Rotation.fromMatrix4([[0, -2, 0, 5], [2, 0, 0, 6], [0, 0, 2, 7], [0, 0, 0, 1]]); // 90° about z
+   */
+  static fromMatrix4(matrix: ArrayLike<number> | readonly (readonly number[])[], options?: Matrix4Options): Rotation {
+    rotationFromMatrix4("fromMatrix4", matrix, options);
+    return fromScratch();
+  }
+
+  /**
    * From an axis (any non-zero length; normalised) and an angle about it (right-hand
    * rule), radians unless `{ degrees: true }`.
    *
@@ -453,6 +477,21 @@ export class Rotation {
     const m = new Float64Array(9);
     for (let k = 0; k < 9; k++) m[k] = out[k]!;
     return m;
+  }
+
+  /**
+   * The 4×4 transform `T·R` (`v' = R v + t` for `(v, 1)`): the rotation matrix, the
+   * `translation` (default 0) in the last column, last row (0, 0, 0, 1); 16 numbers in
+   * `layout` (`"row-major"` default; `"column-major"` for three.js `Matrix4.fromArray`,
+   * WebGL and gl-matrix `mat4`).
+   *
+   * @example
+   * new Matrix4().fromArray(r.toMatrix4({ layout: "column-major", translation: [1, 2, 3] })); // three.js
+   * Rotation.identity().toMatrix4({ translation: [1, 2, 3] }); // Float64Array [1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1]
+   */
+  toMatrix4(options?: ToMatrix4Options): Float64Array<ArrayBuffer> {
+    const F = "toMatrix4";
+    return matrix4Of(F, held(receiver(F, this)), options);
   }
 
   /**

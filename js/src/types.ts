@@ -163,7 +163,10 @@ export type MatrixLayout = "row-major" | "column-major";
  * The layout of one rotation in a flat batch array: `"quaternion"` (x,y,z,w; also
  * `"quaternion-xyzw"`), `"quaternion-wxyz"`, `"matrix"` (row-major 9; also
  * `"matrix-row-major"`), `"matrix-column-major"`, `"rotation-vector"` (3),
- * `"axis-angle"` (x,y,z,angle), or `"euler-"` with any of the 24 sequences.
+ * `"axis-angle"` (x,y,z,angle), `"euler-"` with any of the 24 sequences, or
+ * `"matrix4"` (a 4×4 transform T·R·S, 16 numbers row-major; also `"matrix4-row-major"`)
+ * and `"matrix4-column-major"` (three.js `Matrix4.elements`, gl-matrix `mat4`): read with
+ * the translation ignored and the scale removed, written with translation 0.
  *
  * @example
  * const f: Format = "euler-ZYX";
@@ -172,7 +175,8 @@ export type Format =
   | "quaternion" | "quaternion-xyzw" | "quaternion-wxyz"
   | "matrix" | "matrix-row-major" | "matrix-column-major"
   | "rotation-vector" | "axis-angle"
-  | `euler-${Sequence}`;
+  | `euler-${Sequence}`
+  | "matrix4" | "matrix4-row-major" | "matrix4-column-major";
 
 /**
  * The element types of `WasmArray`: `"float64"` (the default) or `"float32"`.
@@ -228,6 +232,35 @@ export type MatrixOptions = {
   orthonormalize?: boolean;
   /** How far `max |RRᵀ − I|` may be from 0 (default 1e-6). @example ({ tolerance: 1e-9 }) */
   tolerance?: number;
+};
+
+/**
+ * How `Rotation.fromMatrix4` reads a 4×4 transform: its flat layout, and how far from
+ * orthogonal its normalised columns may be (a shear).
+ *
+ * @example
+ * Rotation.fromMatrix4(matrix.elements, { layout: "column-major", orthonormalize: true }); // a three.js Matrix4
+ */
+export type Matrix4Options = {
+  /** The order of 16 flat numbers: `"row-major"` (default) or `"column-major"` (three.js `elements`, gl-matrix). @example ({ layout: "column-major" }) */
+  layout?: MatrixLayout;
+  /** Take the rotation factor of the polar decomposition of a sheared 3×3 part instead of refusing it. @example ({ orthonormalize: true }) */
+  orthonormalize?: boolean;
+  /** How far `max |cᵢ·cⱼ|` of the normalised columns may be from 0 (default 1e-6). @example ({ tolerance: 1e-9 }) */
+  tolerance?: number;
+};
+
+/**
+ * The options of `toMatrix4`: the flat layout and the translation of the transform.
+ *
+ * @example
+ * Rotation.identity().toMatrix4({ layout: "column-major", translation: [1, 2, 3] });
+ */
+export type ToMatrix4Options = {
+  /** The order of the 16 numbers: `"row-major"` (default) or `"column-major"`. @example ({ layout: "column-major" }) */
+  layout?: MatrixLayout;
+  /** The translation in the last column (default 0): 3 numbers or `{x, y, z}`. @example ({ translation: [1, 2, 3] }) */
+  translation?: Vec3Like;
 };
 
 /**
