@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 use crate::check::*;
 use crate::Input;
 
-/// Every format: 6 named ones and the 24 Euler sequences.
+/// Every format: 6 named ones, the 24 Euler sequences and the two 4×4 ones.
 pub fn formats() -> Vec<Format> {
     let mut all = vec![
         Format::Quaternion(QuaternionOrder::Xyzw),
@@ -26,7 +26,19 @@ pub fn formats() -> Vec<Format> {
         Format::AxisAngle,
     ];
     all.extend(EulerSequence::ALL.map(Format::Euler));
+    all.extend([
+        Format::Matrix4(MatrixLayout::RowMajor),
+        Format::Matrix4(MatrixLayout::ColumnMajor),
+    ]);
     all
+}
+
+/// The indices of a 4×4 matrix's last row among its 16 numbers.
+fn last_row(layout: MatrixLayout) -> [usize; 4] {
+    match layout {
+        MatrixLayout::RowMajor => [12, 13, 14, 15],
+        MatrixLayout::ColumnMajor => [3, 7, 11, 15],
+    }
 }
 
 /// The element type under test, with how closely its outputs can match.
@@ -122,6 +134,19 @@ fn check_convention(
                 "{what}: {sequence} angle outside [-π, π]: {values:?}"
             );
         }
+        Format::Matrix4(layout) => {
+            let last = last_row(layout).map(|k| values[k]);
+            assert_eq!(last, [0.0, 0.0, 0.0, 1.0], "{what}: 4×4 last row");
+            let translation = match layout {
+                MatrixLayout::RowMajor => [values[3], values[7], values[11]],
+                MatrixLayout::ColumnMajor => [values[12], values[13], values[14]],
+            };
+            assert_eq!(translation, [0.0; 3], "{what}: 4×4 translation");
+            assert!(
+                max_abs(values) <= 1.0 + slack,
+                "{what}: 4×4 entry beyond 1: {values:?}"
+            );
+        }
     }
 }
 
@@ -182,7 +207,16 @@ pub fn run<T: Number>(data: &[u8]) {
         _ => 0.5,
     };
     let split = input.byte();
-    let values: Vec<T> = T::decode(input.rest());
+    let mut values: Vec<T> = T::decode(input.rest());
+    // Half the time 4×4 input gets the affine last row (0, 0, 0, 1), which
+    // raw bytes almost never give.
+    if let (true, Format::Matrix4(layout)) = (op >= 128, from) {
+        for chunk in values.chunks_exact_mut(16) {
+            for (k, v) in last_row(layout).into_iter().zip([0.0, 0.0, 0.0, 1.0]) {
+                chunk[k] = T::from_f64(v);
+            }
+        }
+    }
     let cut = if values.is_empty() {
         0
     } else {

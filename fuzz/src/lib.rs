@@ -14,6 +14,7 @@
 pub mod batch;
 pub mod check;
 pub mod interpolate;
+pub mod matrix4;
 pub mod parse;
 pub mod rotation;
 

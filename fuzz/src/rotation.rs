@@ -145,7 +145,7 @@ pub fn run(data: &[u8]) {
     let q4 = [v[0], v[1], v[2], v[3]];
     let m = matrix(&v);
 
-    let (what, result, expect): (&str, Result<Rotation, Error>, Expect) = match op % 12 {
+    let (what, result, expect): (&str, Result<Rotation, Error>, Expect) = match op % 13 {
         0 => (
             "from_quaternion",
             Rotation::from_quaternion(Quaternion {
@@ -236,10 +236,16 @@ pub fn run(data: &[u8]) {
             );
             ("random", Ok(r), Expect::Unknown)
         }
-        _ => {
+        11 => {
             let q = glam::DQuat::from_xyzw(v[1], v[2], v[3], v[0]);
             ("from_dquat", Rotation::from_dquat(q), expect_quaternion(q4))
         }
+        // 4×4 transforms: checked against their own oracle there.
+        _ => (
+            "from_matrix4",
+            crate::matrix4::from_matrix4(&v, &mut input, layout, options),
+            Expect::Unknown,
+        ),
     };
 
     match (&result, &expect) {
@@ -260,8 +266,8 @@ pub fn run(data: &[u8]) {
     }
     // The matrix constructors: a strictly accepted matrix must be accepted,
     // and the answer is the nearest rotation.
-    if (3..=5).contains(&(op % 12)) {
-        let (m, options) = match op % 12 {
+    if (3..=5).contains(&(op % 13)) {
+        let (m, options) = match op % 13 {
             3 => (m, MatrixOptions::default()),
             4 => (m, options),
             _ => (layout.read(&v), options),

@@ -45,6 +45,13 @@ Rotation.fromEuler("ZYX", [90, 0, 0], { degress: true }); // error TS2561: 'degr
 slerpQuaternions(q64, q64); // error TS2554: Expected 3-4 arguments, but got 2.
 r.compose(q64); // error TS2740: Type 'Float64Array<ArrayBuffer>' is missing the following properties from type 'Rotation'
 
+// 4×4 transforms: layouts and options are checked like the others.
+Rotation.fromMatrix4(q64, { layout: "col-major" }); // error TS2322: Type '"col-major"' is not assignable to type 'MatrixLayout | undefined'
+Rotation.fromMatrix4(q64, { translation: [1, 2, 3] }); // error TS2353: 'translation' does not exist in type 'Matrix4Options'
+r.toMatrix4({ translate: [1, 2, 3] }); // error TS2561: 'translate' does not exist in type 'ToMatrix4Options'. Did you mean to write 'translation'?
+convert(q64, "quaternion", "matrix4-col-major"); // error TS2345: Argument of type '"matrix4-col-major"' is not assignable to parameter of type 'Format'
+const m4: Float32Array = r.toMatrix4(); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
+
 // A Rotation is an immutable value with no public constructor.
 new Rotation(); // error TS2673: Constructor of class 'Rotation' is private
 r.x = 1; // error TS2540: Cannot assign to 'x' because it is a read-only property.
@@ -52,4 +59,4 @@ const v: Vec3 = r.apply([1, 0, 0]);
 v[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '3'.
 r.toEuler("ZYX").sequence = "ZZY"; // error TS2322: Type '"ZZY"' is not assignable to type 'Sequence'.
 
-export { f, d, w, v32, from32, single };
+export { f, d, w, v32, from32, single, m4 };

@@ -25,6 +25,8 @@ import init, {
   type QuaternionLike,
   type RotationsErrorFields,
   type Sequence,
+  type Matrix4Options,
+  type ToMatrix4Options,
 } from "rotations";
 import { Rotation as InlineRotation, convert as inlineConvert } from "rotations/inline";
 
@@ -93,6 +95,16 @@ export async function main(): Promise<number> {
   const format: Format = `euler-${sequence}`;
   const fromTemplate = convert(qs, "quaternion", format);
 
+  // 4×4 transforms (three.js Matrix4.elements, gl-matrix mat4): the rotation, scale removed.
+  const options4: Matrix4Options = { layout: "column-major", orthonormalize: false, tolerance: 1e-9 };
+  const fromFour: Rotation = Rotation.fromMatrix4(new Float32Array(16), options4);
+  const fromRows: Rotation = Rotation.fromMatrix4([[1, 0, 0, 5], [0, 1, 0, 6], [0, 0, 1, 7], [0, 0, 0, 1]]);
+  const toOptions: ToMatrix4Options = { layout: "row-major", translation: [1, 2, 3] };
+  const four: Float64Array = r.toMatrix4({ layout: "column-major", translation: { x: 1, y: 2, z: 3 } });
+  const four32: Float32Array = convert(q32, "quaternion", "matrix4-column-major");
+  const backFrom4: Float64Array = convert(four, "matrix4-column-major", "quaternion", { orthonormalize: true });
+  const matrix4Extras = fromFour.angleTo(fromRows) + r.toMatrix4(toOptions)[3] + r.toMatrix4()[15] + four32.length + backFrom4.length;
+
   // three.js-style objects in, and a Rotation where a {x, y, z, w} is expected.
   const fromObject = Rotation.fromQuaternion({ x: 0, y: 0, z: 0, w: 1 }).apply({ x: 1, y: 0, z: 0 });
   const asQuaternion: QuaternionLike = r;
@@ -106,7 +118,7 @@ export async function main(): Promise<number> {
   }
   const extras = m32.length + m64.length + product32.length + either.length + named.length + view.length + view64.length + fromTemplate.length + fromObject[0] + asQuaternion.w + inline.w + inlineBatch.length + code.length;
 
-  return extras + w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
+  return matrix4Extras + extras + w[0] + fit.rms + between.angleTo(random) + continuous.length + unwrapped.length + long.angleTo(r) + angle + v[0] + a.angle + (lock ? 1 : 0) + (same ? 1 : 0) + batch.length + samples.length + r.slerp(back, 0.5).toRotationVector()[0];
 }
 
 // @ts-expect-error: Rotation has no public constructor
