@@ -175,7 +175,8 @@ impl Rotation {
         // Rows of the normalised matrix C (columns cⱼ).
         let normalised: Matrix3 = std::array::from_fn(|r| std::array::from_fn(|c| columns[c][r]));
         let det = determinant(&normalised);
-        if !(det > 0.0) {
+        // (NaN, from columns that normalise to rounding, is refused too.)
+        if det.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return Err(Error::ReflectedTransform { determinant: det });
         }
         let dot = |i: usize, j: usize| (0..3).map(|k| columns[i][k] * columns[j][k]).sum::<f64>();
@@ -216,7 +217,18 @@ impl Rotation {
     }
 
     /// The 4×4 transform `T·R` as rows: the rotation matrix, the translation
-    /// in the last column, last row `(0, 0, 0, 1)`.
+    /// in the last column, last row `(0, 0, 0, 1)` (`v' = R v + t` for the
+    /// column `(v, 1)`).
+    ///
+    /// ```
+    /// use rotations::Rotation;
+    /// let m = Rotation::from_rotation_vector([0.0, 0.0, std::f64::consts::FRAC_PI_2])?
+    ///     .to_matrix4_rows([5.0, 6.0, 7.0]);
+    /// assert_eq!(m[0][3], 5.0);
+    /// assert!((m[1][0] - 1.0).abs() < 1e-15); // x ↦ y
+    /// assert_eq!(m[3], [0.0, 0.0, 0.0, 1.0]);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
     pub fn to_matrix4_rows(&self, translation: [f64; 3]) -> Matrix4 {
         let r = self.to_matrix();
         [
