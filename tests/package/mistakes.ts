@@ -46,9 +46,9 @@ slerpQuaternions(q64, q64); // error TS2554: Expected 3-4 arguments, but got 2.
 r.compose(q64); // error TS2740: Type 'Float64Array<ArrayBuffer>' is missing the following properties from type 'Rotation'
 
 // 4×4 transforms: layouts and options are checked like the others.
-Rotation.fromMatrix4(q64, { layout: "col-major" }); // error TS2322: Type '"col-major"' is not assignable to type 'MatrixLayout | undefined'
+Rotation.fromMatrix4(q64, { layout: "col-major" }); // error TS2820: Type '"col-major"' is not assignable to type 'MatrixLayout | undefined'. Did you mean '"column-major"'?
 Rotation.fromMatrix4(q64, { translation: [1, 2, 3] }); // error TS2353: 'translation' does not exist in type 'Matrix4Options'
-r.toMatrix4({ translate: [1, 2, 3] }); // error TS2561: 'translate' does not exist in type 'ToMatrix4Options'. Did you mean to write 'translation'?
+r.toMatrix4({ translate: [1, 2, 3] }); // error TS2353: 'translate' does not exist in type 'ToMatrix4Options'
 convert(q64, "quaternion", "matrix4-col-major"); // error TS2345: Argument of type '"matrix4-col-major"' is not assignable to parameter of type 'Format'
 const m4: Float32Array = r.toMatrix4(); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
 
