@@ -315,9 +315,10 @@ export class Rotation {
    * non-finite number and a last row other than exactly (0, 0, 0, 1).
    *
    * @example
-   * // three.js: const m = new Matrix4().compose(position, quaternion, scale);
-   * Rotation.fromMatrix4(m.elements, { layout: "column-major" }); // the quaternion, scale removed
-   * Rotation.fromMatrix4([[0, -2, 0, 5], [2, 0, 0, 6], [0, 0, 2, 7], [0, 0, 0, 1]]); // 90° about z
+   * // three.js: Rotation.fromMatrix4(new Matrix4().compose(position, quaternion, scale).elements, { layout: "column-major" })
+   * const elements = [0, 2, 0, 0, -2, 0, 0, 0, 0, 0, 2, 0, 5, 6, 7, 1]; // column-major: 90° about z, scale 2, translation (5, 6, 7)
+   * Rotation.fromMatrix4(elements, { layout: "column-major" }); // 90° about z, scale removed
+   * Rotation.fromMatrix4([[0, -2, 0, 5], [2, 0, 0, 6], [0, 0, 2, 7], [0, 0, 0, 1]]); // the same, as rows
    */
   static fromMatrix4(matrix: ArrayLike<number> | readonly (readonly number[])[], options?: Matrix4Options): Rotation {
     rotationFromMatrix4("fromMatrix4", matrix, options);
@@ -486,7 +487,8 @@ export class Rotation {
    * WebGL and gl-matrix `mat4`).
    *
    * @example
-   * new Matrix4().fromArray(r.toMatrix4({ layout: "column-major", translation: [1, 2, 3] })); // three.js
+   * const r = Rotation.fromAxisAngle([0, 0, 1], 90, { degrees: true });
+   * r.toMatrix4({ layout: "column-major", translation: [1, 2, 3] }); // three.js: new Matrix4().fromArray(…); gl-matrix mat4
    * Rotation.identity().toMatrix4({ translation: [1, 2, 3] }); // Float64Array [1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1]
    */
   toMatrix4(options?: ToMatrix4Options): Float64Array<ArrayBuffer> {

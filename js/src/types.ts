@@ -239,7 +239,8 @@ export type MatrixOptions = {
  * orthogonal its normalised columns may be (a shear).
  *
  * @example
- * Rotation.fromMatrix4(matrix.elements, { layout: "column-major", orthonormalize: true }); // a three.js Matrix4
+ * const elements = Rotation.identity().toMatrix4({ layout: "column-major" }); // or a three.js Matrix4's .elements
+ * Rotation.fromMatrix4(elements, { layout: "column-major", orthonormalize: true });
  */
 export type Matrix4Options = {
   /** The order of 16 flat numbers: `"row-major"` (default) or `"column-major"` (three.js `elements`, gl-matrix). @example ({ layout: "column-major" }) */
