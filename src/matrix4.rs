@@ -140,7 +140,8 @@ impl Rotation {
     /// determinant ≤ 0), and a shear (normalised columns further than
     /// `options.tolerance` from orthogonal, `max |cᵢ·cⱼ|`) unless
     /// `options.orthonormalize`, which gives the rotation factor of the polar
-    /// decomposition of the whole 3×3 part.
+    /// decomposition of the whole 3×3 part. The rounding of an exact `T·R·S`
+    /// (`max |cᵢ·cⱼ| ≤ 32ε`) is no shear, even with tolerance 0.
     ///
     /// ```
     /// use rotations::{MatrixOptions, Rotation};

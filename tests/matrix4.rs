@@ -393,3 +393,31 @@ fn the_batch_formats_read_and_write_16_numbers() {
     };
     assert!(convert(&sheared, columns, rows, &clean).is_ok());
 }
+
+#[test]
+fn tolerance_zero_accepts_the_rounding_of_t_r_s_and_nothing_more() {
+    // three.js compose rounds each entry: its normalised columns are
+    // orthogonal only to a few ε, which is no shear.
+    let r = sample();
+    let exact = MatrixOptions {
+        orthonormalize: false,
+        tolerance: 0.0,
+    };
+    for s in [[1.0, 1.0, 1.0], [2.0, 0.5, 1e6], [1e-6, 3.0, 7.25]] {
+        let m = compose([1.0, 2.0, 3.0], r.to_quaternion(), s);
+        let got = Rotation::from_matrix4(&m, MatrixLayout::ColumnMajor, exact).unwrap();
+        assert_close(&got, &r, 5e-16);
+    }
+    // A real shear of 1e-12 is beyond tolerance 0 (and within the default);
+    // the tolerance is written as fromMatrix writes it.
+    let mut m = Rotation::identity().to_matrix4(MatrixLayout::RowMajor, [0.0; 3]);
+    m[1] = 1e-12;
+    let e = Rotation::from_matrix4(&m, MatrixLayout::RowMajor, exact).unwrap_err();
+    assert_eq!(e.code(), "not-orthogonal");
+    assert!(
+        e.to_string()
+            .contains("(max |cᵢ·cⱼ| = 1.0e-12 > tolerance 0e+0)"),
+        "{e}"
+    );
+    assert!(Rotation::from_matrix4(&m, MatrixLayout::RowMajor, STRICT).is_ok());
+}

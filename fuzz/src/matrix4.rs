@@ -33,7 +33,9 @@ fn normalised_columns(a: &M3) -> Option<M3> {
         unit([a[0][1], a[1][1], a[2][1]])?,
         unit([a[0][2], a[1][2], a[2][2]])?,
     ];
-    Some(std::array::from_fn(|r| std::array::from_fn(|c| columns[c][r])))
+    Some(std::array::from_fn(|r| {
+        std::array::from_fn(|c| columns[c][r])
+    }))
 }
 
 /// `max |cᵢ·cⱼ|` (i ≠ j) of the columns of `c`.
@@ -211,7 +213,11 @@ pub fn check_to_matrix4(r: &Rotation, what: &str) {
     assert_eq!(rows[3], [0.0, 0.0, 0.0, 1.0], "{what}: to_matrix4 last row");
     for layout in [MatrixLayout::RowMajor, MatrixLayout::ColumnMajor] {
         let values = r.to_matrix4(layout, t);
-        assert_eq!(values, flat4(&rows, layout), "{what}: to_matrix4 {layout:?}");
+        assert_eq!(
+            values,
+            flat4(&rows, layout),
+            "{what}: to_matrix4 {layout:?}"
+        );
         let back = Rotation::from_matrix4(&values, layout, MatrixOptions::default())
             .unwrap_or_else(|e| panic!("{what}: from_matrix4(to_matrix4) {layout:?}: {e}"));
         let error = angle_between(r, &back);
