@@ -88,7 +88,8 @@ proptest! {
     #[test]
     fn batch_kernels_never_panic(values in prop::collection::vec(number(), 0..40), t in number(), degrees: bool) {
         let options = ConvertOptions { unit: if degrees { AngleUnit::Degrees } else { AngleUnit::Radians }, ..ConvertOptions::default() };
-        let formats = ["quaternion", "quaternion-wxyz", "matrix", "matrix-column-major", "rotation-vector", "axis-angle", "euler-ZYX", "euler-zxz"];
+        let formats = ["quaternion", "quaternion-wxyz", "matrix", "matrix-column-major", "rotation-vector", "axis-angle", "euler-ZYX", "euler-zxz",
+            "matrix4", "matrix4-column-major"];
         for from in formats {
             for to in formats {
                 let (from, to) = (Format::parse(from).unwrap(), Format::parse(to).unwrap());

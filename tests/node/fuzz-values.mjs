@@ -327,7 +327,8 @@ export function declarations(read, entry = "index.d.ts") {
 const AXES = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
 const SEQUENCES = [...AXES, ...AXES.map((s) => s.toLowerCase())];
 export const FORMATS = ["quaternion", "quaternion-xyzw", "quaternion-wxyz", "matrix", "matrix-row-major", "matrix-column-major",
-  "rotation-vector", "axis-angle", ...SEQUENCES.map((s) => `euler-${s}`)];
+  "rotation-vector", "axis-angle", ...SEQUENCES.map((s) => `euler-${s}`),
+  "matrix4", "matrix4-row-major", "matrix4-column-major"];
 const WORDS = [...SEQUENCES, ...FORMATS, "xyzw", "wxyz", "row-major", "column-major", "float64", "float32",
   "", " ", "ZYY", "XYZW", "euler-", "euler-ZYXX", "quat", "matrix ", "Quaternion", "__proto__", "constructor", "toString",
   "NaN", "1e308", "\u0000", "\uD800", "é", "ＺＹＸ", "zYx", "<script>", "%00", "a".repeat(300),
