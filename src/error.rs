@@ -222,6 +222,11 @@ pub enum Error {
     NotAffine {
         /// The last row given.
         row: [f64; 4],
+        /// The layout its 16 numbers were read in (`None`: given as rows).
+        layout: Option<crate::MatrixLayout>,
+        /// Its last column is exactly `(0, 0, 0, 1)`: the numbers look
+        /// transposed (a translation in the last row).
+        transposed: bool,
     },
     /// A 4×4 transform with a zero column in its 3×3 part (a zero scale).
     ZeroScale {
@@ -508,17 +513,39 @@ impl fmt::Display for Error {
                 "{} MB could not be allocated; convert fewer rotations at a time",
                 crate::number_text::fixed(*bytes as f64 / 1e6, 1)
             ),
-            Error::NotAffine { row } => write!(
-                f,
-                "the last row of the 4×4 matrix is ({}, {}, {}, {}), not (0, 0, 0, 1): it is not an \
-                 affine transform; give a matrix whose last row is exactly 0, 0, 0, 1 (if the numbers \
-                 are column-major, as three.js Matrix4.elements and gl-matrix mat4 are, say so with \
-                 the column-major layout)",
-                js_number(row[0]),
-                js_number(row[1]),
-                js_number(row[2]),
-                js_number(row[3])
-            ),
+            Error::NotAffine {
+                row,
+                layout,
+                transposed,
+            } => {
+                write!(
+                    f,
+                    "the last row of the 4×4 matrix is ({}, {}, {}, {}), not (0, 0, 0, 1)",
+                    js_number(row[0]),
+                    js_number(row[1]),
+                    js_number(row[2]),
+                    js_number(row[3])
+                )?;
+                match (transposed, layout) {
+                    (false, _) => f.write_str(
+                        ": it is not an affine transform (a projection has no rotation with scale); \
+                         give a matrix whose last row is exactly 0, 0, 0, 1",
+                    ),
+                    (true, Some(crate::MatrixLayout::RowMajor)) => f.write_str(
+                        ", but its last column is: the numbers look column-major (as three.js \
+                         Matrix4.elements and gl-matrix mat4 are); read them as column-major \
+                         (the layout \"column-major\", the format \"matrix4-column-major\")",
+                    ),
+                    (true, Some(crate::MatrixLayout::ColumnMajor)) => f.write_str(
+                        ", but its last column is: the numbers look row-major; read them as row-major \
+                         (the layout \"row-major\", the format \"matrix4\")",
+                    ),
+                    (true, None) => f.write_str(
+                        ", but its last column is: the rows look transposed (the translation in the \
+                         last row); give the translation as the last column",
+                    ),
+                }
+            }
             Error::ZeroScale { column } => write!(
                 f,
                 "column {column} of the 3×3 part is zero (a zero scale), so the matrix has no rotation; \

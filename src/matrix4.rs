@@ -57,6 +57,20 @@ pub fn write_matrix4(m: &Matrix4, layout: MatrixLayout) -> [f64; 16] {
     out
 }
 
+/// The last row of an affine transform.
+const AFFINE_ROW: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
+
+/// The error of a matrix whose last row is not [`AFFINE_ROW`], read in
+/// `layout` (`None`: given as rows); it says whether the numbers look
+/// transposed (the last column affine instead).
+fn not_affine(m: &Matrix4, layout: Option<MatrixLayout>) -> Error {
+    Error::NotAffine {
+        row: m[3],
+        layout,
+        transposed: [m[0][3], m[1][3], m[2][3], m[3][3]] == AFFINE_ROW,
+    }
+}
+
 fn determinant(m: &Matrix3) -> f64 {
     m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
@@ -158,8 +172,8 @@ impl Rotation {
                 finite(|| format!("matrix[{r}][{c}]"), *value)?;
             }
         }
-        if m[3] != [0.0, 0.0, 0.0, 1.0] {
-            return Err(Error::NotAffine { row: m[3] });
+        if m[3] != AFFINE_ROW {
+            return Err(not_affine(m, None));
         }
         let a: Matrix3 = [
             [m[0][0], m[0][1], m[0][2]],
@@ -214,7 +228,11 @@ impl Rotation {
         layout: MatrixLayout,
         options: MatrixOptions,
     ) -> Result<Rotation, Error> {
-        Rotation::from_matrix4_rows(&read_matrix4(values, layout), options)
+        let m = read_matrix4(values, layout);
+        Rotation::from_matrix4_rows(&m, options).map_err(|e| match e {
+            Error::NotAffine { .. } => not_affine(&m, Some(layout)),
+            other => other,
+        })
     }
 
     /// The 4×4 transform `T·R` as rows: the rotation matrix, the translation

@@ -92,10 +92,9 @@ fn from_matrix4_keeps_the_core_errors() {
     // The layout matters: row-major numbers read as columns put the translation in the last row.
     range_error(
         from16(&scaled(MatrixLayout::RowMajor), 1, 0, None),
-        "the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1): it is not an affine \
-         transform; give a matrix whose last row is exactly 0, 0, 0, 1 (if the numbers are \
-         column-major, as three.js Matrix4.elements and gl-matrix mat4 are, say so with the \
-         column-major layout)",
+        "the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1), but its last column \
+         is: the numbers look row-major; read them as row-major (the layout \"row-major\", the \
+         format \"matrix4\")",
         "not-affine",
     );
     let mut zero = scaled(MatrixLayout::RowMajor);

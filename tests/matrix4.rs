@@ -247,15 +247,53 @@ fn a_last_row_other_than_0_0_0_1_is_refused() {
         );
         assert!(e.to_string().contains("not (0, 0, 0, 1)"), "{e}");
     }
-    // The usual mistake: three.js elements (column-major) read as rows.
+    // A projective last row: not affine, nothing about the layout.
+    let mut projective = good;
+    projective[14] = 0.5;
+    let e = Rotation::from_matrix4(&projective, MatrixLayout::RowMajor, STRICT).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the last row of the 4×4 matrix is (0, 0, 0.5, 1), not (0, 0, 0, 1): it is not an affine \
+         transform (a projection has no rotation with scale); give a matrix whose last row is \
+         exactly 0, 0, 0, 1"
+    );
+    // The usual mistake, both ways: numbers of one layout read in the other
+    // put the translation in the last row, and the message names the layout
+    // they look like.
     let e = Rotation::from_matrix4(&good, MatrixLayout::ColumnMajor, STRICT).unwrap_err();
     assert_eq!(
         e,
         Error::NotAffine {
-            row: [1.0, 2.0, 3.0, 1.0]
+            row: [1.0, 2.0, 3.0, 1.0],
+            layout: Some(MatrixLayout::ColumnMajor),
+            transposed: true,
         }
     );
-    assert!(e.to_string().contains("column-major"), "{e}");
+    assert_eq!(
+        e.to_string(),
+        "the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1), but its last column is: \
+         the numbers look row-major; read them as row-major (the layout \"row-major\", the format \
+         \"matrix4\")"
+    );
+    let elements = sample().to_matrix4(MatrixLayout::ColumnMajor, [1.0, 2.0, 3.0]);
+    let e = Rotation::from_matrix4(&elements, MatrixLayout::RowMajor, STRICT).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1), but its last column is: \
+         the numbers look column-major (as three.js Matrix4.elements and gl-matrix mat4 are); read \
+         them as column-major (the layout \"column-major\", the format \"matrix4-column-major\")"
+    );
+    // Rows: transposed.
+    let rows = sample().to_matrix4_rows([1.0, 2.0, 3.0]);
+    let transposed: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| rows[j][i]));
+    let e = Rotation::from_matrix4_rows(&transposed, STRICT).unwrap_err();
+    assert!(
+        e.to_string().ends_with(
+            ", but its last column is: the rows look transposed (the translation in the last \
+             row); give the translation as the last column"
+        ),
+        "{e}"
+    );
     // -0.0 is 0.
     let mut m = good;
     m[12] = -0.0;

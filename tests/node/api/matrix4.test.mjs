@@ -113,7 +113,15 @@ test("reflection, zero column, bad last row, non-finite numbers", () => {
   // three.js elements read as rows: the translation lands in the last row, and the message says what to do.
   const t = new Matrix4().makeTranslation(1, 2, 3).elements;
   const e = fails(() => Rotation.fromMatrix4(t), RangeError, "not-affine", `${F}: the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1)`);
-  assert.ok(e.message.includes("column-major"), e.message);
+  assert.ok(e.message.endsWith(", but its last column is: the numbers look column-major (as three.js Matrix4.elements and gl-matrix mat4 are); read them as column-major (the layout \"column-major\", the format \"matrix4-column-major\")"), e.message);
+  // Nested rows have no layout: the message says to transpose.
+  const nested = rows(t);
+  const n = fails(() => Rotation.fromMatrix4(nested), RangeError, "not-affine", `${F}: the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1), but its last column is`);
+  assert.ok(n.message.endsWith("the rows look transposed (the translation in the last row); give the translation as the last column"), n.message);
+  // A projective last row: no layout hint.
+  const p = Array.from(Rotation.identity().toMatrix4({ translation: [1, 2, 3] }));
+  p[14] = 0.5;
+  fails(() => Rotation.fromMatrix4(p), RangeError, "not-affine", `${F}: the last row of the 4×4 matrix is (0, 0, 0.5, 1), not (0, 0, 0, 1): it is not an affine transform (a projection has no rotation with scale); give a matrix whose last row is exactly 0, 0, 0, 1`);
   for (const v of [NaN, Infinity, -Infinity]) {
     const bad = m.slice();
     bad[7] = v;
