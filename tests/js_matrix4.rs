@@ -97,6 +97,23 @@ fn from_matrix4_keeps_the_core_errors() {
          format \"matrix4\")",
         "not-affine",
     );
+    // Code 2, the rows of a nested array: the same rotation as row-major, and
+    // a transposed matrix is called that (there is no layout to name).
+    done(from16(&scaled(MatrixLayout::RowMajor), 2, 0, None));
+    let core = Rotation::from_matrix4(
+        &scaled(MatrixLayout::RowMajor),
+        MatrixLayout::RowMajor,
+        MatrixOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(scratch_n(4), xyzw(&core));
+    range_error(
+        from16(&scaled(MatrixLayout::ColumnMajor), 2, 0, None),
+        "the last row of the 4×4 matrix is (1, 2, 3, 1), not (0, 0, 0, 1), but its last column \
+         is: the rows look transposed (the translation in the last row); give the translation as \
+         the last column",
+        "not-affine",
+    );
     let mut zero = scaled(MatrixLayout::RowMajor);
     for r in 0..3 {
         zero[4 * r + 2] = 0.0;

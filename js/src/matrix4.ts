@@ -23,6 +23,8 @@ import { layoutCode } from "./names.js";
 
 const MATRIX4_EXPECTED =
   "four rows of 4 numbers or an array of 16 numbers (a three.js Matrix4: pass its .elements with { layout: \"column-major\" })";
+/** The layout code of `rotation_from_matrix4` for the four rows of a nested array. */
+const ROWS = 2;
 const FROM_OPTIONS = ["layout", "orthonormalize", "tolerance"] as const;
 const TO_OPTIONS = ["layout", "translation"] as const;
 
@@ -59,7 +61,7 @@ export function rotationFromMatrix4(fn: string, matrix: unknown, options: unknow
       );
     }
     readRows4(fn, "matrix", matrix);
-    layout = 0;
+    layout = ROWS;
   } else {
     readFixed(fn, "matrix", MATRIX4_EXPECTED, matrix, 16);
     if (layout < 0) layout = 0;

@@ -11,9 +11,13 @@ use super::status::{fail, DONE};
 use crate::error::finite;
 use crate::{MatrixOptions, Rotation, DEFAULT_MATRIX_TOLERANCE};
 
-/// From a 4×4 transform: 16 numbers in the layout of `layout_code` (0 rows,
-/// 1 columns); the scale removed, the translation ignored (no tolerance:
-/// the default, 1e-6).
+/// The layout code of [`rotation_from_matrix4`] for four rows.
+pub const ROWS: u32 = 2;
+
+/// From a 4×4 transform: 16 numbers in the layout of `layout_code` (0
+/// row-major, 1 column-major, 2 the four rows of a nested array, read
+/// row-major: its errors speak of rows, not layouts); the scale removed, the
+/// translation ignored (no tolerance: the default, 1e-6).
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn rotation_from_matrix4(
@@ -44,6 +48,10 @@ pub fn rotation_from_matrix4(
         orthonormalize: orthonormalize != 0,
         tolerance: tolerance.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
     };
+    if layout_code == ROWS {
+        let rows = std::array::from_fn(|r| std::array::from_fn(|c| values[4 * r + c]));
+        return put_result(Rotation::from_matrix4_rows(&rows, options));
+    }
     put_result(Rotation::from_matrix4(
         &values,
         layout(layout_code),
