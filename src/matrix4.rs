@@ -103,18 +103,55 @@ const NEAREST: MatrixOptions = MatrixOptions {
     tolerance: f64::MAX,
 };
 
-/// The rotation factor of the polar decomposition of `a` (finite, its
-/// normalised columns with a positive determinant; `largest_column` its
-/// largest column norm), by Higham's scaled Newton iteration
-/// `X ← (γX + (γX)⁻ᵀ)/2`, `γ = (|X⁻¹|/|X|)^½`, which converges in a few steps
-/// even for scales 1e-6 and 1e6 on one matrix and keeps each column's
-/// relative accuracy (the inverse is formed from cofactors, products of the
-/// other columns). Near convergence the scaling stops and plain Newton steps
-/// run until the matrix is orthogonal to rounding; then Shepperd. When the
-/// iteration cannot run (a determinant beyond `f64`), the Davenport
-/// eigenvector of the whole part.
-fn polar_rotation(a: &Matrix3, largest_column: f64) -> Rotation {
-    let mut x = a.map(|row| row.map(|v| v / largest_column));
+/// `2^-k`, exactly.
+fn pow2_negative(k: i32) -> f64 {
+    f64::from_bits(((1023 - k) as u64) << 52)
+}
+
+/// The column norms of `a` relative to a power of two near its largest
+/// entry (the largest about 1 to 2; never infinite, tiny ones may be 0).
+fn relative_scales(a: &Matrix3) -> [f64; 3] {
+    let largest = a.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let k = largest.log2().floor() as i32;
+    // Two steps, so that neither factor overflows for any exponent.
+    let (h1, h2) = (k / 2, k - k / 2);
+    let scale = |v: f64| v * pow2_negative(h1) * pow2_negative(h2);
+    std::array::from_fn(|j| norm::norm(&[scale(a[0][j]), scale(a[1][j]), scale(a[2][j])]))
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The rotation factor of the polar decomposition of `a` (finite, its unit
+/// `columns` with a positive determinant), by Higham's scaled Newton
+/// iteration `X ← (γX + (γX)⁻ᵀ)/2`, `γ = (|X⁻¹|/|X|)^½`, which converges in a
+/// few steps even for scales 1e-6 and 1e6 on one matrix and keeps each
+/// column's relative accuracy (the inverse is formed from cofactors, products
+/// of the other columns). Near convergence the scaling stops and plain
+/// Newton steps run until the matrix is orthogonal to rounding; then
+/// Shepperd. Scales further apart than `f64` can invert (more than 2⁴⁰⁰
+/// between the largest and the smallest column) are split at a gap of more
+/// than 2²⁰⁰, across which the columns do not affect each other (by less
+/// than 2⁻²⁰⁰ rad): see [`separated_polar_rotation`].
+fn polar_rotation(a: &Matrix3, columns: &[[f64; 3]; 3]) -> Rotation {
+    let s = relative_scales(a);
+    let largest = s[0].max(s[1]).max(s[2]);
+    let smallest = s[0].min(s[1]).min(s[2]);
+    if !(smallest >= largest * pow2_negative(400)) {
+        return separated_polar_rotation(a, columns, s);
+    }
+    let start: Matrix3 =
+        std::array::from_fn(|r| std::array::from_fn(|c| columns[c][r] * (s[c] / largest)));
+    let mut x = start;
     let mut plain_steps = 0;
     for _ in 0..60 {
         let det = determinant(&x);
@@ -143,7 +180,79 @@ fn polar_rotation(a: &Matrix3, largest_column: f64) -> Rotation {
             return Rotation::from_unit(quaternion_from_rotation_matrix(&x));
         }
     }
-    Rotation::from_unit(nearest_quaternion(a))
+    Rotation::from_unit(nearest_quaternion(&start))
+}
+
+/// The polar factor of the matrix of unit `columns` times `scales` when one
+/// scale is more than 2²⁰⁰ from the next: the larger side fixes its columns
+/// first (to 2⁻²⁰⁰ rad), the rest is a plane rotation, solved exactly.
+///
+/// - The largest column apart: it is `r_k`; the other two columns, projected
+///   on the plane ⊥ `r_k`, get the plane rotation θ that maximises
+///   `s_a r_a·c_a + s_b r_b·c_b`: `θ = atan2(U₂ − V₁, U₁ + V₂)` with `U`, `V`
+///   the scaled columns in a basis `e₁, e₂` (`e₁ × e₂ = r_k`).
+/// - The smallest apart: the other two get the plane rotation of the same
+///   formula in their own plane, and `r_k` is their cross product (on the
+///   side of `c_k`, as det > 0).
+fn separated_polar_rotation(m: &Matrix3, columns: &[[f64; 3]; 3], s: [f64; 3]) -> Rotation {
+    let mut order = [0, 1, 2];
+    order.sort_by(|&i, &j| s[j].total_cmp(&s[i]));
+    let [max, mid, min] = order;
+    let largest_apart = !(s[mid] >= s[max] * pow2_negative(200));
+    let k = if largest_apart { max } else { min };
+    let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+    let (e1, e2) = if largest_apart {
+        let ck = columns[k];
+        let d = dot3(columns[a], ck);
+        let e1 = norm::normalize(std::array::from_fn(|i| columns[a][i] - d * ck[i]))
+            .unwrap_or_else(|| any_perpendicular(ck));
+        (e1, cross(ck, e1))
+    } else {
+        let e1 = columns[a];
+        let d = dot3(columns[b], e1);
+        let e2 = norm::normalize(std::array::from_fn(|i| columns[b][i] - d * e1[i]))
+            .unwrap_or_else(|| any_perpendicular(e1));
+        (e1, e2)
+    };
+    // The weights of the two, relative to each other (measured without the
+    // third column, so that neither underflows against it): the larger 1.
+    let pair = m.map(|row| {
+        let mut row = row;
+        row[k] = 0.0;
+        row
+    });
+    let w = relative_scales(&pair);
+    let larger = w[a].max(w[b]);
+    let (wa, wb) = (w[a] / larger, w[b] / larger);
+    let u = [wa * dot3(columns[a], e1), wa * dot3(columns[a], e2)];
+    let v = [wb * dot3(columns[b], e1), wb * dot3(columns[b], e2)];
+    let (sin, cos) = (u[1] - v[0]).atan2(u[0] + v[1]).sin_cos();
+    let ra: [f64; 3] = std::array::from_fn(|i| cos * e1[i] + sin * e2[i]);
+    let rb: [f64; 3] = std::array::from_fn(|i| cos * e2[i] - sin * e1[i]);
+    let rk = if largest_apart {
+        columns[k]
+    } else {
+        cross(ra, rb)
+    };
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        r[i][k] = rk[i];
+        r[i][a] = ra[i];
+        r[i][b] = rb[i];
+    }
+    Rotation::from_unit(quaternion_from_rotation_matrix(&r))
+}
+
+/// A unit vector perpendicular to the unit vector `v`.
+fn any_perpendicular(v: [f64; 3]) -> [f64; 3] {
+    let axis = if v[0].abs() <= v[1].abs() && v[0].abs() <= v[2].abs() {
+        [1.0, 0.0, 0.0]
+    } else if v[1].abs() <= v[2].abs() {
+        [0.0, 1.0, 0.0]
+    } else {
+        [0.0, 0.0, 1.0]
+    };
+    norm::normalize(cross(v, axis)).unwrap_or([0.0, 0.0, 1.0])
 }
 
 impl Rotation {
@@ -181,11 +290,9 @@ impl Rotation {
             [m[2][0], m[2][1], m[2][2]],
         ];
         let mut columns = [[0.0; 3]; 3];
-        let mut largest = 0.0_f64;
         for (j, column) in columns.iter_mut().enumerate() {
             let raw = [a[0][j], a[1][j], a[2][j]];
             *column = norm::normalize(raw).ok_or(Error::ZeroScale { column: j })?;
-            largest = largest.max(norm::norm(&raw));
         }
         // Rows of the normalised matrix C (columns cⱼ).
         let normalised: Matrix3 = std::array::from_fn(|r| std::array::from_fn(|c| columns[c][r]));
@@ -201,7 +308,7 @@ impl Rotation {
             return Rotation::from_matrix_with(&normalised, NEAREST);
         }
         if options.orthonormalize {
-            return Ok(polar_rotation(&a, largest));
+            return Ok(polar_rotation(&a, &columns));
         }
         if shear > tolerance {
             return Err(Error::Shear {
@@ -209,7 +316,7 @@ impl Rotation {
                 tolerance,
             });
         }
-        Ok(polar_rotation(&normalised, 1.0))
+        Ok(polar_rotation(&normalised, &columns))
     }
 
     /// [`Rotation::from_matrix4_rows`] of 16 flat numbers in `layout`

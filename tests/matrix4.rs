@@ -459,3 +459,45 @@ fn tolerance_zero_accepts_the_rounding_of_t_r_s_and_nothing_more() {
     );
     assert!(Rotation::from_matrix4(&m, MatrixLayout::RowMajor, STRICT).is_ok());
 }
+
+#[test]
+fn orthonormalize_with_scales_beyond_what_f64_can_invert() {
+    // Columns c0 ⊥ span(c1, c2), c1 and c2 sheared by 1e-3: the polar
+    // factor is block-diagonal, so c0's scale does not change it, whether it
+    // is 1, 1e300 or 1e-300 (more than 2⁴⁰⁰ from the others: the split
+    // path), and with it 1e300 times the largest entry of the others.
+    let r = sample().to_matrix();
+    let column = |j: usize| [r[0][j], r[1][j], r[2][j]];
+    let (c0, c1) = (column(0), column(1));
+    let c2: [f64; 3] = std::array::from_fn(|i| column(2)[i] + 1e-3 * c1[i]);
+    let build = |s: [f64; 3]| -> [[f64; 4]; 4] {
+        std::array::from_fn(|i| {
+            if i == 3 {
+                [0.0, 0.0, 0.0, 1.0]
+            } else {
+                [c0[i] * s[0], c1[i] * s[1], c2[i] * s[2], 7.0]
+            }
+        })
+    };
+    let m3 = |m: [[f64; 4]; 4]| -> [[f64; 3]; 3] {
+        std::array::from_fn(|i| std::array::from_fn(|j| m[i][j]))
+    };
+    for (s1, s2) in [(1.0, 2.0), (3.0, 1e-3), (1e-200, 1e-200), (1.0, 1e-250)] {
+        // (The 2×2 block's own polar factor does not change with its common scale.)
+        let w = f64::max(s1, s2);
+        let expected =
+            Rotation::from_matrix_with(&m3(build([1.0, s1 / w, s2 / w])), CLEAN).unwrap();
+        for s0 in [1.0, 1e300, 1e-300, 1.7e308, 5e-324] {
+            let got = Rotation::from_matrix4_rows(&build([s0, s1, s2]), CLEAN).unwrap();
+            assert_close(&got, &expected, 2e-15);
+        }
+    }
+    // The polar factor of one huge and two small sheared columns, column
+    // order and orientation kept: the huge one is kept exactly.
+    let got = Rotation::from_matrix4_rows(&build([1e300, 1.0, 1e-300]), CLEAN).unwrap();
+    let kept = got.to_matrix();
+    for i in 0..3 {
+        assert!((kept[i][0] - c0[i]).abs() <= 2e-16, "{kept:?}");
+        assert!((kept[i][1] - c1[i]).abs() <= 2e-16, "{kept:?}"); // then c1 (c2 weighs nothing)
+    }
+}
