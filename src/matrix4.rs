@@ -195,9 +195,17 @@ fn polar_rotation(a: &Matrix3, columns: &[[f64; 3]; 3]) -> Rotation {
 ///   formula in their own plane, and `r_k` is their cross product (on the
 ///   side of `c_k`, as det > 0).
 fn separated_polar_rotation(m: &Matrix3, columns: &[[f64; 3]; 3], s: [f64; 3]) -> Rotation {
-    let mut order = [0, 1, 2];
-    order.sort_by(|&i, &j| s[j].total_cmp(&s[i]));
-    let [max, mid, min] = order;
+    // The indices by decreasing scale (by hand: a generic sort costs wasm size).
+    let (mut max, mut mid, mut min) = (0, 1, 2);
+    if s[mid] > s[max] {
+        std::mem::swap(&mut max, &mut mid);
+    }
+    if s[min] > s[mid] {
+        std::mem::swap(&mut mid, &mut min);
+    }
+    if s[mid] > s[max] {
+        std::mem::swap(&mut max, &mut mid);
+    }
     let largest_apart = !(s[mid] >= s[max] * pow2_negative(200));
     let k = if largest_apart { max } else { min };
     let (a, b) = ((k + 1) % 3, (k + 2) % 3);
