@@ -146,7 +146,7 @@ fn polar_rotation(a: &Matrix3, columns: &[[f64; 3]; 3]) -> Rotation {
     let s = relative_scales(a);
     let largest = s[0].max(s[1]).max(s[2]);
     let smallest = s[0].min(s[1]).min(s[2]);
-    if !(smallest >= largest * pow2_negative(400)) {
+    if smallest < largest * pow2_negative(400) {
         return separated_polar_rotation(a, columns, s);
     }
     let start: Matrix3 =
@@ -206,7 +206,7 @@ fn separated_polar_rotation(m: &Matrix3, columns: &[[f64; 3]; 3], s: [f64; 3]) -
     if s[mid] > s[max] {
         std::mem::swap(&mut max, &mut mid);
     }
-    let largest_apart = !(s[mid] >= s[max] * pow2_negative(200));
+    let largest_apart = s[mid] < s[max] * pow2_negative(200);
     let k = if largest_apart { max } else { min };
     let (a, b) = ((k + 1) % 3, (k + 2) % 3);
     let (e1, e2) = if largest_apart {
