@@ -256,6 +256,35 @@ pub enum Error {
         /// How many samples were given.
         count: usize,
     },
+    // 4×4 transforms (issue 13: `fromMatrix4`, batch formats "matrix4…").
+    /// A 4×4 matrix whose last row is not exactly `(0, 0, 0, 1)`.
+    NotAffine {
+        /// The last row given.
+        row: [f64; 4],
+        /// The layout its 16 numbers were read in (`None`: given as rows).
+        layout: Option<crate::MatrixLayout>,
+        /// Its last column is exactly `(0, 0, 0, 1)`: the numbers look
+        /// transposed (a translation in the last row).
+        transposed: bool,
+    },
+    /// A 4×4 transform with a zero column in its 3×3 part (a zero scale).
+    ZeroScale {
+        /// The column, from 0.
+        column: usize,
+    },
+    /// A 4×4 transform whose 3×3 part mirrors: its normalised columns have
+    /// a determinant ≤ 0 (a negative scale, or coplanar columns).
+    ReflectedTransform {
+        /// The determinant of the normalised columns.
+        determinant: f64,
+    },
+    /// A 4×4 transform whose normalised columns are not orthogonal: a shear.
+    Shear {
+        /// `max |cᵢ·cⱼ|` (i ≠ j) of the normalised columns.
+        error: f64,
+        /// The tolerance it was checked against.
+        tolerance: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -289,7 +318,11 @@ impl Error {
             | Error::NoRodriguesVector { .. }
             | Error::AxesNotPerpendicular { .. }
             | Error::FarFromRotation { .. }
-            | Error::TooManyInfiniteWeights { .. } => ErrorClass::Range,
+            | Error::TooManyInfiniteWeights { .. }
+            | Error::NotAffine { .. }
+            | Error::ZeroScale { .. }
+            | Error::ReflectedTransform { .. }
+            | Error::Shear { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -346,6 +379,10 @@ impl Error {
             Error::FarFromRotation { .. } => "not-orthogonal",
             Error::TooManyInfiniteWeights { .. } => "too-many-infinite-weights",
             Error::TooFewSamples { .. } => "too-few-samples",
+            Error::NotAffine { .. } => "not-affine",
+            Error::ZeroScale { .. } => "zero-scale",
+            Error::ReflectedTransform { .. } => "not-a-rotation",
+            Error::Shear { .. } => "not-orthogonal",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -460,8 +497,8 @@ impl fmt::Display for Error {
                 f,
                 "unknown format {}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
                  \"matrix\" (row-major), \"matrix-column-major\", \"rotation-vector\", \
-                 \"axis-angle\", \"modified-rodrigues\", \"rodrigues\" or \"euler-<SEQ>\" \
-                 such as \"euler-ZYX\"",
+                 \"axis-angle\", \"modified-rodrigues\", \"rodrigues\", \"matrix4\" (4×4, row-major), \
+                 \"matrix4-column-major\" or \"euler-<SEQ>\" such as \"euler-ZYX\"",
                 Quoted(format)
             ),
             Error::UnknownOption { option, value, allowed } => {
@@ -568,6 +605,64 @@ impl fmt::Display for Error {
                 "{} {} given; angular velocities need at least 2 samples (one step)",
                 Count(*count, "sample"),
                 if *count == 1 { "is" } else { "are" }
+            ),
+            Error::NotAffine {
+                row,
+                layout,
+                transposed,
+            } => {
+                write!(
+                    f,
+                    "the last row of the 4×4 matrix is ({}, {}, {}, {}), not (0, 0, 0, 1)",
+                    js_number(row[0]),
+                    js_number(row[1]),
+                    js_number(row[2]),
+                    js_number(row[3])
+                )?;
+                match (transposed, layout) {
+                    (false, _) => f.write_str(
+                        ": it is not an affine transform (a projection has no rotation with scale); \
+                         give a matrix whose last row is exactly 0, 0, 0, 1",
+                    ),
+                    (true, Some(crate::MatrixLayout::RowMajor)) => f.write_str(
+                        ", but its last column is: the numbers look column-major (as three.js \
+                         Matrix4.elements and gl-matrix mat4 are); read them as column-major \
+                         (the layout \"column-major\", the format \"matrix4-column-major\")",
+                    ),
+                    (true, Some(crate::MatrixLayout::ColumnMajor)) => f.write_str(
+                        ", but its last column is: the numbers look row-major; read them as row-major \
+                         (the layout \"row-major\", the format \"matrix4\")",
+                    ),
+                    (true, None) => f.write_str(
+                        ", but its last column is: the rows look transposed (the translation in the \
+                         last row); give the translation as the last column",
+                    ),
+                }
+            }
+            Error::ZeroScale { column } => write!(
+                f,
+                "column {column} of the 3×3 part is zero (a zero scale), so the matrix has no rotation; \
+                 give a transform whose scales are all non-zero"
+            ),
+            Error::ReflectedTransform { determinant } => {
+                let kind = if *determinant < 0.0 {
+                    "a reflection: a negative scale mirrors, which no rotation does"
+                } else {
+                    "singular: its columns are coplanar"
+                };
+                write!(
+                    f,
+                    "not a rotation with scale: the normalised columns of the 3×3 part have det = {} \
+                     ({kind}); a rotation times positive scales has det > 0",
+                    crate::number_text::fixed(*determinant, 3)
+                )
+            }
+            Error::Shear { error, tolerance } => write!(
+                f,
+                "the 3×3 part has a shear: its normalised columns are not orthogonal \
+                 (max |cᵢ·cⱼ| = {} > tolerance {}); pass {{ orthonormalize: true }} for the nearest rotation",
+                crate::number_text::exponential(*error, Some(1)),
+                crate::number_text::exponential(*tolerance, None)
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

@@ -27,6 +27,12 @@ pub enum Format {
     /// 3 numbers, `"rodrigues"`: axis × tan(θ/2) (Gibbs vector); a half turn
     /// has none and is an error on output.
     Rodrigues,
+    /// 16 numbers, `"matrix4"` (row-major) or `"matrix4-column-major"`
+    /// (three.js `Matrix4.elements`, gl-matrix `mat4`): an affine 4×4
+    /// transform `T·R·S`; read with the translation ignored and the scale
+    /// removed (see [`Rotation::from_matrix4`]), written with translation 0
+    /// and last row (0, 0, 0, 1).
+    Matrix4(MatrixLayout),
 }
 
 impl Format {
@@ -52,6 +58,8 @@ impl Format {
             "axis-angle" => Format::AxisAngle,
             "modified-rodrigues" => Format::ModifiedRodrigues,
             "rodrigues" => Format::Rodrigues,
+            "matrix4" | "matrix4-row-major" => Format::Matrix4(MatrixLayout::RowMajor),
+            "matrix4-column-major" => Format::Matrix4(MatrixLayout::ColumnMajor),
             _ => match name.strip_prefix("euler-") {
                 Some(sequence) => Format::Euler(EulerSequence::parse(sequence)?),
                 None => {
@@ -75,6 +83,8 @@ impl Format {
             Format::Euler(sequence) => format!("euler-{sequence}"),
             Format::ModifiedRodrigues => "modified-rodrigues".to_owned(),
             Format::Rodrigues => "rodrigues".to_owned(),
+            Format::Matrix4(MatrixLayout::RowMajor) => "matrix4".to_owned(),
+            Format::Matrix4(MatrixLayout::ColumnMajor) => "matrix4-column-major".to_owned(),
         }
     }
 
@@ -87,6 +97,7 @@ impl Format {
             | Format::Euler(_)
             | Format::ModifiedRodrigues
             | Format::Rodrigues => 3,
+            Format::Matrix4(_) => 16,
         }
     }
 
@@ -134,6 +145,10 @@ impl Format {
                 Rotation::from_modified_rodrigues([values[0], values[1], values[2]])
             }
             Format::Rodrigues => Rotation::from_rodrigues([values[0], values[1], values[2]]),
+            Format::Matrix4(layout) => {
+                let flat: [f64; 16] = std::array::from_fn(|k| values[k]);
+                Rotation::from_matrix4(&flat, layout, options.matrix)
+            }
         }
     }
 
@@ -146,6 +161,12 @@ impl Format {
         options: &ConvertOptions,
         out: &mut [f64],
     ) -> Result<(), Error> {
+        if let Format::Matrix4(layout) = *self {
+            for (o, v) in out.iter_mut().zip(rotation.to_matrix4(layout, [0.0; 3])) {
+                *o = v;
+            }
+            return Ok(());
+        }
         let padded = self.try_write_padded(rotation, options)?;
         for (o, v) in out.iter_mut().zip(padded) {
             *o = v;
@@ -181,6 +202,9 @@ impl Format {
     /// (fixed-size, so the batch loops copy nothing at run-time lengths).
     /// For a format that [can fail](Format::write_can_fail), zeros where
     /// [`Format::try_write_padded`] fails: callers check that first.
+    /// [`Format::Matrix4`] (16 numbers) does not fit: its writers call
+    /// [`Rotation::to_matrix4`] instead (`write`, the batch loop), and here it
+    /// gets only its 3×3 part, row-major.
     pub(crate) fn write_padded(&self, rotation: &Rotation, options: &ConvertOptions) -> [f64; 9] {
         let unit = options.unit;
         let mut out = [0.0; 9];
@@ -205,6 +229,7 @@ impl Format {
                 .map(|v| unit.from_radians(v))),
             Format::ModifiedRodrigues => put(&rotation.to_modified_rodrigues()),
             Format::Rodrigues => put(&rotation.to_rodrigues().unwrap_or([0.0; 3])),
+            Format::Matrix4(_) => put(&rotation.to_matrix_array(MatrixLayout::RowMajor)),
         }
         out
     }

@@ -15,6 +15,7 @@ pub mod batch;
 pub mod check;
 pub mod davenport;
 pub mod interpolate;
+pub mod matrix4;
 pub mod parse;
 pub mod rotation;
 

@@ -14,6 +14,7 @@ pub mod codes;
 pub mod davenport;
 pub mod fitting;
 pub mod keyframes;
+pub mod matrix4;
 pub mod memory;
 pub mod numbers;
 pub mod rodrigues;

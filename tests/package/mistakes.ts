@@ -52,6 +52,13 @@ angularVelocities(q64, [0, 1], { frame: "space" }); // error TS2322: Type '"spac
 angularVelocities(q64); // error TS2554: Expected 2-3 arguments, but got 1.
 angularVelocities(q64, [0, 1], { frames: "body" }); // error TS2561: 'frames' does not exist in type 'AngularVelocityOptions'. Did you mean to write 'frame'?
 
+// 4×4 transforms: layouts and options are checked like the others.
+Rotation.fromMatrix4(q64, { layout: "col-major" }); // error TS2820: Type '"col-major"' is not assignable to type 'MatrixLayout | undefined'. Did you mean '"column-major"'?
+Rotation.fromMatrix4(q64, { translation: [1, 2, 3] }); // error TS2353: 'translation' does not exist in type 'Matrix4Options'
+r.toMatrix4({ translate: [1, 2, 3] }); // error TS2353: 'translate' does not exist in type 'ToMatrix4Options'
+convert(q64, "quaternion", "matrix4-col-major"); // error TS2345: Argument of type '"matrix4-col-major"' is not assignable to parameter of type 'Format'
+const m4: Float32Array = r.toMatrix4(); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
+
 // A Rotation is an immutable value with no public constructor.
 new Rotation(); // error TS2673: Constructor of class 'Rotation' is private
 r.x = 1; // error TS2540: Cannot assign to 'x' because it is a read-only property.
@@ -61,4 +68,4 @@ r.toEuler("ZYX").sequence = "ZZY"; // error TS2322: Type '"ZZY"' is not assignab
 const gibbs: Vec3 = r.toModifiedRodrigues(); gibbs[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '3'.
 Rotation.fromRodrigues([0, 0, 1], { degrees: true }); // error TS2554: Expected 1 arguments, but got 2.
 
-export { f, d, w, v32, from32, single };
+export { f, d, w, v32, from32, single, m4 };
