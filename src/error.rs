@@ -217,6 +217,31 @@ pub enum Error {
         /// wasm32's address space is still reported with its size).
         bytes: u64,
     },
+    // Swing-twist, look-at, rotation groups and reduce (issue 13).
+    /// `look_at` with `forward` and `up` along one line (parallel or opposite).
+    ParallelDirections {
+        /// The angle between them, in radians (0 or π, to within underflow).
+        angle: f64,
+    },
+    /// `look_at` with `forwardAxis` and `upAxis` along the same coordinate axis.
+    SameAxis {
+        /// The forward axis given, e.g. `"+z"`.
+        forward_axis: &'static str,
+        /// The up axis given, e.g. `"-z"`.
+        up_axis: &'static str,
+    },
+    /// A rotation group name that is not `"I"`, `"O"`, `"T"`, `"D<n>"` or `"C<n>"`.
+    UnknownGroup {
+        /// What was given.
+        group: String,
+    },
+    /// A `"D<n>"` or `"C<n>"` group name whose n is not a whole number in `[1, max]`.
+    GroupOrder {
+        /// What was given.
+        group: String,
+        /// The largest n allowed.
+        max: u32,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -246,7 +271,9 @@ impl Error {
             | Error::OutOfRange { .. }
             | Error::Undefined { .. }
             | Error::NotWholeNumber { .. }
-            | Error::OutOfMemory { .. } => ErrorClass::Range,
+            | Error::OutOfMemory { .. }
+            | Error::ParallelDirections { .. }
+            | Error::GroupOrder { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -259,7 +286,9 @@ impl Error {
             | Error::WrongType { .. }
             | Error::TooFewKeys { .. }
             | Error::Empty { .. }
-            | Error::Unreadable { .. } => ErrorClass::Type,
+            | Error::Unreadable { .. }
+            | Error::SameAxis { .. }
+            | Error::UnknownGroup { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -297,6 +326,10 @@ impl Error {
             Error::Unreadable { .. } => "unreadable",
             Error::NotWholeNumber { .. } => "not-whole-number",
             Error::OutOfMemory { .. } => "out-of-memory",
+            Error::ParallelDirections { .. } => "parallel",
+            Error::SameAxis { .. } => "same-axis",
+            Error::UnknownGroup { .. } => "unknown-group",
+            Error::GroupOrder { .. } => "out-of-range",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -474,6 +507,31 @@ impl fmt::Display for Error {
                 f,
                 "{} MB could not be allocated; convert fewer rotations at a time",
                 crate::number_text::fixed(*bytes as f64 / 1e6, 1)
+            ),
+            Error::ParallelDirections { angle } => write!(
+                f,
+                "forward and up are {} (the angle between them is {} rad); \
+                 give an up direction that is not along forward",
+                if *angle > std::f64::consts::FRAC_PI_2 { "opposite" } else { "parallel" },
+                js_number(*angle)
+            ),
+            Error::SameAxis { forward_axis, up_axis } => write!(
+                f,
+                "forwardAxis {} and upAxis {} lie along the same axis; \
+                 give two different axes, such as \"-z\" and \"+y\"",
+                Quoted(forward_axis),
+                Quoted(up_axis)
+            ),
+            Error::UnknownGroup { group } => write!(
+                f,
+                "unknown group {}; use \"I\", \"O\", \"T\", \"D<n>\" or \"C<n>\" \
+                 with a whole n >= 1, such as \"D6\"",
+                Quoted(group)
+            ),
+            Error::GroupOrder { group, max } => write!(
+                f,
+                "group {}: n must be a whole number from 1 to {max}, such as \"D6\"",
+                Quoted(group)
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

@@ -41,9 +41,11 @@ mod error;
 mod euler;
 mod fastmath;
 mod format;
+mod groups;
 mod interpolate;
 mod kernels;
 mod lanes;
+mod look_at;
 pub mod matrix;
 mod mean;
 mod near_one;
@@ -53,6 +55,7 @@ mod random;
 mod rotation;
 pub mod sequence;
 mod spline;
+mod swing_twist;
 mod weights;
 
 pub use align::Alignment;
@@ -60,11 +63,14 @@ pub use angle::AngleUnit;
 pub use axis_angle::AxisAngle;
 pub use error::{Error, ErrorClass};
 pub use euler::{Axis, EulerAngles, EulerKind, EulerSequence, GIMBAL_LOCK_TOLERANCE};
+pub use groups::{group_axis, RotationGroup, MAX_GROUP_ORDER, REDUCE_TIE_TOLERANCE};
 pub use interpolate::{KeyframeSlerp, SlerpPath};
+pub use look_at::{BodyAxis, LookAtAxes};
 pub use matrix::{Matrix3, MatrixLayout, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 pub use random::RandomRotations;
 pub use rotation::{Quaternion, QuaternionOrder, Rotation, DEFAULT_EQUALS_TOLERANCE};
 pub use spline::RotationSpline;
+pub use swing_twist::SwingTwist;
 
 #[cfg(target_arch = "wasm32")]
 pub mod ffi;
