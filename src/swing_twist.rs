@@ -3,7 +3,7 @@
 
 use glam::DQuat;
 
-use crate::align::{cross, dot};
+use crate::align::{cross, power_of_two_scale};
 use crate::angle::positive_zero;
 use crate::error::{finite, Error};
 use crate::norm;
@@ -29,13 +29,35 @@ pub(crate) fn unit_axis(argument: &'static str, axis: [f64; 3]) -> Result<[f64; 
     norm::normalize(axis).ok_or(Error::ZeroLength { argument })
 }
 
+/// `a·b` as if computed in twice the precision, then rounded (Ogita, Rump and
+/// Oishi's Dot2, with fused multiply-adds): correct to about an ulp of the
+/// result even when the terms cancel, so its sign is right whenever the exact
+/// dot product is not below the underflow range.
+fn accurate_dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let two_product = |x: f64, y: f64| {
+        let p = x * y;
+        (p, x.mul_add(y, -p))
+    };
+    let (mut sum, mut error) = two_product(a[0], b[0]);
+    for i in 1..3 {
+        let (p, e) = two_product(a[i], b[i]);
+        let s = sum + p;
+        let z = s - sum;
+        error += ((sum - (s - z)) + (p - z)) + e;
+        sum = s;
+    }
+    sum + error
+}
+
 impl Rotation {
     /// Splits the rotation into `swing · twist`: `twist` turns about `axis`
     /// (any non-zero length; normalised) and acts first, `swing` turns about
     /// an axis perpendicular to `axis`. This is the twist that leaves the
     /// least swing: with `q = (w, v)` canonical (`w ≥ 0`) and `n` the unit
-    /// axis, `t = v·n`, the twist is `(w, t n)` normalised and its angle
-    /// `2·atan2(t, w)`, in (−π, π] (a half twist is +π), signed by the
+    /// axis, `t = v·n` (computed as if in twice the precision, so that its
+    /// sign and relative accuracy survive cancellation), the twist is
+    /// `(w, t n)` normalised and its angle `2·atan2(t, w)`, in (−π, π] (a
+    /// half twist, `w = 0`, is +π), signed by the
     /// right-hand rule about `axis` as given. The swing is written in closed
     /// form, `(m, (w v⊥ − t v×n)/m)` with `m = √(w² + t²)`, `v⊥ = v − t n`,
     /// which needs no division of small numbers.
@@ -61,7 +83,9 @@ impl Rotation {
         let n = unit_axis("axis", axis)?;
         let q = canonical(self.unit());
         let (w, v) = (q.w, [q.x, q.y, q.z]);
-        let t = dot(v, n);
+        // t = v·n = (v·a)/|a| for the axis a scaled by a power of two (exact).
+        let scaled = axis.map(|x| x * power_of_two_scale(axis));
+        let t = accurate_dot(v, scaled) / norm::norm(&scaled);
         if t == 0.0 {
             return Ok(SwingTwist {
                 swing: Rotation::from_unit(q),
@@ -73,7 +97,7 @@ impl Rotation {
         let m = norm::norm(&[w, t]);
         let (c, s) = (w / m, t / m);
         let mut twist_angle = 2.0 * s.atan2(c);
-        if twist_angle == -std::f64::consts::PI {
+        if c == 0.0 {
             twist_angle = std::f64::consts::PI;
         }
         let twist = DQuat::from_xyzw(s * n[0], s * n[1], s * n[2], c);

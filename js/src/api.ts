@@ -35,5 +35,9 @@ export type {
   ConvertOutOptions,
   OutOption,
   OutputArray,
+  BodyAxis,
+  LookAtOptions,
+  RotationGroupName,
+  GroupAxis,
 } from "./types.js";
 export { init, initSync } from "./init.js";

@@ -5,6 +5,7 @@
 // declines wherever the core takes an unusual path (and owns the errors).
 import { glue, failure, scratch } from "./wasm.js";
 import * as formulas from "./formulas.js";
+import * as geometry from "./geometry.js";
 import { out } from "./formulas.js";
 import { clip, describeInstance, exceptionMessage, isArray, makeError, wrongLength, wrongType } from "./errors.js";
 import {
@@ -31,12 +32,15 @@ import type {
   AngleOptions,
   AxisAngle,
   Euler,
+  GroupAxis,
+  LookAtOptions,
   MatrixLayout,
   MatrixOptions,
   Matrix3,
   Quaternion,
   QuaternionLike,
   QuaternionOrder,
+  RotationGroupName,
   Sequence,
   Vec3,
   Vec3Like,
@@ -402,6 +406,51 @@ export class Rotation {
   }
 
   /**
+   * The rotation that points a body the way `forward` goes: it turns the body's
+   * `forwardAxis` (default `"-z"`, the three.js / WebGL camera) onto the direction of
+   * `forward`, and its `upAxis` (default `"+y"`) as close as possible to `up` (onto the
+   * part of `up` perpendicular to `forward`). Lengths do not matter. For glTF and Unity,
+   * whose objects look along `+z`, pass `{ forwardAxis: "+z" }`. The frame is built from
+   * cross products and normalised (exact for axis-aligned input), then converted like
+   * `fromMatrix`. Throws a `RangeError` when `forward` and `up` are parallel or opposite
+   * (the roll is then undefined; the message gives the angle between them) or either is
+   * zero, and a `TypeError` for an unknown axis name or two axes along the same letter.
+   *
+   * @example
+   * // A three.js camera at `eye` looking at `target`:
+   * const eye = [0, 2, 5], target = [0, 0, 0];
+   * const r = Rotation.lookAt([target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]], [0, 1, 0]);
+   * camera.quaternion.copy(r); // the same as camera.lookAt(...target)
+   * // A glTF / Unity object (looks along +z):
+   * Rotation.lookAt([1, 0, 0], [0, 1, 0], { forwardAxis: "+z" }).apply([0, 0, 1]); // [1, 0, 0]
+   */
+  static lookAt(forward: Vec3Like, up: Vec3Like, options?: LookAtOptions): Rotation {
+    geometry.lookAtInto("lookAt", forward, up, options);
+    return fromScratch();
+  }
+
+  /**
+   * The elements of a finite rotation group, as scipy's `Rotation.create_group`, in
+   * scipy's order: `"I"` (60 rotations of the icosahedron), `"O"` (24, the cube), `"T"`
+   * (12, the tetrahedron), `` `D${n}` `` (2n: the n turns by 2πk/n about `axis`, then n
+   * half turns about axes perpendicular to it), `` `C${n}` `` (n turns by 2πk/n about
+   * `axis`); `axis` `"X"`, `"Y"` or `"Z"` (default `"Z"`; ignored by I, O, T). n is a
+   * whole number from 1 to 16777216. Components are exact where they are 0, ±½, ±1 and
+   * rounded once where irrational (√½, √3/2, (√5 ± 1)/4). An unknown name is a
+   * `TypeError`; `"D0"`, `"C1.5"` are `RangeError`s.
+   *
+   * @example
+   * Rotation.rotationGroup("O").length; // 24
+   * Rotation.rotationGroup("C4", "X")[1].toAxisAngle(); // { axis: [1, 0, 0], angle: π/2 }
+   */
+  static rotationGroup(group: RotationGroupName, axis?: GroupAxis): Rotation[] {
+    const q = geometry.groupQuaternions("rotationGroup", group, axis);
+    const out: Rotation[] = new Array<Rotation>(q.length / 4);
+    for (let i = 0; i < out.length; i++) out[i] = make(q[4 * i]!, q[4 * i + 1]!, q[4 * i + 2]!, q[4 * i + 3]!);
+    return out;
+  }
+
+  /**
    * The canonical unit quaternion `{w, x, y, z}`: `w ≥ 0` (for `w = 0` the first
    * non-zero of x, y, z is positive).
    *
@@ -629,6 +678,65 @@ export class Rotation {
     const r = receiver(F, this);
     const e = readNumber(F, "exponent", exponent);
     if (glue.rotation_pow(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, e) !== 0) throw failure(F);
+    return fromScratch();
+  }
+
+  /**
+   * Splits this rotation into `swing · twist` (so `r = swing.compose(twist)`): `twist`
+   * turns about `axis` (any non-zero length) and acts first, `swing` turns about an axis
+   * perpendicular to `axis`. `twistAngle` is the twist's angle about `axis` as given, in
+   * (−π, π] with the right-hand rule (a half twist is +π). When the rotation's axis is
+   * perpendicular to `axis` the twist is exactly the identity (`twistAngle` 0) — that
+   * includes a half turn about a perpendicular axis, where no twist direction exists —
+   * and about `axis` itself the swing is exactly the identity. Use it to limit a joint's
+   * roll, or to split a head turn into looking around and tilting.
+   *
+   * @example
+   * const r = Rotation.fromEuler("ZYX", [40, 20, 0], { degrees: true });
+   * const { swing, twist, twistAngle } = r.swingTwist([0, 0, 1]);
+   * swing.compose(twist).equals(r); // true; twist is about z, swing about an axis in the xy-plane
+   */
+  swingTwist(axis: Vec3Like): {
+    /**
+     * The rotation about an axis perpendicular to `axis` (acts second).
+     * @example Rotation.fromRotationVector([0.3, 0, 0]).swingTwist([0, 0, 1]).swing; // the rotation itself
+     */
+    swing: Rotation;
+    /**
+     * The rotation about `axis` (acts first).
+     * @example Rotation.fromRotationVector([0, 0, 0.3]).swingTwist([0, 0, 1]).twist; // the rotation itself
+     */
+    twist: Rotation;
+    /**
+     * The twist's angle about `axis` as given, in (−π, π] radians.
+     * @example Rotation.fromRotationVector([0, 0, 0.3]).swingTwist([0, 0, -1]).twistAngle; // -0.3
+     */
+    twistAngle: number;
+  } {
+    const F = "swingTwist";
+    const r = receiver(F, this);
+    const s = geometry.swingTwistInto(F, r.#q, axis);
+    return { swing: make(s[0]!, s[1]!, s[2]!, s[3]!), twist: make(s[4]!, s[5]!, s[6]!, s[7]!), twistAngle: s[8]! };
+  }
+
+  /**
+   * scipy's `reduce`: the rotation of smallest angle among `left[i] · this · right[j]`,
+   * for instance this rotation's representative modulo a crystal's symmetry
+   * (`Rotation.rotationGroup("O")`). `left` and `right` are arrays of `Rotation`s (or
+   * flat x,y,z,w numbers); a side left out is the identity alone. Ties — angles within
+   * 4ε (8.9e-16 rad) of the smallest — go to the first candidate, `i` slowest, then `j`
+   * (scipy's `argmax` takes the first too, but decides by the last bit of its rounding).
+   *
+   * @example
+   * const cube = Rotation.rotationGroup("O");
+   * Rotation.fromAxisAngle([0, 0, 1], 100, { degrees: true }).reduce(cube).toAxisAngle({ degrees: true }).angle; // 10
+   */
+  reduce(left?: readonly Rotation[] | ArrayLike<number>, right?: readonly Rotation[] | ArrayLike<number>): Rotation {
+    const F = "reduce";
+    const r = receiver(F, this);
+    const l = left === undefined || left === null ? undefined : quaternionsOf(F, "left", left);
+    const q = right === undefined || right === null ? undefined : quaternionsOf(F, "right", right);
+    geometry.reduceInto(F, r.#q, l, q);
     return fromScratch();
   }
 

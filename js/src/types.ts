@@ -278,3 +278,42 @@ export type OutOption<T extends FloatArray> = {
  * convert(new Float64Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true, out: new Float64Array(4) });
  */
 export interface ConvertOutOptions<T extends FloatArray> extends ConvertOptions, OutOption<T> {}
+
+/**
+ * A signed coordinate axis of a body, for `Rotation.lookAt`: `"-z"` is the three.js /
+ * WebGL camera's forward, `"+z"` glTF's and Unity's, `"+y"` the usual up.
+ *
+ * @example
+ * Rotation.lookAt([1, 0, 0], [0, 1, 0], { forwardAxis: "+z", upAxis: "+y" });
+ */
+export type BodyAxis = "+x" | "-x" | "+y" | "-y" | "+z" | "-z";
+
+/**
+ * The options of `Rotation.lookAt`: which body axes point forward and up.
+ *
+ * @example
+ * Rotation.lookAt([0, 0, -1], [0, 1, 0], { forwardAxis: "-z", upAxis: "+y" }); // the identity
+ */
+export type LookAtOptions = {
+  /** The body axis turned onto `forward` (default `"-z"`, the three.js camera). @example ({ forwardAxis: "+z" }) */
+  forwardAxis?: BodyAxis;
+  /** The body axis turned as close as possible to `up` (default `"+y"`); not along forwardAxis. @example ({ upAxis: "+y" }) */
+  upAxis?: BodyAxis;
+};
+
+/**
+ * A finite rotation group, scipy's names: `"I"` (icosahedral, 60), `"O"` (octahedral,
+ * 24), `"T"` (tetrahedral, 12), `` `D${n}` `` (dihedral, 2n), `` `C${n}` `` (cyclic, n).
+ *
+ * @example
+ * Rotation.rotationGroup("D6").length; // 12
+ */
+export type RotationGroupName = "I" | "O" | "T" | `D${number}` | `C${number}`;
+
+/**
+ * The cyclic axis of a `D<n>` or `C<n>` rotation group (lower case too, as scipy).
+ *
+ * @example
+ * Rotation.rotationGroup("C4", "X");
+ */
+export type GroupAxis = "X" | "Y" | "Z" | "x" | "y" | "z";

@@ -12,6 +12,7 @@
 pub mod batch;
 pub mod codes;
 pub mod fitting;
+pub mod geometry;
 pub mod keyframes;
 pub mod memory;
 pub mod numbers;
