@@ -13,6 +13,7 @@
 
 pub mod batch;
 pub mod check;
+pub mod geometry;
 pub mod interpolate;
 pub mod parse;
 pub mod rotation;

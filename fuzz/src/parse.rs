@@ -156,6 +156,9 @@ pub fn run(data: &[u8]) {
         }
     }
 
+    // Group, group axis and body axis names (issue 13).
+    crate::geometry::names(&text, check_message);
+
     // Numbers in messages read back exactly (JavaScript's shortest form).
     let e = Error::InvalidTolerance { value };
     check_number_text(&e.to_string(), "tolerance is ", ";", value);

@@ -514,4 +514,7 @@ fn operations(r: &Rotation, input: &mut Input) {
     );
 
     let _ = EulerSequence::ALL; // (sequence conversions are in check_outputs)
+
+    // Swing-twist about the fuzzed vector, look-at and reduce (issue 13).
+    crate::geometry::operations(r, &r2, vector, input);
 }

@@ -53,3 +53,14 @@ v[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '
 r.toEuler("ZYX").sequence = "ZZY"; // error TS2322: Type '"ZZY"' is not assignable to type 'Sequence'.
 
 export { f, d, w, v32, from32, single };
+
+// Issue 13: look-at axis names, group names and axes are literal unions.
+Rotation.lookAt([0, 0, -1], [0, 1, 0], { forwardAxis: "z" }); // error TS2322: Type '"z"' is not assignable to type 'BodyAxis | undefined'
+Rotation.lookAt([0, 0, -1], [0, 1, 0], { forward: "+z" }); // error TS2353: 'forward' does not exist in type 'LookAtOptions'
+Rotation.rotationGroup("Q"); // error TS2345: Argument of type '"Q"' is not assignable to parameter of type 'RotationGroupName'
+Rotation.rotationGroup("D6", "W"); // error TS2345: Argument of type '"W"' is not assignable to parameter of type 'GroupAxis | undefined'
+const group: Rotation = Rotation.rotationGroup("O"); // error TS2740: Type 'Rotation[]' is missing the following properties from type 'Rotation'
+r.reduce(r); // error TS2345: Argument of type 'Rotation' is not assignable to parameter of type
+const angle: string = r.swingTwist([0, 0, 1]).twistAngle; // error TS2322: Type 'number' is not assignable to type 'string'
+
+export { group, angle };

@@ -27,6 +27,7 @@ import init, {
   type Sequence,
 } from "rotations";
 import { Rotation as InlineRotation, convert as inlineConvert } from "rotations/inline";
+import type { BodyAxis, GroupAxis, LookAtOptions, RotationGroupName } from "rotations";
 
 export async function main(): Promise<number> {
   await init();
@@ -113,3 +114,21 @@ export async function main(): Promise<number> {
 new Rotation();
 // @ts-expect-error: the order option only takes "xyzw" or "wxyz"
 Rotation.fromQuaternion([0, 0, 0, 1], { order: "zyxw" });
+
+// Issue 13: swing-twist, look-at, rotation groups and reduce.
+export function geometry(): number {
+  const r = Rotation.fromEuler("ZYX", [0.4, 0.2, 0.1]);
+  const { swing, twist, twistAngle } = r.swingTwist([0, 0, 1]);
+  const parts: Rotation = swing.compose(twist);
+  const axis: BodyAxis = "-z";
+  const camera: Rotation = Rotation.lookAt({ x: 1, y: 0, z: 0 }, [0, 1, 0], { forwardAxis: axis });
+  const options: LookAtOptions = { forwardAxis: "+z", upAxis: "+y" };
+  const gltf = Rotation.lookAt(new Float64Array([1, 0, 0]), { x: 0, y: 1, z: 0 }, options);
+  const n = 6;
+  const name: RotationGroupName = `D${n}`;
+  const groupAxis: GroupAxis = "x";
+  const cube: Rotation[] = Rotation.rotationGroup("O");
+  const d6 = Rotation.rotationGroup(name, groupAxis);
+  const reduced: Rotation = r.reduce(cube).reduce(undefined, d6).reduce(cube, new Float64Array([0, 0, 0, 1]));
+  return twistAngle + parts.w + camera.w + gltf.w + cube.length + reduced.w;
+}
