@@ -688,8 +688,10 @@ export class Rotation {
    * (−π, π] with the right-hand rule (a half twist is +π). When the rotation's axis is
    * perpendicular to `axis` the twist is exactly the identity (`twistAngle` 0) — that
    * includes a half turn about a perpendicular axis, where no twist direction exists —
-   * and about `axis` itself the swing is exactly the identity. Use it to limit a joint's
-   * roll, or to split a head turn into looking around and tilting.
+   * and for a rotation about `axis` itself the swing is the identity (exactly so for a
+   * coordinate axis, to rounding otherwise). Throws a `RangeError` for a zero or
+   * non-finite `axis`. Use it to limit a joint's roll, or to split a head turn into
+   * looking around and tilting.
    *
    * @example
    * const r = Rotation.fromEuler("ZYX", [40, 20, 0], { degrees: true });

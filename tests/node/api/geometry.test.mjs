@@ -47,10 +47,11 @@ test("swingTwist: r = swing · twist, twist about the axis, swing perpendicular 
   const a = r.swingTwist([0, 0, 1]);
   const b = r.swingTwist(new THREE.Vector3(0, 0, 1));
   const c = r.swingTwist(new Float64Array([0, 0, 3]));
-  for (const other of [b, c]) {
-    assert.ok(other.swing.equals(a.swing, 0) && other.twist.equals(a.twist, 0));
-    assert.equal(other.twistAngle, a.twistAngle);
-  }
+  assert.ok(b.swing.equals(a.swing, 0) && b.twist.equals(a.twist, 0));
+  assert.equal(b.twistAngle, a.twistAngle);
+  // (Another length rounds t = v·a/|a| differently, in the last bit at most.)
+  assert.ok(c.swing.equals(a.swing, 1e-15) && c.twist.equals(a.twist, 1e-15));
+  assert.ok(Math.abs(c.twistAngle - a.twistAngle) < 1e-15);
   assert.ok(Math.abs(a.twistAngle - (40 * Math.PI) / 180) < 1e-6);
   assert.ok(a.swing.compose(a.twist).equals(r, 1e-15));
 });
@@ -79,14 +80,19 @@ test("swingTwist: exact at perpendicular and parallel axes and at half turns", (
   const down = r.swingTwist([0, 0, -1]);
   assert.deepEqual(down.swing.toQuaternionArray(), [0, 0, 0, 1]);
   assert.ok(Math.abs(down.twistAngle + 0.3) < 1e-16);
-  // A half turn about the axis: twist angle +π (either direction of the axis).
-  const half = Rotation.fromAxisAngle([0, 1, 0], Math.PI);
+  // An exact half turn (w = 0) about the axis: twist angle +π from either direction.
+  const half = Rotation.fromQuaternion({ w: 0, x: 0, y: 1, z: 0 });
   for (const axis of [[0, 1, 0], [0, -2, 0]]) {
     const st = half.swingTwist(axis);
     assert.equal(st.twistAngle, Math.PI);
     assert.deepEqual(st.swing.toQuaternionArray(), [0, 0, 0, 1]);
     assert.ok(st.twist.equals(half, 0));
   }
+  // fromAxisAngle(…, π) has w = cos(π/2) ≈ 6.1e-17, not 0: just under a half turn, so
+  // about −y its twist angle is −f64(π) (inside (−π, π]: f64(π) is below π).
+  const almost = Rotation.fromAxisAngle([0, 1, 0], Math.PI);
+  assert.equal(almost.swingTwist([0, 1, 0]).twistAngle, Math.PI);
+  assert.equal(almost.swingTwist([0, -2, 0]).twistAngle, -Math.PI);
   // The identity: both parts the identity.
   const id = Rotation.identity().swingTwist([1, 2, 3]);
   assert.deepEqual([id.swing.toQuaternionArray(), id.twist.toQuaternionArray(), id.twistAngle], [[0, 0, 0, 1], [0, 0, 0, 1], 0]);
@@ -244,7 +250,7 @@ test("lookAt: bad input", () => {
     () => Rotation.lookAt([0, 0, -1], [0, 1, 0], { forwardAxis: "+y" }),
     `${F}forwardAxis "+y" and upAxis "+y" lie along the same axis; give two different axes, such as "-z" and "+y"`,
   );
-  typeError(() => Rotation.lookAt([0, 0, -1], [0, 1, 0], { forwardAxis: 3 }), `${F}options.forwardAxis must be a string, got a number`);
+  typeError(() => Rotation.lookAt([0, 0, -1], [0, 1, 0], { forwardAxis: 3 }), `${F}options.forwardAxis must be a string, got the number 3`);
   typeError(
     () => Rotation.lookAt([0, 0, -1], [0, 1, 0], { forward: "+z" }),
     `${F}unknown option "forward"; the options here are forwardAxis, upAxis`,
@@ -298,9 +304,9 @@ test("rotationGroup: bad input", () => {
   for (const name of ["D0", "C1.5", "C-3", "D16777217"]) {
     rangeError(() => Rotation.rotationGroup(name), `${F}group "${name}": n must be a whole number from 1 to 16777216, such as "D6"`);
   }
-  typeError(() => Rotation.rotationGroup(6), `${F}group must be a string such as "O" or "D6", got a number`);
+  typeError(() => Rotation.rotationGroup(6), `${F}group must be a string such as "O" or "D6", got the number 6`);
   typeError(() => Rotation.rotationGroup(), `${F}group must be a string such as "O" or "D6", got undefined`);
-  typeError(() => Rotation.rotationGroup("D6", 2), `${F}axis must be a string "X", "Y" or "Z", got a number`);
+  typeError(() => Rotation.rotationGroup("D6", 2), `${F}axis must be a string "X", "Y" or "Z", got the number 2`);
   typeError(() => Rotation.rotationGroup("D6", "W"), `${F}axis "W" is not known; use "X", "Y" or "Z" (the default; lower case too)`);
   // The axis is checked for I, O, T too (it is ignored, not unread).
   typeError(() => Rotation.rotationGroup("O", "+z"), `${F}axis "+z" is not known; use "X", "Y" or "Z" (the default; lower case too)`);
@@ -335,10 +341,11 @@ test("reduce: scipy's reduce, by Rotations or flat numbers", () => {
     const theirs = Rotation.fromQuaternion({ w: rw, x: rx, y: ry, z: rz });
     const size = (q) => q.angleTo(Rotation.identity());
     assert.ok(Math.abs(size(ours) - size(theirs)) < 1e-14, `${c.left} ${c.right} ${c.axis}`);
-    // The result is one of the candidates left[i] · r · right[j].
+    // The result is one of the candidates left[i] · r · right[j] (to the last bit: the
+    // core normalises the sides it is given again).
     const ls = left ?? [Rotation.identity()], rs = right ?? [Rotation.identity()];
     const base = Rotation.fromQuaternion({ w, x, y, z });
-    assert.ok(ls.some((a) => rs.some((b) => a.compose(base).compose(b).equals(ours, 0))));
+    assert.ok(ls.some((a) => rs.some((b) => a.compose(base).compose(b).equals(ours, 1e-15))));
   }
   // Ties go to the first candidate: π/4 about z by C4 stays itself (not −π/4).
   const eighth = Rotation.fromAxisAngle([0, 0, 1], Math.PI / 4);
@@ -354,7 +361,7 @@ test("reduce: bad input", () => {
   typeError(() => r.reduce("O"), `${F}left must be an array of Rotation objects or of numbers (x,y,z,w per rotation), got a string`);
   typeError(
     () => r.reduce(undefined, Rotation.rotationGroup("O")[0]),
-    `${F}right must be an array of Rotation objects or of numbers (x,y,z,w per rotation), got a Rotation`,
+    `${F}right must be an array of Rotation objects or of numbers (x,y,z,w per rotation), got an object`,
   );
   rangeError(
     () => r.reduce(undefined, [0, 0, 0, 1, 0, 0, 0, 0]),
