@@ -174,10 +174,10 @@ test("lookAt: the three.js camera (Object3D.lookAt, Matrix4.lookAt) and a glTF /
     assert.ok(dot(camera.apply([0, 1, 0]), up) > 0);
     assert.ok(Math.abs(dot(camera.apply([0, 1, 0]), forward)) < 1e-15 * Math.hypot(...forward));
   }
-  // three.js builds the same frame in f64 (with fewer care for rounding).
-  assert.ok(worstCamera < 1e-14, `camera ${worstCamera}`);
-  assert.ok(worstMatrix < 1e-14, `Matrix4.lookAt ${worstMatrix}`);
-  assert.ok(worstObject < 1e-14, `Object3D ${worstObject}`);
+  // three.js builds the same frame in f64 (measured: 5.1e-16 rad at worst); the budget.
+  assert.ok(worstCamera < 2e-15, `camera ${worstCamera}`);
+  assert.ok(worstMatrix < 2e-15, `Matrix4.lookAt ${worstMatrix}`);
+  assert.ok(worstObject < 2e-15, `Object3D ${worstObject}`);
 });
 
 test("lookAt: README's three.js camera and glTF / Unity examples", () => {
