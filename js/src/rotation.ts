@@ -420,7 +420,8 @@ export class Rotation {
    * // A three.js camera at `eye` looking at `target`:
    * const eye = [0, 2, 5], target = [0, 0, 0];
    * const r = Rotation.lookAt([target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]], [0, 1, 0]);
-   * camera.quaternion.copy(r); // the same as camera.lookAt(...target)
+   * r.apply([0, 0, -1]); // [0, -0.371…, -0.928…]: the camera's -z towards the target
+   * // three.js: camera.quaternion.copy(r) sets what camera.lookAt(...target) would
    * // A glTF / Unity object (looks along +z):
    * Rotation.lookAt([1, 0, 0], [0, 1, 0], { forwardAxis: "+z" }).apply([0, 0, 1]); // [1, 0, 0]
    */
