@@ -68,7 +68,7 @@ impl BodyAxis {
 
     /// +1 or −1.
     pub fn sign(self) -> f64 {
-        if self as usize % 2 == 0 {
+        if (self as usize).is_multiple_of(2) {
             1.0
         } else {
             -1.0

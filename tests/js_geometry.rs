@@ -125,16 +125,7 @@ fn look_at_writes_the_core_rotation() {
     let expected = Rotation::look_at_with([0.2, 0.3, 0.4], [-1.0, 0.0, 0.0], axes).unwrap();
     assert_eq!(scratch_n(4), xyzw(&expected));
     range_error(
-        rotation_look_at(
-            0.0,
-            0.0,
-            -1.0,
-            0.0,
-            0.0,
-            2.0,
-            code("-z"),
-            code("+y"),
-        ),
+        rotation_look_at(0.0, 0.0, -1.0, 0.0, 0.0, 2.0, code("-z"), code("+y")),
         "forward and up are opposite (the angle between them is 3.141592653589793 rad); \
          give an up direction that is not along forward",
         "parallel",
@@ -156,16 +147,7 @@ fn look_at_writes_the_core_rotation() {
         "zero-length",
     );
     range_error(
-        rotation_look_at(
-            0.0,
-            0.0,
-            -1.0,
-            0.0,
-            f64::NAN,
-            0.0,
-            code("-z"),
-            code("+y"),
-        ),
+        rotation_look_at(0.0, 0.0, -1.0, 0.0, f64::NAN, 0.0, code("-z"), code("+y")),
         "up[1] is NaN; every number must be finite",
         "non-finite",
     );
@@ -176,16 +158,7 @@ fn look_at_writes_the_core_rotation() {
         "same-axis",
     );
     // Codes out of range (JS only passes parsed ones) wrap: no trap.
-    done(rotation_look_at(
-        0.0,
-        0.0,
-        -1.0,
-        0.0,
-        1.0,
-        0.0,
-        u32::MAX,
-        7,
-    ));
+    done(rotation_look_at(0.0, 0.0, -1.0, 0.0, 1.0, 0.0, u32::MAX, 7));
 }
 
 #[wasm_bindgen_test]
@@ -240,7 +213,9 @@ fn groups_parse_and_write_their_elements() {
         let e = kept();
         assert_eq!(
             e.message,
-            format!("group \"{name}\": n must be a whole number from 1 to 16777216, such as \"D6\"")
+            format!(
+                "group \"{name}\": n must be a whole number from 1 to 16777216, such as \"D6\""
+            )
         );
         assert!(e.range);
     }

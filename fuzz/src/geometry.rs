@@ -38,7 +38,10 @@ fn swing_twist(r: &Rotation, axis: [f64; 3]) {
     check_unit(&st.twist, &format!("twist ({ctx})"));
     let product = st.swing.compose(&st.twist);
     let miss = angle_between(&product, r);
-    assert!(miss <= 2e-15, "swing · twist is {miss:e} rad from r ({ctx})");
+    assert!(
+        miss <= 2e-15,
+        "swing · twist is {miss:e} rad from r ({ctx})"
+    );
     let tv = vector(&st.twist);
     let along = dot(tv, n);
     for i in 0..3 {
@@ -48,23 +51,52 @@ fn swing_twist(r: &Rotation, axis: [f64; 3]) {
         );
     }
     let off = dot(vector(&st.swing), n).abs();
-    assert!(off <= 2e-15, "the swing is {off:e} off the plane ⟂ axis ({ctx})");
+    assert!(
+        off <= 2e-15,
+        "the swing is {off:e} off the plane ⟂ axis ({ctx})"
+    );
     let a = st.twist_angle;
-    assert!(a > -PI && a <= PI, "twist angle {a} outside (−π, π] ({ctx})");
-    assert!(!(a == 0.0 && a.is_sign_negative()), "twist angle −0 ({ctx})");
+    assert!(
+        a > -PI && a <= PI,
+        "twist angle {a} outside (−π, π] ({ctx})"
+    );
+    assert!(
+        !(a == 0.0 && a.is_sign_negative()),
+        "twist angle −0 ({ctx})"
+    );
     let about = Rotation::from_axis_angle(axis, a).expect("from_axis_angle of a checked axis");
     let e = angle_between(&about, &st.twist);
-    assert!(e <= 2e-15, "twist angle {a}: {e:e} rad from the twist ({ctx})");
+    assert!(
+        e <= 2e-15,
+        "twist angle {a}: {e:e} rad from the twist ({ctx})"
+    );
     if a == 0.0 {
-        assert_eq!(wxyz(&st.twist), [1.0, 0.0, 0.0, 0.0], "twist angle 0, twist not the identity ({ctx})");
+        assert_eq!(
+            wxyz(&st.twist),
+            [1.0, 0.0, 0.0, 0.0],
+            "twist angle 0, twist not the identity ({ctx})"
+        );
     }
     // The exact case: a rotation vector with no component along a coordinate axis.
     let v = vector(r);
-    for (k, coordinate) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].into_iter().enumerate() {
+    for (k, coordinate) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+        .into_iter()
+        .enumerate()
+    {
         if v[k] == 0.0 {
-            let st = r.swing_twist(coordinate).expect("swing_twist about a coordinate axis");
-            assert_eq!(wxyz(&st.twist), [1.0, 0.0, 0.0, 0.0], "perpendicular: twist ({ctx}, axis {k})");
-            assert_eq!(wxyz(&st.swing), wxyz(r), "perpendicular: swing ({ctx}, axis {k})");
+            let st = r
+                .swing_twist(coordinate)
+                .expect("swing_twist about a coordinate axis");
+            assert_eq!(
+                wxyz(&st.twist),
+                [1.0, 0.0, 0.0, 0.0],
+                "perpendicular: twist ({ctx}, axis {k})"
+            );
+            assert_eq!(
+                wxyz(&st.swing),
+                wxyz(r),
+                "perpendicular: swing ({ctx}, axis {k})"
+            );
         }
     }
 }
@@ -87,7 +119,10 @@ fn look_at(forward: [f64; 3], up: [f64; 3], axes: LookAtAxes) {
         return;
     }
     let (Some(f), Some(u)) = (unit(forward), unit(up)) else {
-        assert!(result.is_err(), "look_at accepted a zero or non-finite direction ({ctx})");
+        assert!(
+            result.is_err(),
+            "look_at accepted a zero or non-finite direction ({ctx})"
+        );
         return;
     };
     let neg = up.map(|x| -x);
@@ -105,7 +140,9 @@ fn look_at(forward: [f64; 3], up: [f64; 3], axes: LookAtAxes) {
     }
     let r = result.unwrap_or_else(|e| panic!("look_at refused {ctx}: {e}"));
     check_unit(&r, &format!("look_at ({ctx})"));
-    let mapped = r.apply(axes.forward.vector()).expect("apply of a unit vector");
+    let mapped = r
+        .apply(axes.forward.vector())
+        .expect("apply of a unit vector");
     for i in 0..3 {
         assert!(
             (mapped[i] - f[i]).abs() <= 2e-15,
@@ -173,7 +210,11 @@ fn reduce(r: &Rotation, r2: &Rotation, input: &mut Input) {
             found |= wxyz(&candidate) == wxyz(&reduced);
         }
     }
-    assert!(found, "reduce gave {:?}, not one of the candidates", wxyz(&reduced));
+    assert!(
+        found,
+        "reduce gave {:?}, not one of the candidates",
+        wxyz(&reduced)
+    );
     let got = size(&reduced);
     assert!(
         got <= smallest + 4e-15,
@@ -181,7 +222,11 @@ fn reduce(r: &Rotation, r2: &Rotation, input: &mut Input) {
         group.name()
     );
     if choice % 3 != 2 && (choice / 3) % 3 != 2 {
-        assert!(got <= size(r) + 4e-15, "reduce made r larger: {got} > {}", size(r));
+        assert!(
+            got <= size(r) + 4e-15,
+            "reduce made r larger: {got} > {}",
+            size(r)
+        );
     }
 }
 
@@ -209,13 +254,25 @@ pub fn names(text: &str, check_message: impl Fn(&Error, &str)) {
         .strip_prefix('C')
         .or_else(|| text.strip_prefix('D'))
         .filter(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
-        .map(|rest| rest.trim_start_matches('0').parse::<u64>().unwrap_or(if rest.trim_start_matches('0').is_empty() { 0 } else { u64::MAX }));
+        .map(|rest| {
+            rest.trim_start_matches('0').parse::<u64>().unwrap_or(
+                if rest.trim_start_matches('0').is_empty() {
+                    0
+                } else {
+                    u64::MAX
+                },
+            )
+        });
     let valid_group = matches!(text, "I" | "O" | "T")
         || order.is_some_and(|n| (1..=u64::from(rotations::MAX_GROUP_ORDER)).contains(&n));
     match RotationGroup::parse(text) {
         Ok(g) => {
             assert!(valid_group, "RotationGroup::parse accepted {text:?}");
-            assert_eq!(RotationGroup::parse(&g.name()).ok(), Some(g), "parse(name()) of {text:?}");
+            assert_eq!(
+                RotationGroup::parse(&g.name()).ok(),
+                Some(g),
+                "parse(name()) of {text:?}"
+            );
             let n = order.unwrap_or(1) as usize;
             let expected = match text.as_bytes()[0] {
                 b'I' => 60,
@@ -238,18 +295,26 @@ pub fn names(text: &str, check_message: impl Fn(&Error, &str)) {
     match group_axis(text) {
         Ok(a) => assert_eq!(
             Some(a.index()),
-            ["x", "y", "z"].iter().position(|l| l.eq_ignore_ascii_case(text)),
+            ["x", "y", "z"]
+                .iter()
+                .position(|l| l.eq_ignore_ascii_case(text)),
             "group_axis({text:?})"
         ),
         Err(e) => {
-            assert!(!["X", "x", "Y", "y", "Z", "z"].contains(&text), "group_axis refused {text:?}");
+            assert!(
+                !["X", "x", "Y", "y", "Z", "z"].contains(&text),
+                "group_axis refused {text:?}"
+            );
             check_message(&e, text);
         }
     }
     match BodyAxis::parse("forwardAxis", text) {
         Ok(a) => assert_eq!(a.name(), text, "BodyAxis::parse accepted {text:?}"),
         Err(e) => {
-            assert!(!["+x", "-x", "+y", "-y", "+z", "-z"].contains(&text), "BodyAxis::parse refused {text:?}");
+            assert!(
+                !["+x", "-x", "+y", "-y", "+z", "-z"].contains(&text),
+                "BodyAxis::parse refused {text:?}"
+            );
             check_message(&e, text);
         }
     }

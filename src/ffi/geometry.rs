@@ -23,7 +23,17 @@ pub fn rotation_swing_twist(x: f64, y: f64, z: f64, w: f64, ax: f64, ay: f64, az
         Ok(st) => {
             let s = st.swing.to_quaternion_array(QuaternionOrder::Xyzw);
             let t = st.twist.to_quaternion_array(QuaternionOrder::Xyzw);
-            write(&[s[0], s[1], s[2], s[3], t[0], t[1], t[2], t[3], st.twist_angle]);
+            write(&[
+                s[0],
+                s[1],
+                s[2],
+                s[3],
+                t[0],
+                t[1],
+                t[2],
+                t[3],
+                st.twist_angle,
+            ]);
             DONE
         }
         Err(e) => fail(e),
@@ -126,7 +136,10 @@ pub fn rotation_group(code: f64, axis: u32) -> u32 {
     let axis = [Axis::X, Axis::Y, Axis::Z][axis as usize % 3];
     put_groups(
         g.len(),
-        (0..g.len()).map(|i| g.element(i, axis).to_quaternion_array(QuaternionOrder::Xyzw)),
+        (0..g.len()).map(|i| {
+            g.element(i, axis)
+                .to_quaternion_array(QuaternionOrder::Xyzw)
+        }),
     )
 }
 
@@ -145,8 +158,16 @@ pub fn rotation_reduce(
     has_right: u32,
 ) -> u32 {
     let result = (|| {
-        let left = if has_left != 0 { Some(rotations_of("left", left)?) } else { None };
-        let right = if has_right != 0 { Some(rotations_of("right", right)?) } else { None };
+        let left = if has_left != 0 {
+            Some(rotations_of("left", left)?)
+        } else {
+            None
+        };
+        let right = if has_right != 0 {
+            Some(rotations_of("right", right)?)
+        } else {
+            None
+        };
         held(x, y, z, w).reduce(left.as_deref(), right.as_deref())
     })();
     put_result(result)
