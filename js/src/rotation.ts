@@ -732,7 +732,7 @@ export class Rotation {
    *
    * @example
    * const cube = Rotation.rotationGroup("O");
-   * Rotation.fromAxisAngle([0, 0, 1], 100, { degrees: true }).reduce(cube).toAxisAngle({ degrees: true }).angle; // 10
+   * Rotation.fromAxisAngle([0, 0, 1], 100, { degrees: true }).reduce(cube).toAxisAngle({ degrees: true }).angle; // ≈ 10
    */
   reduce(left?: readonly Rotation[] | ArrayLike<number>, right?: readonly Rotation[] | ArrayLike<number>): Rotation {
     const F = "reduce";
