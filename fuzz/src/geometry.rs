@@ -56,10 +56,16 @@ fn swing_twist(r: &Rotation, axis: [f64; 3]) {
         "the swing is {off:e} off the plane ⟂ axis ({ctx})"
     );
     let a = st.twist_angle;
+    // (−π, π] in the reals: −f64(π) is inside (f64(π) is below π), the nearest
+    // double to an angle just short of a half twist; an exact half twist
+    // (w = 0) is +π.
     assert!(
-        a > -PI && a <= PI,
+        (-PI..=PI).contains(&a),
         "twist angle {a} outside (−π, π] ({ctx})"
     );
+    if wxyz(r)[0] == 0.0 && a != 0.0 {
+        assert_eq!(a, PI, "an exact half twist is +π ({ctx})");
+    }
     assert!(
         !(a == 0.0 && a.is_sign_negative()),
         "twist angle −0 ({ctx})"

@@ -39,7 +39,7 @@ test("swingTwist: r = swing · twist, twist about the axis, swing perpendicular 
     assert.ok(Math.abs(dot([s.x, s.y, s.z], n)) < 5e-16, `case ${i}: swing not perpendicular`);
     const along = dot([t.x, t.y, t.z], n);
     close([t.x, t.y, t.z], n.map((c) => along * c), 5e-16);
-    assert.ok(twistAngle > -Math.PI && twistAngle <= Math.PI);
+    assert.ok(twistAngle >= -Math.PI && twistAngle <= Math.PI); // −f64(π) is inside (−π, π]
     assert.ok(Rotation.fromAxisAngle(axis, twistAngle).angleTo(twist) < 2e-15, `case ${i}: twistAngle`);
   }
   // The axis may be an {x, y, z} object (a three.js Vector3) or a typed array.
