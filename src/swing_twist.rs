@@ -93,9 +93,14 @@ impl Rotation {
                 twist_angle: 0.0,
             });
         }
-        // m = |(w, t)| without underflow; c, s the twist's cos and sin of half the angle.
-        let m = norm::norm(&[w, t]);
-        let (c, s) = (w / m, t / m);
+        // c, s: the twist's cos and sin of half the angle, from (w, t) scaled by a
+        // power of two (exact) so that neither is subnormal: c² + s² = 1 to an ulp
+        // however small w and t are. m = |(w, t)|, the swing's w before normalising.
+        let k = power_of_two_scale([w, t, 0.0]);
+        let (wk, tk) = (w * k, t * k);
+        let mk = norm::norm(&[wk, tk]);
+        let (c, s) = (wk / mk, tk / mk);
+        let m = mk / k;
         let mut twist_angle = 2.0 * s.atan2(c);
         if c == 0.0 {
             twist_angle = std::f64::consts::PI;

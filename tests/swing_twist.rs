@@ -200,6 +200,37 @@ fn bad_axes_are_refused() {
     );
 }
 
+#[test]
+fn subnormal_w_and_twist_component_give_unit_parts() {
+    // Found by the rotation fuzz target: w and v·n both subnormal, so |(w, v·n)| is
+    // subnormal too and dividing by it left the twist 1.6e-15 off unit length.
+    let q = Quaternion {
+        w: 2.860996e-317,
+        x: 5.0172468479752e-310,
+        y: -0.99999999995,
+        z: 9.9999999995e-6,
+    };
+    let r = Rotation::from_quaternion(q).unwrap();
+    for axis in [
+        [1.3530453843e-314, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [-3.0, 0.0, 0.0],
+    ] {
+        let st = r.swing_twist(axis).unwrap();
+        for part in [st.swing, st.twist] {
+            let p = part.to_quaternion();
+            let n = (p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z).sqrt();
+            assert!((n - 1.0).abs() <= 2.0 * f64::EPSILON, "{axis:?}: |q| = {n}");
+        }
+        // The twist about x is close to a half turn: w/x = 2.9e-317/5.0e-310 (w has
+        // only 22 bits: normalising q rounds it to about 1e-7).
+        let t = st.twist.to_quaternion();
+        let expected = 2.860996e-317 / 5.0172468479752e-310;
+        assert!((t.w / expected - 1.0).abs() < 1e-6, "{t:?}");
+        check(&r, axis);
+    }
+}
+
 proptest! {
     #[test]
     fn decomposition_holds(seed in 0u64..1_000_000, ax in -1.0f64..1.0, ay in -1.0f64..1.0, az in -1.0f64..1.0) {
