@@ -83,8 +83,11 @@ impl Rotation {
         let n = unit_axis("axis", axis)?;
         let q = canonical(self.unit());
         let (w, v) = (q.w, [q.x, q.y, q.z]);
-        // t = v·n = (v·a)/|a| for the axis a scaled by a power of two (exact).
-        let scaled = axis.map(|x| x * power_of_two_scale(axis));
+        // t = v·n = (v·a)/|a| for the axis a scaled by powers of two (exact) to a
+        // largest component in [1, 2); twice, as one scale stops at 2¹⁰⁰⁰ (an axis
+        // of 1e-314 would stay near 1e-13 and v·a underflow).
+        let once = axis.map(|x| x * power_of_two_scale(axis));
+        let scaled = once.map(|x| x * power_of_two_scale(once));
         let t = accurate_dot(v, scaled) / norm::norm(&scaled);
         if t == 0.0 {
             return Ok(SwingTwist {

@@ -83,6 +83,22 @@ fn swing_twist(r: &Rotation, axis: [f64; 3]) {
             "twist angle 0, twist not the identity ({ctx})"
         );
     }
+    // Along a coordinate axis (of any length) v·n is ±v[k] exactly: the twist
+    // angle is 2·atan2(±v[k], w) (both scaled by a power of two), to an ulp or so.
+    let nonzero: Vec<usize> = (0..3).filter(|&k| axis[k] != 0.0).collect();
+    if let [k] = nonzero[..] {
+        let q = wxyz(r);
+        let t = q[k + 1] * axis[k].signum();
+        let j = exponent_scale(&[q[0], t]);
+        let expected = 2.0 * ldexp(t, j).atan2(ldexp(q[0], j));
+        let gap = (a - expected)
+            .abs()
+            .min((a.abs() - PI).abs() + (expected.abs() - PI).abs());
+        assert!(
+            gap <= 1e-15,
+            "twist angle {a} vs 2·atan2(±v[{k}], w) = {expected} ({ctx})"
+        );
+    }
     // The exact case: a rotation vector with no component along a coordinate axis.
     let v = vector(r);
     for (k, coordinate) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
