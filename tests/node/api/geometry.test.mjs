@@ -98,6 +98,26 @@ test("swingTwist: exact at perpendicular and parallel axes and at half turns", (
   assert.deepEqual([id.swing.toQuaternionArray(), id.twist.toQuaternionArray(), id.twistAngle], [[0, 0, 0, 1], [0, 0, 0, 1], 0]);
 });
 
+test("swingTwist: axes of any length, subnormal parts (cases the fuzzer found)", () => {
+  // w and v·n both subnormal: the twist is still a unit quaternion; an axis of 1e-314
+  // gives the same decomposition as the unit axis (v·a does not underflow).
+  const r = Rotation.fromQuaternion({ w: 2.860996e-317, x: 5.0172468479752e-310, y: -0.99999999995, z: 9.9999999995e-6 });
+  const unitAxis = r.swingTwist([1, 0, 0]);
+  for (const axis of [[1.3530453843e-314, 0, 0], [5e-324, 0, 0], [1e308, 0, 0], [-3, 0, 0]]) {
+    const st = r.swingTwist(axis);
+    for (const part of [st.swing, st.twist]) {
+      const { w, x, y, z } = part.toQuaternion();
+      assert.ok(Math.abs(Math.hypot(w, x, y, z) - 1) <= 4.5e-16, `${axis}: ${[w, x, y, z]}`);
+    }
+    const sign = Math.sign(axis[0]);
+    assert.ok(st.twist.angleTo(unitAxis.twist) <= 1e-15, `${axis}`);
+    assert.ok(Math.abs(st.twistAngle - sign * unitAxis.twistAngle) <= 1e-15, `${axis}: ${st.twistAngle}`);
+    assert.ok(st.swing.compose(st.twist).angleTo(r) <= 2e-15);
+  }
+  // The twist about x: w/x of the input (w has only 22 bits).
+  assert.ok(Math.abs(unitAxis.twist.w / (2.860996e-317 / 5.0172468479752e-310) - 1) < 1e-6);
+});
+
 test("swingTwist: the accuracy fixture, within 2e-15 rad through the JS API", () => {
   // The fixture's exact answers (double-double, rounded to f64 here: that rounding is
   // below 1.2e-16 rad) against the object API at every category.
