@@ -17,8 +17,9 @@ Categories: ``perpendicular`` (the rotation axis perpendicular to the axis;
 exactly in f64 for coordinate-aligned axes, to rounding otherwise),
 ``parallel`` (the rotation axis along the axis, either sign, angles from 1e-12
 to pi - 1e-12), ``near_perpendicular`` and ``near_parallel`` (1e-12 rad off),
-``half_turn`` (w exactly 0, axis perpendicular, parallel or at random) and
-``random``.
+``half_turn`` (w exactly 0, axis perpendicular, parallel or at random),
+``extreme`` (axes of length 1e-314, 1e300 and subnormal; quaternions whose w
+and v.n are subnormal) and ``random``.
 """
 import json
 import math
@@ -133,6 +134,20 @@ def cases():
         q = base.rand_quat(rng)
         axis = [base.f64(c * rng.choice([1e-3, 1.0, 1e3])) for c in base.rand_unit_vector(rng)]
         add("random", f64_quat(q), axis)
+    # extreme: axes of any length (1e-314, subnormal, 1e300: the scaling of the axis) and
+    # quaternions whose w and v.n are subnormal (|q| = 1 to far below an ulp, so the f64
+    # input is its own normalisation): cases the fuzzer found
+    for _ in range(4):
+        q = base.rand_quat(rng)
+        n = base.rand_unit_vector(rng)
+        for scale in ["1e-314", "1e-300", "1e300"]:
+            add("extreme", f64_quat(q), [base.f64(c * mpf(scale)) for c in n])
+        for axis in [[5e-324, 0.0, 0.0], [5e-324, -1e-323, 0.0], [1e-310, 2e-310, -3e-310]]:
+            add("extreme", f64_quat(q), axis)
+    for qf in [[2.860996e-317, 5.0172468479752e-310, 1.0, 0.0], [5e-324, 1e-320, 0.0, 1.0],
+               [1e-310, -3e-309, 0.0, 1.0], [0.0, 4e-320, 1.0, 0.0]]:
+        for axis in [[1.0, 0.0, 0.0], [1.3530453843e-314, 0.0, 0.0], [-3.0, 0.0, 0.0], [1.0, 1e-300, 0.0]]:
+            add("extreme", qf, axis)
     return out
 
 

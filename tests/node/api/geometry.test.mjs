@@ -135,7 +135,7 @@ test("swingTwist: the accuracy fixture, within 2e-15 rad through the JS API", ()
     worst[c.category] = Math.max(worst[c.category] ?? 0, ...errors);
     assert.ok(Math.max(...errors) <= 2e-15, `${c.category} ${c.quaternion} ${c.axis}: ${errors}`);
   }
-  for (const category of ["perpendicular", "parallel", "near_perpendicular", "near_parallel", "half_turn", "random"]) {
+  for (const category of ["perpendicular", "parallel", "near_perpendicular", "near_parallel", "half_turn", "extreme", "random"]) {
     assert.ok(category in worst, category);
   }
 });
