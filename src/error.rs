@@ -285,6 +285,31 @@ pub enum Error {
         /// The tolerance it was checked against.
         tolerance: f64,
     },
+    // Swing-twist, look-at, rotation groups and reduce (issue 13).
+    /// `look_at` with `forward` and `up` along one line (parallel or opposite).
+    ParallelDirections {
+        /// The angle between them, in radians (0 or π, to within underflow).
+        angle: f64,
+    },
+    /// `look_at` with `forwardAxis` and `upAxis` along the same coordinate axis.
+    SameAxis {
+        /// The forward axis given, e.g. `"+z"`.
+        forward_axis: &'static str,
+        /// The up axis given, e.g. `"-z"`.
+        up_axis: &'static str,
+    },
+    /// A rotation group name that is not `"I"`, `"O"`, `"T"`, `"D<n>"` or `"C<n>"`.
+    UnknownGroup {
+        /// What was given.
+        group: String,
+    },
+    /// A `"D<n>"` or `"C<n>"` group name whose n is not a whole number in `[1, max]`.
+    GroupOrder {
+        /// What was given.
+        group: String,
+        /// The largest n allowed.
+        max: u32,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -322,7 +347,9 @@ impl Error {
             | Error::NotAffine { .. }
             | Error::ZeroScale { .. }
             | Error::ReflectedTransform { .. }
-            | Error::Shear { .. } => ErrorClass::Range,
+            | Error::Shear { .. }
+            | Error::ParallelDirections { .. }
+            | Error::GroupOrder { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -336,7 +363,9 @@ impl Error {
             | Error::TooFewKeys { .. }
             | Error::Empty { .. }
             | Error::Unreadable { .. }
-            | Error::TooFewSamples { .. } => ErrorClass::Type,
+            | Error::TooFewSamples { .. }
+            | Error::SameAxis { .. }
+            | Error::UnknownGroup { .. } => ErrorClass::Type,
             Error::AtIndex { error, .. } => error.class(),
         }
     }
@@ -383,6 +412,10 @@ impl Error {
             Error::ZeroScale { .. } => "zero-scale",
             Error::ReflectedTransform { .. } => "not-a-rotation",
             Error::Shear { .. } => "not-orthogonal",
+            Error::ParallelDirections { .. } => "parallel",
+            Error::SameAxis { .. } => "same-axis",
+            Error::UnknownGroup { .. } => "unknown-group",
+            Error::GroupOrder { .. } => "out-of-range",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -663,6 +696,31 @@ impl fmt::Display for Error {
                  (max |cᵢ·cⱼ| = {} > tolerance {}); pass {{ orthonormalize: true }} for the nearest rotation",
                 crate::number_text::exponential(*error, Some(1)),
                 crate::number_text::exponential(*tolerance, None)
+            ),
+            Error::ParallelDirections { angle } => write!(
+                f,
+                "forward and up are {} (the angle between them is {} rad); \
+                 give an up direction that is not along forward",
+                if *angle > std::f64::consts::FRAC_PI_2 { "opposite" } else { "parallel" },
+                js_number(*angle)
+            ),
+            Error::SameAxis { forward_axis, up_axis } => write!(
+                f,
+                "forwardAxis {} and upAxis {} lie along the same axis; \
+                 give two different axes, such as \"-z\" and \"+y\"",
+                Quoted(forward_axis),
+                Quoted(up_axis)
+            ),
+            Error::UnknownGroup { group } => write!(
+                f,
+                "unknown group {}; use \"I\", \"O\", \"T\", \"D<n>\" or \"C<n>\" \
+                 with a whole n >= 1, such as \"D6\"",
+                Quoted(group)
+            ),
+            Error::GroupOrder { group, max } => write!(
+                f,
+                "group {}: n must be a whole number from 1 to {max}, such as \"D6\"",
+                Quoted(group)
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }

@@ -43,9 +43,11 @@ mod error;
 mod euler;
 mod fastmath;
 mod format;
+mod groups;
 mod interpolate;
 mod kernels;
 mod lanes;
+mod look_at;
 pub mod matrix;
 mod matrix4;
 mod mean;
@@ -57,6 +59,7 @@ mod rodrigues;
 mod rotation;
 pub mod sequence;
 mod spline;
+mod swing_twist;
 mod weights;
 
 pub use align::Alignment;
@@ -66,12 +69,15 @@ pub use axis_angle::AxisAngle;
 pub use davenport::{DavenportAngles, DAVENPORT_TOLERANCE};
 pub use error::{Error, ErrorClass};
 pub use euler::{Axis, EulerAngles, EulerKind, EulerSequence, GIMBAL_LOCK_TOLERANCE};
+pub use groups::{group_axis, RotationGroup, MAX_GROUP_ORDER, REDUCE_TIE_TOLERANCE};
 pub use interpolate::{KeyframeSlerp, SlerpPath};
+pub use look_at::{BodyAxis, LookAtAxes};
 pub use matrix::{Matrix3, MatrixLayout, MatrixOptions, DEFAULT_MATRIX_TOLERANCE};
 pub use matrix4::Matrix4;
 pub use random::RandomRotations;
 pub use rotation::{Quaternion, QuaternionOrder, Rotation, DEFAULT_EQUALS_TOLERANCE};
 pub use spline::RotationSpline;
+pub use swing_twist::SwingTwist;
 
 #[cfg(target_arch = "wasm32")]
 pub mod ffi;

@@ -14,6 +14,7 @@
 pub mod batch;
 pub mod check;
 pub mod davenport;
+pub mod geometry;
 pub mod interpolate;
 pub mod matrix4;
 pub mod parse;

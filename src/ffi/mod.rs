@@ -13,6 +13,7 @@ pub mod batch;
 pub mod codes;
 pub mod davenport;
 pub mod fitting;
+pub mod geometry;
 pub mod keyframes;
 pub mod matrix4;
 pub mod memory;
