@@ -180,11 +180,11 @@ impl RotationGroup {
         let unknown = || Error::UnknownGroup {
             group: name.to_owned(),
         };
-        let kind = name.chars().next().ok_or_else(unknown)?;
-        if kind != 'C' && kind != 'D' {
-            return Err(unknown());
-        }
-        let rest = &name[1..];
+        let (kind, rest) = match (name.strip_prefix('C'), name.strip_prefix('D')) {
+            (Some(rest), _) => ('C', rest),
+            (_, Some(rest)) => ('D', rest),
+            _ => return Err(unknown()),
+        };
         let bad_order = || Error::GroupOrder {
             group: name.to_owned(),
             max: MAX_GROUP_ORDER,
