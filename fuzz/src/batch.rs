@@ -286,7 +286,7 @@ fn convert<T: Number>(
         .chunks(si)
         .map(|c| {
             let r = from.read(c, options)?;
-            let mut written = [0.0; 9];
+            let mut written = [0.0; 16];
             to.write(&r, options, &mut written[..so])?;
             if written[..so].iter().any(|v| !T::from_f64(*v).is_finite()) {
                 return Err(Error::Float32Overflow { argument: "result" });
