@@ -682,6 +682,7 @@ export class Values {
     }
     const shape = this.tupleShape(t, generics);
     if (shape) return this.tuple(shape, name);
+    if (t.startsWith("[") && name === "axes" && rng.chance(0.7)) return this.davenportAxes();
     if (t.startsWith("[")) {
       const items = splitTop(t.slice(1, -1), ",");
       const values = items.map((x) => this.typeValue(x.replace(/^\w+\??\s*:\s*/, ""), param, context, generics, depth + 1));
@@ -763,6 +764,19 @@ export class Values {
     const rng = this.rng;
     if (/axis|forward|up|from|to/.test(name) && rng.chance(0.5)) return unitQuaternion(rng).slice(0, 3);
     return element(rng, "rotation-vector");
+  }
+
+  /** Three Davenport axes that are accepted (the second ⟂ the first and the third): the rows
+   *  of a random rotation matrix, or coordinate axes of a Tait-Bryan or proper Euler
+   *  sequence, each scaled by a random positive length. */
+  davenportAxes() {
+    const rng = this.rng;
+    const scale = (v) => { const s = rng.pick([1, 1e-3, 2.5, 1e3]); return v.map((c) => c * s); };
+    if (rng.chance(0.5)) return [matrixOf(unitQuaternion(rng)).map(scale), "perpendicular axes (rotation rows)"];
+    const unit = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+    const i = rng.pick([0, 1, 2]), j = rng.pick([0, 1, 2].filter((k) => k !== i));
+    const k = rng.chance(0.5) ? i : 3 - i - j;
+    return [[unit[i], unit[j], unit[k]].map(scale), "coordinate axes of an Euler sequence"];
   }
 
   /** A value for a tuple shape: [3] a vector, [4] a unit quaternion, [3, 3] matrix rows (or orthonormal axes). */
