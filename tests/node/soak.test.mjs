@@ -104,13 +104,14 @@ test(`${COUNT} Rotations made and used without any free()`, async () => {
 });
 
 test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe sampling, refused input)`, async () => {
-  const { convert, composeQuaternions, rotateVectors, slerpQuaternions, continuousQuaternions, unwrapEulerAngles, randomQuaternions, alignVectors,
+  const { convert, composeQuaternions, rotateVectors, slerpQuaternions, continuousQuaternions, unwrapEulerAngles, randomQuaternions, alignVectors, angularVelocities,
     WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, Slerp, RotationSpline, Rotation } = mod;
   const q64 = new Float64Array([0, 0, 0, 1, 0, Math.SQRT1_2, 0, Math.SQRT1_2, 0.5, 0.5, 0.5, 0.5]);
   const q32 = Float32Array.from(q64);
   const v64 = new Float64Array([1, 2, 3, -1, 0, 4, 0, 0, 1]);
   const bad = new Float64Array([0, 0, 0, 0]);
-  const formats = ["matrix", "matrix-column-major", "rotation-vector", "axis-angle", "euler-ZYX", "euler-zxz", "quaternion-wxyz"];
+  const formats = ["matrix", "matrix-column-major", "rotation-vector", "axis-angle", "euler-ZYX", "euler-zxz", "quaternion-wxyz",
+    "modified-rodrigues", "rodrigues", "matrix4", "matrix4-column-major"];
   const slerp = new Slerp([0, 1, 2], q64);
   const spline = new RotationSpline([0, 1, 2], q64);
   const times = new Float64Array([0, 0.5, 1.25, 2]);
@@ -132,6 +133,7 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
     unwrapEulerAngles: () => { checksum += unwrapEulerAngles(v64, { degrees: true })[0]; },
     randomQuaternions: (i) => { checksum += randomQuaternions(3, i)[0]; },
     alignVectors: () => { checksum += alignVectors([[1, 0, 0], [0, 1, 0]], [[0, 1, 0], [-1, 0, 0]]).rms; },
+    angularVelocities: (i) => { checksum += angularVelocities(q64, times.subarray(0, 3), { frame: i % 2 ? "body" : "world" })[2]; },
     "Rotation.mean": () => { checksum += Rotation.mean(q64).w; },
     "Slerp.sample": () => { checksum += slerp.sample(times)[3]; },
     "RotationSpline.sample": () => { checksum += spline.sample(times)[3] + spline.angularVelocities(times)[0]; },
@@ -152,6 +154,7 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
     "refused: unknown format": (i) => refuse(() => convert(q64, "quaternion", i % 2 ? "matrx" : "euler-ZZY")),
     "refused: freed WasmArray": () => { const w = new WasmArray(4); w.free(); refuse(() => convertInto(w, "quaternion", output, "matrix")); },
     "refused: same output as input": () => refuse(() => convertInto(input, "quaternion", input, "matrix")),
+    "refused: angular velocities of times not increasing": () => refuse(() => angularVelocities(q64, [0, 1, 1])),
     "refused: keyframe outside the times": () => refuse(() => new Slerp([1, 0], q64.subarray(0, 8))),
   };
   // Every exported function is exercised here or in another phase.
