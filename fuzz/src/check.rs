@@ -321,8 +321,6 @@ pub fn check_outputs(r: &Rotation, what: &str) {
         );
     }
 
-    crate::matrix4::check_to_matrix4(r, what);
-
     // Axis-angle.
     let a = r.to_axis_angle();
     assert!(

@@ -359,6 +359,7 @@ pub fn run(data: &[u8]) {
 
     let Ok(r) = result else { return };
     check_outputs(&r, what);
+    crate::matrix4::check_to_matrix4(&r, what);
     crate::davenport::coordinate_agreement(&r);
     operations(&r, &mut input);
 }
