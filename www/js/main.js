@@ -140,15 +140,23 @@ function start() {
     return { ...ctx, from: kind, r: values, ortho: !!orthonormalize, a: ab.a, b: ab.b, t: ab.t, vec: vector.value };
   }
 
-  function writeLink() {
+  /** The address bar shows the page's state (replaced, so Back does not step through edits). */
+  function replaceLink() {
     history.replaceState(null, "", "#" + encodeLink(linkState()));
+  }
+
+  function writeLink() {
+    replaceLink();
     say(byId("link-error-text"), "");
     byId("link-error").hidden = true;
   }
 
+  /** A link that was refused: its reason in the banner, and the address bar shows what the
+   *  page shows instead (a refused link left there would be copied and shared as if it worked). */
   function showLinkError(message) {
     byId("link-error-text").textContent = message;
     byId("link-error").hidden = false;
+    replaceLink();
   }
   byId("link-error-close").addEventListener("click", () => (byId("link-error").hidden = true));
 

@@ -271,6 +271,16 @@ test("hostile or malformed hashes show an error and run no script", async () => 
     const page = await open(env, hash);
     assert.ok(await shown(page, "#link-error"), `error shown for ${hash.slice(0, 40)}`);
     assert.match(await text(page, "#link-error-text"), /^This link could not be read: /);
+    // The refused link does not stay in the address bar: it shows the page's state, a link
+    // that loads without an error (issue 14, item 7).
+    const shownLink = await page.evaluate(() => location.hash);
+    assert.notEqual(decodeURI(shownLink), hash, `the refused link ${hash.slice(0, 40)} left in the address bar`);
+    if (hash === hostile[0]) {
+      const again = await open(env, shownLink);
+      assert.equal(await shown(again, "#link-error"), false, `the replaced link ${shownLink} loads`);
+      close(await fields(again, "panel-euler"), [30, 20, 10]);
+      await again.close();
+    }
     assert.deepEqual(page.dialogs, [], "no dialog");
     assert.equal(await page.locator("img, svg, iframe, object, embed").count(), 0, "no injected element");
     assert.equal(await page.locator("script").count(), 1, "no injected script");
@@ -287,6 +297,7 @@ test("hostile or malformed hashes show an error and run no script", async () => 
   const refused = await open(env, "#from=matrix&r=1,0,0,0,1,0,0,0,-1");
   assert.match(await text(refused, "#link-error-text"), /^The link's rotation was refused: fromMatrix: not a rotation: det = -1\.000/);
   assert.match(await text(refused, "#matrix-error"), /det = -1\.000 \(a reflection\)/);
+  assert.ok(!(await refused.evaluate(() => location.hash)).includes("0,0,-1"), "the refused link left in the address bar");
   noProblems(refused);
   await refused.close();
   const zeroA = await open(env, "#a=quat:0,0,0,0");
