@@ -28,10 +28,27 @@ export function viewMatrix(rotation) {
   return camera().compose(rotation).toMatrix();
 }
 
-/** Perspective projection of view coordinates onto the canvas (CSS pixels). */
-export function projector(width, height, extent) {
-  const cx = width / 2, cy = height / 2, scale = Math.min(width, height) / (2 * extent);
-  const distance = 6;
+/** The viewer's distance from the centre, in scene units. */
+const DISTANCE = 6;
+
+/**
+ * How far from the centre (in scene units at the centre's scale) a point at
+ * distance `r` can land on the screen: at most `r·D/√(D² − r²)` (the point
+ * turned towards the viewer by z = r²/D), larger than `r` by the perspective.
+ */
+export function projectedReach(r) {
+  return (r * DISTANCE) / Math.sqrt(DISTANCE * DISTANCE - r * r);
+}
+
+/**
+ * Perspective projection of view coordinates onto the canvas (CSS pixels):
+ * every point within `extent` of the centre lands at least `margin` pixels
+ * inside the canvas (so a label of that size drawn there is not cut off).
+ */
+export function projector(width, height, extent, margin = 0) {
+  const cx = width / 2, cy = height / 2;
+  const scale = Math.max(1, Math.min(width, height) / 2 - margin) / projectedReach(extent);
+  const distance = DISTANCE;
   return ([x, y, z]) => {
     const s = (scale * distance) / (distance - z);
     return [cx + x * s, cy - y * s, z];
@@ -76,3 +93,11 @@ export function line(ctx, a, b, color, width) {
 }
 
 export const AXIS_COLORS = { x: "#d62728", y: "#2ca02c", z: "#1f5fd6" };
+
+/** Where a label goes for a line from a point towards screen direction `direction`
+ *  (view x right, y up) ending at `end`: `gap` pixels beyond the end, along the line,
+ *  so that a centred label never covers its own line. */
+export function labelBeyond(end, direction, gap) {
+  const length = Math.hypot(direction[0], direction[1]) || 1;
+  return [end[0] + (gap * direction[0]) / length, end[1] - (gap * direction[1]) / length];
+}

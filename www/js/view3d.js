@@ -3,7 +3,7 @@
 // turning two mouse positions into an axis and an angle; the rotation itself
 // is composed by the library.
 import { Rotation } from "../pkg/index.js";
-import { camera, mul, viewMatrix, projector, trackSize, begin, line, AXIS_COLORS } from "./projection.js";
+import { camera, mul, viewMatrix, projector, trackSize, begin, line, labelBeyond, AXIS_COLORS } from "./projection.js";
 
 const N = [1.1, 0, 0], E = [-1.0, 0, 0.06];
 const T = [0.25, 0, 0.16], B = [0.25, 0, -0.12], L = [0.25, 0.14, 0], R = [0.25, -0.14, 0];
@@ -17,6 +17,17 @@ const FACES = [
   { pts: [[-0.7, 0.03, 0.04], [-0.95, 0.4, 0.04], [-1.05, 0.4, 0.04], [-0.98, 0.03, 0.04]], rgb: [240, 160, 50] },
   { pts: [[-0.7, -0.03, 0.04], [-0.95, -0.4, 0.04], [-1.05, -0.4, 0.04], [-0.98, -0.03, 0.04]], rgb: [110, 120, 140] },
 ];
+/** The body axes' length, where their labels sit, and the pixels a label needs around that point. */
+export const AXIS_LENGTH = 1.45, LABEL_AT = 1.6, LABEL_MARGIN = 12;
+
+/** The world triad (lower left): its axes' length and the gap from an axis's end to its label, in pixels. */
+export const TRIAD_LENGTH = 22, TRIAD_LABEL_GAP = 8;
+
+/** The projection of the 3D view for a canvas of `w` × `h` CSS pixels: the axis labels fit. */
+export function viewProjector(w, h) {
+  return projector(w, h, LABEL_AT, LABEL_MARGIN);
+}
+
 const LIGHT = (() => { const l = [-0.3, 0.5, 0.8], n = Math.hypot(...l); return l.map((x) => x / n); })();
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -42,7 +53,7 @@ export class View3D {
     const rotation = this.getRotation();
     if (!rotation) return;
     const [ctx, w, h] = begin(this.canvas);
-    const project = projector(w, h, 1.45);
+    const project = viewProjector(w, h);
     const m = viewMatrix(rotation);
     const items = [];
     for (const face of FACES) {
@@ -56,7 +67,7 @@ export class View3D {
     }
     // Body axes, cut in pieces so that the painter's sort interleaves them with the faces.
     for (const [i, name] of ["x", "y", "z"].entries()) {
-      const tip = [0, 1, 2].map((k) => (k === i ? 1.45 : 0));
+      const tip = [0, 1, 2].map((k) => (k === i ? AXIS_LENGTH : 0));
       for (let s = 0; s < 6; s++) {
         const a = mul(m, tip.map((c) => (c * s) / 6)), b = mul(m, tip.map((c) => (c * (s + 1)) / 6));
         items.push({ depth: (a[2] + b[2]) / 2, paint: () => line(ctx, project(a), project(b), AXIS_COLORS[name], 3) });
@@ -64,10 +75,12 @@ export class View3D {
     }
     items.sort((p, q) => p.depth - q.depth).forEach((it) => it.paint());
     ctx.font = "bold 15px system-ui, sans-serif";
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
     for (const [i, name] of ["x", "y", "z"].entries()) {
-      const [x, y] = project(mul(m, [0, 1, 2].map((k) => (k === i ? 1.6 : 0))));
+      const [x, y] = project(mul(m, [0, 1, 2].map((k) => (k === i ? LABEL_AT : 0))));
       ctx.fillStyle = AXIS_COLORS[name];
-      ctx.fillText(name, x - 4, y + 5);
+      ctx.fillText(name, x, y);
     }
     this.drawWorldTriad(ctx, h);
   }
@@ -77,11 +90,14 @@ export class View3D {
     const origin = [34, h - 34];
     ctx.font = "11px system-ui, sans-serif";
     for (const [i, name] of ["X", "Y", "Z"].entries()) {
-      const v = mul(c, [0, 1, 2].map((k) => (k === i ? 22 : 0)));
+      const v = mul(c, [0, 1, 2].map((k) => (k === i ? TRIAD_LENGTH : 0)));
       const end = [origin[0] + v[0], origin[1] - v[1]];
       line(ctx, origin, end, "#888", 1.5);
+      const [x, y] = labelBeyond(end, v, TRIAD_LABEL_GAP);
       ctx.fillStyle = "#666";
-      ctx.fillText(name, end[0] + 2, end[1] + 4);
+      ctx.textAlign = "center";
+      ctx.textBaseline = "middle";
+      ctx.fillText(name, x, y);
     }
   }
 

@@ -307,6 +307,45 @@ test("hostile or malformed hashes show an error and run no script", async () => 
   await zeroA.close();
 });
 
+test("the 3D view's axis labels lie inside the canvas, and the world triad's labels off their lines (issue 14, item 3)", async () => {
+  for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
+    const page = await open(env, "", viewport);
+    const result = await page.evaluate(async () => {
+      const view = await import("./js/view3d.js");
+      const projection = await import("./js/projection.js");
+      const canvas = document.getElementById("view");
+      const w = canvas.clientWidth, h = canvas.clientHeight;
+      const project = view.viewProjector(w, h);
+      // Every direction a label can point to (a label sits at LABEL_AT along its axis, turned anyhow).
+      let worst = Infinity;
+      for (let i = 0; i < 4000; i++) {
+        const z = 1 - (2 * (i + 0.5)) / 4000, r = Math.sqrt(1 - z * z), phi = i * 2.399963229728653;
+        const [x, y] = project([r * Math.cos(phi), r * Math.sin(phi), z].map((c) => c * view.LABEL_AT));
+        worst = Math.min(worst, x, y, w - x, h - y);
+      }
+      // The triad: each label's centre away from every triad line (a 11 px label is ~4 px from its centre).
+      const c = projection.camera().toMatrix();
+      const origin = [34, h - 34];
+      const ends = [0, 1, 2].map((i) => projection.mul(c, [0, 1, 2].map((k) => (k === i ? view.TRIAD_LENGTH : 0))));
+      const segment = (p, a, b) => {
+        const d = [b[0] - a[0], b[1] - a[1]], t = Math.max(0, Math.min(1, ((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / (d[0] ** 2 + d[1] ** 2 || 1)));
+        return Math.hypot(p[0] - a[0] - t * d[0], p[1] - a[1] - t * d[1]);
+      };
+      let nearest = Infinity;
+      for (const v of ends) {
+        const end = [origin[0] + v[0], origin[1] - v[1]];
+        const at = projection.labelBeyond(end, v, view.TRIAD_LABEL_GAP);
+        for (const u of ends) nearest = Math.min(nearest, segment(at, origin, [origin[0] + u[0], origin[1] - u[1]]));
+      }
+      return { worst, margin: view.LABEL_MARGIN, nearest, w, h };
+    });
+    assert.ok(result.worst >= result.margin, `${viewport.width}×${viewport.height}: a label point ${result.worst.toFixed(1)} px from the canvas edge (canvas ${result.w}×${result.h}), needs ${result.margin}`);
+    assert.ok(result.nearest >= 5, `a world-triad label ${result.nearest.toFixed(1)} px from a triad line`);
+    noProblems(page);
+    await page.close();
+  }
+});
+
 test("the slider, play and the SLERP panel move the view", async () => {
   const page = await open(env, "#units=deg&a=rotvec:0,0,0&b=rotvec:0,0,90&t=0");
   const before = await pixels(page, "view");
