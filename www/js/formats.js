@@ -10,6 +10,10 @@ const unitOption = (ctx) => (deg(ctx) ? ", { degrees: true }" : "");
 const list = (values) => "[" + values.map(lit).join(", ") + "]";
 const lit = (x) => (typeof x === "number" ? exactNumber(x) : JSON.stringify(String(x)));
 
+// Each format: its fields (`count`, `labels`), how its numbers become a Rotation (`build`)
+// and back (`values`), its code, and `reading`: the settings its numbers are read in (the
+// quaternion order, the angle unit, the sequence), so that numbers typed under one reading
+// are kept, not recomputed, when the settings come back to it.
 export const FORMATS = {
   quat: {
     title: "Quaternion",
@@ -18,6 +22,7 @@ export const FORMATS = {
     labels: (ctx) => ctx.order.split(""),
     build: (v, ctx) => Rotation.fromQuaternion(v, { order: ctx.order }),
     values: (r, ctx) => Array.from(r.toQuaternionArray(ctx.order)),
+    reading: (ctx) => ctx.order,
     code: (v, ctx) =>
       `Rotation.fromQuaternion(${list(v)}${ctx.order === "wxyz" ? ', { order: "wxyz" }' : ""})`,
   },
@@ -30,6 +35,7 @@ export const FORMATS = {
       Rotation.fromMatrix([v.slice(0, 3), v.slice(3, 6), v.slice(6, 9)],
         o.orthonormalize ? { orthonormalize: true } : undefined),
     values: (r) => r.toMatrix().flat(),
+    reading: () => "",
     code: (v, ctx, o = {}) =>
       `Rotation.fromMatrix([${list(v.slice(0, 3))}, ${list(v.slice(3, 6))}, ${list(v.slice(6, 9))}]` +
       `${o.orthonormalize ? ", { orthonormalize: true }" : ""})`,
@@ -44,6 +50,7 @@ export const FORMATS = {
       const { axis, angle } = r.toAxisAngle({ degrees: deg(ctx) });
       return [...axis, angle];
     },
+    reading: (ctx) => ctx.units,
     code: (v, ctx) => `Rotation.fromAxisAngle(${list(v.slice(0, 3))}, ${lit(v[3])}${unitOption(ctx)})`,
   },
   rotvec: {
@@ -53,6 +60,7 @@ export const FORMATS = {
     labels: () => ["x", "y", "z"],
     build: (v, ctx) => Rotation.fromRotationVector(v, { degrees: deg(ctx) }),
     values: (r, ctx) => Array.from(r.toRotationVector({ degrees: deg(ctx) })),
+    reading: (ctx) => ctx.units,
     code: (v, ctx) => `Rotation.fromRotationVector(${list(v)}${unitOption(ctx)})`,
   },
   euler: {
@@ -62,6 +70,7 @@ export const FORMATS = {
     labels: (ctx) => angleLabels(ctx.seq),
     build: (v, ctx) => Rotation.fromEuler(ctx.seq, v, { degrees: deg(ctx) }),
     values: (r, ctx) => Array.from(r.toEuler(ctx.seq, { degrees: deg(ctx) }).angles),
+    reading: (ctx) => `${ctx.units} ${ctx.seq}`,
     code: (v, ctx) => `Rotation.fromEuler(${JSON.stringify(ctx.seq)}, ${list(v)}${unitOption(ctx)})`,
   },
 };

@@ -52,6 +52,8 @@ function start() {
   function setCurrent(rotation, source, except = null) {
     app.current = rotation;
     app.source = source;
+    // The numbers as typed (or loaded), with the settings they were read in.
+    if (FORMATS[source.kind]) app.typed = { source, reading: FORMATS[source.kind].reading(ctx) };
     if (source.kind !== "slerp") slerp.stop();
     for (const panel of Object.values(panels)) if (panel !== except) panel.render(rotation);
     refresh();
@@ -104,8 +106,15 @@ function start() {
       panel.relabel();
       panel.render(app.current);
     }
-    if (FORMATS[app.source.kind]) {
-      app.source = { kind: app.source.kind, values: FORMATS[app.source.kind].values(app.current, ctx) };
+    const format = FORMATS[app.source.kind];
+    if (format) {
+      // Back under the settings the source was typed in: its numbers as typed (a degrees →
+      // radians → degrees round trip must not turn 30 into 30.000000000000004); otherwise
+      // the same rotation in the new reading.
+      const typed = app.typed;
+      app.source = typed && typed.source.kind === app.source.kind && typed.reading === format.reading(ctx)
+        ? typed.source
+        : { kind: app.source.kind, values: format.values(app.current, ctx) };
     }
     slerp.ctxChanged();
     refresh();

@@ -14,6 +14,8 @@ export class SlerpPanel {
     this.hooks = hooks;
     this.rot = { a: Rotation.identity(), b: Rotation.identity() };
     this.values = { a: [0, 0, 0], b: [0, 0, 0] };
+    // The numbers of A and B as typed (or loaded), with the settings they were read in.
+    this.typed = { a: null, b: null };
     this.inputs = {};
     for (const which of ["a", "b"]) {
       const select = byId(`${which}-format`);
@@ -22,6 +24,7 @@ export class SlerpPanel {
         onChange: (rotation, values) => {
           this.rot[which] = rotation;
           this.values[which] = values;
+          this.typed[which] = { format: input.format, values, reading: FORMATS[input.format].reading(hooks.getCtx()) };
           this.update();
           hooks.onChange();
         },
@@ -56,7 +59,12 @@ export class SlerpPanel {
     const input = this.inputs[which];
     input.relabel();
     if (input.render(this.rot[which], { force })) {
-      this.values[which] = FORMATS[input.format].values(this.rot[which], this.hooks.getCtx());
+      // Back under the settings the numbers were typed in: the numbers as typed (a units
+      // round trip must not turn 60 into 59.999999999999986); otherwise the new reading.
+      const format = FORMATS[input.format], ctx = this.hooks.getCtx(), typed = this.typed[which];
+      this.values[which] = typed && typed.format === input.format && typed.reading === format.reading(ctx)
+        ? typed.values
+        : format.values(this.rot[which], ctx);
     }
   }
 

@@ -212,6 +212,25 @@ test("text that is not a number shows the library's message and stays in the fie
   await page.close();
 });
 
+test("a degrees → radians → degrees round trip keeps the typed numbers in the link and the code (issue 14, item 6)", async () => {
+  const page = await open(env, "#units=deg&seq=ZYX&from=euler&r=30,20,10");
+  for (const units of ["rad", "deg"]) {
+    await page.locator(`input[name=units][value=${units}]`).check();
+    await page.waitForFunction((u) => location.hash.includes(`units=${u}`), units);
+  }
+  await page.selectOption("#seq", "XYZ");
+  await page.waitForFunction(() => location.hash.includes("seq=XYZ"));
+  await page.selectOption("#seq", "ZYX");
+  await page.waitForFunction(() => location.hash.includes("seq=ZYX"));
+  const link = decodeURIComponent(await page.evaluate(() => location.hash));
+  assert.match(link, /(^|[#&])r=30,20,10(&|$)/, `the link after the round trip: ${link}`);
+  assert.doesNotMatch(link, /\d\.\d{9}/, `A and B keep their numbers too: ${link}`);
+  await page.locator("#copy-code").click();
+  assert.match(await text(page, "#code"), /Rotation\.fromEuler\("ZYX", \[30, 20, 10\], \{ degrees: true \}\)/);
+  noProblems(page);
+  await page.close();
+});
+
 test("the URL hash round-trips the state", async () => {
   const page = await open(env, "#units=deg&seq=ZYX&from=euler&r=90,0,0");
   const [x, y, z, w] = await fields(page, "panel-quat");
