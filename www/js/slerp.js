@@ -34,6 +34,7 @@ export class SlerpPanel {
       select.addEventListener("change", () => {
         input.setFormat(select.value);
         this.rerender(which, true);
+        this.update();
         hooks.onChange();
       });
       byId(`${which}-from-current`).addEventListener("click", () => {
@@ -146,10 +147,12 @@ export class SlerpPanel {
     byId("ab-difference").textContent = `${formatNumber(angle)}${unit} about ${formatTuple(axis)}`;
     const rows = d.toMatrix().map((row) => el("tr", {}, ...row.map((x) => el("td", {}, formatNumber(x)))));
     byId("ab-matrix").replaceChildren(...rows);
+    // The wrong answer by subtraction, where it is one: both as rotation vectors, and
+    // |kB − kA| not the angle between them as shown (for A = identity it is the angle).
     const bothVectors = this.inputs.a.format === "rotvec" && this.inputs.b.format === "rotvec";
-    if (bothVectors) {
-      const [ka, kb] = [this.values.a, this.values.b];
-      const naive = Math.hypot(kb[0] - ka[0], kb[1] - ka[1], kb[2] - ka[2]);
+    const [ka, kb] = [this.values.a, this.values.b];
+    const naive = bothVectors ? Math.hypot(kb[0] - ka[0], kb[1] - ka[1], kb[2] - ka[2]) : NaN;
+    if (bothVectors && formatNumber(naive) !== formatNumber(a.angleTo(b, { degrees }))) {
       say(byId("ab-naive"), `Subtracting the rotation vectors instead would give |kB − kA| = ` +
         `${formatNumber(naive)}${unit}: not the angle between the rotations.`);
     } else {

@@ -384,6 +384,23 @@ test("the slider, play and the SLERP panel move the view", async () => {
   await page.close();
 });
 
+test("the subtraction note shows only where |kB − kA| is not the angle, and follows A's format (issue 14, item 2)", async () => {
+  // A = identity: |kB − kA| is the angle itself, so nothing is wrong to point out.
+  for (const hash of ["#units=deg&a=rotvec:0,0,0&b=rotvec:0,0,180", "#units=deg&a=rotvec:0,0,0&b=rotvec:10,20,30"]) {
+    const page = await open(env, hash);
+    assert.equal(await text(page, "#ab-naive"), "", hash);
+    await page.close();
+  }
+  const page = await open(env, "#units=deg&a=rotvec:0,0,10&b=rotvec:0,0,350");
+  assert.match(await text(page, "#ab-naive"), /= 340°/);
+  await page.selectOption("#a-format", "quat");
+  assert.equal(await text(page, "#ab-naive"), "", "stale after A's format changed");
+  await page.selectOption("#a-format", "rotvec");
+  assert.match(await text(page, "#ab-naive"), /= 340°/);
+  noProblems(page);
+  await page.close();
+});
+
 test("presets reproduce every worked example of the lecture", async () => {
   const page = await open(env);
   const preset = (id) => page.locator(`#presets [data-preset=${id}]`).click();
