@@ -3,7 +3,7 @@
 // input back differently, and the "discard edit" / "nearest rotation" buttons.
 // A field in error keeps what was typed until the user fixes or discards it.
 import { FORMATS } from "./formats.js";
-import { parseNumber, formatNumber, formatTuple } from "./numbers.js";
+import { parseNumber, formatNumber, formatTuple, invalidFields } from "./numbers.js";
 import { el, say } from "./dom.js";
 
 // The exact number behind a field's short display text: untouched fields
@@ -164,8 +164,11 @@ export class RotationInput {
     const notNumbers = bad.map((i) => `"${values[i]}"`).join(", ");
     say(this.errorEl, bad.length ? `${message} (not a number: ${notNumbers})` : message);
     say(this.noteEl, "");
+    // The fields at fault where some hold no finite number; otherwise the values as a
+    // whole were refused (a zero quaternion, a reflection) and every field is marked.
+    const marked = invalidFields(values);
     this.inputs.forEach((input, i) =>
-      input.setAttribute("aria-invalid", String(bad.length ? bad.includes(i) : true)));
+      input.setAttribute("aria-invalid", String(marked.length ? marked.includes(i) : true)));
     if (this.revertBtn) this.revertBtn.hidden = false;
     // The library marks a matrix with a nearest rotation as "not-orthogonal"
     // (a reflection or a singular matrix is "not-a-rotation").

@@ -1,5 +1,5 @@
 // "Rotate a vector": v' = R v through rotation.apply(v).
-import { parseNumber, formatTuple } from "./numbers.js";
+import { parseNumber, formatTuple, invalidFields } from "./numbers.js";
 import { byId, say } from "./dom.js";
 
 export class VectorPanel {
@@ -30,7 +30,10 @@ export class VectorPanel {
       this.inputs.forEach((input) => input.removeAttribute("aria-invalid"));
     } catch (err) {
       say(this.error, err.message);
-      this.inputs.forEach((input, i) => input.setAttribute("aria-invalid", String(typeof typed[i] !== "number")));
+      // No result beside an error: the last good one would read as the answer.
+      this.output.textContent = "—";
+      const marked = invalidFields(typed);
+      this.inputs.forEach((input, i) => input.setAttribute("aria-invalid", String(marked.length ? marked.includes(i) : true)));
     }
   }
 }

@@ -188,6 +188,35 @@ test("a non-orthogonal matrix offers the nearest rotation, which the button appl
   await page.close();
 });
 
+test("one bad field marks that field only; the vector panel marks its bad field and drops its old result (issue 14, item 5)", async () => {
+  const page = await open(env);
+  const invalid = (id) => page.$$eval(`#${id} .fields input`, (els) => els.map((e) => e.getAttribute("aria-invalid") === "true"));
+  for (const bad of ["1e400", "1/0", "0/0"]) {
+    await typeAll(page, "panel-euler", [30, 20, 10]);
+    await type(page, "panel-euler", 1, bad);
+    assert.match(await text(page, "#euler-error"), /^fromEuler: /, bad);
+    assert.deepEqual(await invalid("panel-euler"), [false, true, false], `${bad}: only the bad field is marked`);
+  }
+  await typeAll(page, "panel-euler", [30, 20, 10]);
+  // A refusal of the values as a whole still marks every field.
+  await typeAll(page, "panel-quat", [0, 0, 0, 0]);
+  assert.deepEqual(await invalid("panel-quat"), [true, true, true, true]);
+  await typeAll(page, "panel-quat", [0, 0, 0, 1]);
+
+  const vector = () => page.$$eval("#vec-0, #vec-1, #vec-2", (els) => els.map((e) => e.getAttribute("aria-invalid") === "true"));
+  const good = await text(page, "#vec-out");
+  await page.locator("#vec-1").fill("0/0");
+  assert.notEqual(await text(page, "#vec-error"), "");
+  assert.deepEqual(await vector(), [false, true, false], "0/0 marks its field");
+  await page.locator("#vec-1").fill("abc");
+  assert.deepEqual(await vector(), [false, true, false]);
+  assert.notEqual(await text(page, "#vec-out"), good, "the old result stays next to the error");
+  await page.locator("#vec-1").fill("0");
+  assert.equal(await text(page, "#vec-out"), good);
+  noProblems(page);
+  await page.close();
+});
+
 test("text that is not a number shows the library's message and stays in the field", async () => {
   const page = await open(env);
   const others = await texts(page, "panel-matrix");
