@@ -92,7 +92,9 @@ export function line(ctx, a, b, color, width) {
   ctx.stroke();
 }
 
-export const AXIS_COLORS = { x: "#d62728", y: "#2ca02c", z: "#1f5fd6" };
+/** The body axes' colours: each has a contrast of at least 4.5:1 (WCAG AA for text) with the
+ *  canvas background, as its label is text (the green was #2ca02c, 3.3:1; the red #d62728, 4.2:1). */
+export const AXIS_COLORS = { x: "#c0191f", y: "#16751a", z: "#1f5fd6" };
 
 /** Where a label goes for a line from a point towards screen direction `direction`
  *  (view x right, y up) ending at `end`: `gap` pixels beyond the end, along the line,

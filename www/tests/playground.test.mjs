@@ -394,6 +394,28 @@ test("the 3D view's axis labels lie inside the canvas, and the world triad's lab
   }
 });
 
+test("the 3D view has a role, and its axis labels' colours have 4.5:1 contrast with its background (issue 14, item 14)", async () => {
+  const page = await open(env);
+  const result = await page.evaluate(async () => {
+    const { AXIS_COLORS } = await import("./js/projection.js");
+    const canvas = document.getElementById("view");
+    const rgb = (text) => [...text.matchAll(/rgba?\((\d+), (\d+), (\d+)/g)].map((m) => m.slice(1, 4).map(Number));
+    const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+    const luminance = (c) => c.map((v) => { v /= 255; return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; })
+      .reduce((sum, v, i) => sum + v * [0.2126, 0.7152, 0.0722][i], 0);
+    // The canvas is painted on its CSS background, a gradient (its colour is transparent).
+    const backgrounds = rgb(getComputedStyle(canvas).backgroundImage);
+    const contrast = (a, b) => { const [x, y] = [luminance(a), luminance(b)].sort((p, q) => q - p); return (x + 0.05) / (y + 0.05); };
+    const worst = Object.fromEntries(Object.entries(AXIS_COLORS).map(([k, v]) => [k, Math.min(...backgrounds.map((b) => contrast(hex(v), b)))]));
+    return { role: canvas.getAttribute("role"), worst, backgrounds: backgrounds.length };
+  });
+  assert.equal(result.role, "application");
+  assert.ok(result.backgrounds >= 2, "the canvas background's colours were read");
+  for (const [axis, ratio] of Object.entries(result.worst)) assert.ok(ratio >= 4.5, `${axis} label contrast ${ratio.toFixed(2)}:1`);
+  noProblems(page);
+  await page.close();
+});
+
 test("the slider, play and the SLERP panel move the view", async () => {
   const page = await open(env, "#units=deg&a=rotvec:0,0,0&b=rotvec:0,0,90&t=0");
   const before = await pixels(page, "view");
