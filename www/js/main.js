@@ -41,19 +41,40 @@ function start() {
   for (const kind of PANEL_KINDS) {
     const panel = new RotationInput(byId(`panel-${kind}`), {
       format: kind, idPrefix: kind, getCtx: () => ctx,
-      onChange: (rotation, values, options) =>
-        setCurrent(rotation, { kind, values, orthonormalize: !!options.orthonormalize }, panel),
+      onChange: (rotation, values, options) => {
+        const orthonormalize = !!options.orthonormalize;
+        // Numbers typed under other settings (units or sequence changed during the edit).
+        const typed = options.typed && { source: { kind, values: options.typed.values, orthonormalize }, reading: options.typed.reading };
+        setCurrent(rotation, { kind, values, orthonormalize }, panel, typed);
+      },
       onRevert: () => panel.render(app.current, { force: true }),
+      // While a field's edit is invalid, the page shows the rotation from before the edit
+      // (not a half-typed prefix such as the 1 of 1,5).
+      onEditStart: () => {
+        editStart = { panel, rotation: app.current, source: app.source, typed: app.typed, reading: FORMATS[app.source.kind]?.reading(ctx) };
+      },
+      onInvalid: () => { if (editStart?.panel === panel && app.current !== editStart.rotation) restore(editStart); },
     });
     panels[kind] = panel;
   }
 
+  let editStart = null;
+  /** Back to the state from before an edit (its panel keeps what is typed). */
+  function restore(s) {
+    const format = FORMATS[s.source.kind];
+    // Settings changed since: the same rotation in the new reading (as ctxChanged does).
+    const source = format && format.reading(ctx) !== s.reading
+      ? { kind: s.source.kind, values: format.values(s.rotation, ctx) } : s.source;
+    setCurrent(s.rotation, source, s.panel, s.typed);
+  }
+
   /** Make `rotation` the current one; every panel but `except` shows it. */
-  function setCurrent(rotation, source, except = null) {
+  function setCurrent(rotation, source, except = null, typed = null) {
     app.current = rotation;
     app.source = source;
     // The numbers as typed (or loaded), with the settings they were read in.
-    if (FORMATS[source.kind]) app.typed = { source, reading: FORMATS[source.kind].reading(ctx) };
+    if (typed) app.typed = typed;
+    else if (FORMATS[source.kind]) app.typed = { source, reading: FORMATS[source.kind].reading(ctx) };
     if (source.kind !== "slerp") slerp.stop();
     for (const panel of Object.values(panels)) if (panel !== except) panel.render(rotation);
     refresh();
@@ -81,7 +102,7 @@ function start() {
 
   function refresh() {
     view.draw();
-    showLock(app.current, ctx.seq);
+    showLock(app.current, ctx.seq, ctx.units);
     gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
     vector.update();
     if (!byId("code").hidden) showCode();

@@ -1,28 +1,18 @@
 // Reading and writing numbers in the text fields. No rotation math here.
 //
-// A field accepts a decimal number ("0.5", "-1e-3", "+.25"), a multiple or
-// fraction of π ("pi/2", "-π/4", "2pi/3", "3*pi"), with "−" (U+2212) read as
-// "-". Anything else is not a number: parseNumber returns null and the caller
-// hands the raw text to the library, whose message says what is wrong.
+// A field accepts a number or a short expression ("0.5", "-1e-3", "pi/2",
+// "sqrt(2)/2", "1/√2", "3/4pi", "45°"): expression.js reads it (no eval).
+// Text that is not a number gives null here; field-text.js says why, in the
+// page's words, and what π and ° mean in an angle field.
+import { evaluate } from "./expression.js";
 
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
-const PI = /^([+-]?(?:\d+\.?\d*|\.\d+)?)\s*\*?\s*(?:pi|π)(?:\s*\/\s*((?:\d+\.?\d*|\.\d+)))?$/i;
-const FRACTION = /^([+-]?(?:\d+\.?\d*|\.\d+))\s*\/\s*((?:\d+\.?\d*|\.\d+))$/;
 
-/** The number a field's text means, or null when it is not a number. */
+/** The number a field's text means (π as 3.14159…), or null when it is not a plain number
+ *  (an angle with a degree sign is read by field-text.js, which knows the field's unit). */
 export function parseNumber(text) {
-  if (typeof text !== "string" || text.length > 64) return null;
-  const s = text.trim().replace(/\u2212/g, "-");
-  if (DECIMAL.test(s)) return Number(s);
-  let m = PI.exec(s);
-  if (m) {
-    const factor = m[1] === "" || m[1] === "+" ? 1 : m[1] === "-" ? -1 : Number(m[1]);
-    const divisor = m[2] === undefined ? 1 : Number(m[2]);
-    return (factor * Math.PI) / divisor;
-  }
-  m = FRACTION.exec(s);
-  if (m) return Number(m[1]) / Number(m[2]);
-  return null;
+  const r = evaluate(text);
+  return r.ok && !r.degreeSign ? r.value : null;
 }
 
 /** The fields that hold no finite number (text, or a number such as 1e400, 1/0, 0/0 that

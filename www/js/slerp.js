@@ -21,10 +21,11 @@ export class SlerpPanel {
       const select = byId(`${which}-format`);
       const input = new RotationInput(byId(`rot-${which}`), {
         format: select.value, idPrefix: which, getCtx: hooks.getCtx,
-        onChange: (rotation, values) => {
+        onChange: (rotation, values, options = {}) => {
           this.rot[which] = rotation;
           this.values[which] = values;
-          this.typed[which] = { format: input.format, values, reading: FORMATS[input.format].reading(hooks.getCtx()) };
+          // options.typed: the numbers as typed under other settings (changed during the edit).
+          this.typed[which] = { format: input.format, ...(options.typed ?? { values, reading: FORMATS[input.format].reading(hooks.getCtx()) }) };
           this.update();
           hooks.onChange();
         },

@@ -1,6 +1,10 @@
 // "Rotate a vector": v' = R v through rotation.apply(v).
-import { parseNumber, formatTuple, invalidFields } from "./numbers.js";
+import { formatTuple } from "./numbers.js";
+import { readFieldText } from "./field-text.js";
+import { refusal } from "./messages.js";
 import { byId, say } from "./dom.js";
+
+const LABELS = ["v x", "v y", "v z"];
 
 export class VectorPanel {
   constructor({ getRotation, onChange }) {
@@ -18,22 +22,27 @@ export class VectorPanel {
   }
 
   update() {
-    const typed = this.inputs.map((input) => {
-      const x = parseNumber(input.value);
-      return x === null ? input.value : x;
-    });
-    try {
-      const out = this.getRotation().apply(typed);
-      this.value = typed;
-      this.output.textContent = formatTuple(out);
-      say(this.error, "");
-      this.inputs.forEach((input) => input.removeAttribute("aria-invalid"));
-    } catch (err) {
-      say(this.error, err.message);
-      // No result beside an error: the last good one would read as the answer.
-      this.output.textContent = "—";
-      const marked = invalidFields(typed);
-      this.inputs.forEach((input, i) => input.setAttribute("aria-invalid", String(marked.length ? marked.includes(i) : true)));
+    const fields = this.inputs.map((input, i) => ({ label: LABELS[i], text: input.value, read: readFieldText(input.value) }));
+    let problem = null;
+    if (fields.some((f) => !f.read.ok)) {
+      problem = refusal({ fields, format: "vector" });
+    } else {
+      const typed = fields.map((f) => f.read.value);
+      try {
+        const out = this.getRotation().apply(typed);
+        this.value = typed;
+        this.output.textContent = formatTuple(out);
+        say(this.error, "");
+        this.inputs.forEach((input) => input.removeAttribute("aria-invalid"));
+        return;
+      } catch (err) {
+        problem = refusal({ fields, error: err, format: "vector" });
+      }
     }
+    say(this.error, problem.message);
+    // No result beside an error: the last good one would read as the answer.
+    this.output.textContent = "—";
+    this.inputs.forEach((input, i) =>
+      input.setAttribute("aria-invalid", String(problem.marked.length ? problem.marked.includes(i) : true)));
   }
 }

@@ -141,11 +141,13 @@ test("the sequence picker shows the same rotation in another sequence", async ()
   await page.close();
 });
 
-test("a reflection matrix shows the library's message and keeps what was typed", async () => {
+test("a reflection matrix shows the page's message (the library's beside it) and keeps what was typed", async () => {
   const page = await open(env, "#from=quat&r=0,0,0,1");
   const quatBefore = await texts(page, "panel-quat");
   await type(page, "panel-matrix", 8, "-1");
   assert.equal(await text(page, "#matrix-error"),
+    "Not a rotation: det = -1.000 (a reflection); a rotation matrix has det = +1. Check the signs of the numbers, or click “Discard my edit”.");
+  assert.equal(await text(page, "#matrix-library"),
     "fromMatrix: not a rotation: det = -1.000 (a reflection); rotations have det = +1");
   assert.equal(await page.locator("#panel-matrix .fields input").nth(8).inputValue(), "-1");
   assert.equal(await shown(page, "#panel-matrix [data-action=nearest]"), false, "no nearest rotation for det < 0");
@@ -166,7 +168,9 @@ test("a reflection matrix shows the library's message and keeps what was typed",
 test("a non-orthogonal matrix offers the nearest rotation, which the button applies", async () => {
   const page = await open(env, "#from=quat&r=0,0,0,1");
   await type(page, "panel-matrix", 1, "0.1");
-  const message = await text(page, "#matrix-error");
+  assert.equal(await text(page, "#matrix-error"), "Not quite a rotation: the rows are not orthonormal (max |RRᵀ − I| = 1.0e-1, " +
+    "more than the 1e-6 allowed). Click “Use the nearest rotation” to replace it by the closest rotation, or fix the numbers.");
+  const message = await text(page, "#matrix-library");
   assert.match(message, /^fromMatrix: not orthogonal \(max \|RRᵀ - I\| = 1\.0e-1 > tolerance 1e-6\); pass \{ orthonormalize: true \}/);
   assert.equal(await page.locator("#panel-matrix .fields input").nth(1).inputValue(), "0.1");
   close(await fields(page, "panel-quat"), [0, 0, 0, 1]);
@@ -194,7 +198,8 @@ test("one bad field marks that field only; the vector panel marks its bad field 
   for (const bad of ["1e400", "1/0", "0/0"]) {
     await typeAll(page, "panel-euler", [30, 20, 10]);
     await type(page, "panel-euler", 1, bad);
-    assert.match(await text(page, "#euler-error"), /^fromEuler: /, bad);
+    assert.match(await text(page, "#euler-error"), /^2nd: about Y′ \(°\): “/, bad);
+    assert.match(await text(page, "#euler-library"), /^fromEuler: /, bad);
     assert.deepEqual(await invalid("panel-euler"), [false, true, false], `${bad}: only the bad field is marked`);
   }
   await typeAll(page, "panel-euler", [30, 20, 10]);
@@ -217,19 +222,21 @@ test("one bad field marks that field only; the vector panel marks its bad field 
   await page.close();
 });
 
-test("text that is not a number shows the library's message and stays in the field", async () => {
+test("text that is not a number shows the page's message and stays in the field", async () => {
   const page = await open(env);
   const others = await texts(page, "panel-matrix");
   await type(page, "panel-euler", 1, "abc");
   assert.equal(await text(page, "#euler-error"),
-    'fromEuler: angles[1] must be a number, got a string (not a number: "abc")');
+    "2nd: about Y′ (°): “abc” is not a number (a field knows numbers, pi or π, and sqrt or √)");
   assert.equal(await page.locator("#panel-euler .fields input").nth(1).inputValue(), "abc");
   assert.equal(await page.locator("#panel-euler .fields input").nth(1).getAttribute("aria-invalid"), "true");
   assert.deepEqual(await texts(page, "panel-matrix"), others);
   await type(page, "panel-quat", 3, "");
-  assert.match(await text(page, "#quat-error"), /^fromQuaternion: quaternion\[3\] must be a number, got a string/);
+  await page.locator("#panel-quat .fields input").nth(3).blur();
+  assert.equal(await text(page, "#quat-error"), "w: this field is empty: type a number");
   await type(page, "panel-axis", 0, "1e999");
-  assert.equal(await text(page, "#axis-error"), "fromAxisAngle: axis[0] is Infinity; every number must be finite");
+  assert.equal(await text(page, "#axis-error"), "axis x: “1e999” is too large (numbers here stay within ±1.8e308): type a finite number");
+  assert.equal(await text(page, "#axis-library"), "fromAxisAngle: axis[0] is Infinity; every number must be finite");
   // Units switch: the edits in progress stay.
   await page.locator("input[name=units][value=rad]").check();
   assert.equal(await page.locator("#panel-euler .fields input").nth(1).inputValue(), "abc");
@@ -343,13 +350,13 @@ test("hostile or malformed hashes show an error and run no script", async () => 
 
   // A well-formed link whose rotation the library refuses: its message, inline and in the banner.
   const refused = await open(env, "#from=matrix&r=1,0,0,0,1,0,0,0,-1");
-  assert.match(await text(refused, "#link-error-text"), /^The link's rotation was refused: fromMatrix: not a rotation: det = -1\.000/);
+  assert.match(await text(refused, "#link-error-text"), /^The link's rotation was refused: Not a rotation: det = -1\.000 \(a reflection\)/);
   assert.match(await text(refused, "#matrix-error"), /det = -1\.000 \(a reflection\)/);
   assert.ok(!(await refused.evaluate(() => location.hash)).includes("0,0,-1"), "the refused link left in the address bar");
   noProblems(refused);
   await refused.close();
   const zeroA = await open(env, "#a=quat:0,0,0,0");
-  assert.match(await text(zeroA, "#link-error-text"), /^The link's rotation was refused: A: fromQuaternion: quaternion has zero length/);
+  assert.match(await text(zeroA, "#link-error-text"), /^The link's rotation was refused: A: All four numbers are 0: a quaternion of length 0 is no rotation/);
   assert.deepEqual(await texts(zeroA, "rot-a"), ["0", "0", "0", "0"]);
   noProblems(zeroA);
   await zeroA.close();
