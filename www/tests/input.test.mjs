@@ -24,8 +24,6 @@ test("a pending edit keeps its meaning when the units or the sequence change (is
   await typeAll(page, "panel-euler", [30, "2O", 10]);
   assert.ok(await shown(page, "#euler-error"));
   await page.locator("input[name=units][value=rad]").check();
-  assert.match(await text(page, "#euler-note"), /still read as typed, in degrees; once it is valid, this panel shows radians/);
-  assert.match(await page.locator("#panel-euler .label").nth(0).textContent(), /\(°\)$/, "the pending edit's labels keep its unit");
   await type(page, "panel-euler", 1, "20");
   close(await fields(page, "panel-quat"), quat("ZYX", [30, 20, 10]), 1e-8);
   // Once valid, the panel shows the page's unit, with a note.
@@ -43,8 +41,6 @@ test("a pending edit keeps its meaning when the units or the sequence change (is
   page = await open(env);
   await typeAll(page, "panel-euler", [30, "2O", 10]);
   await page.selectOption("#seq", "XYZ");
-  assert.match(await text(page, "#euler-note"), /still read as typed, in degrees, ZYX; once it is valid, this panel shows degrees, XYZ/);
-  assert.match(await page.locator("#panel-euler .label").nth(0).textContent(), /about Z/);
   await type(page, "panel-euler", 1, "20");
   close(await fields(page, "panel-quat"), quat("ZYX", [30, 20, 10]), 1e-8);
   const xyz = Array.from(Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true }).toEuler("XYZ", { degrees: true }).angles);
@@ -52,6 +48,18 @@ test("a pending edit keeps its meaning when the units or the sequence change (is
   assert.match(await page.locator("#panel-euler .label").nth(0).textContent(), /about X/);
   await page.selectOption("#seq", "ZYX");
   await linkMatches(page, /seq=ZYX&from=euler&r=30,20,10&/);
+  // While the edit is pending, its labels and a note say how it is read.
+  await type(page, "panel-euler", 1, "2O");
+  await page.selectOption("#seq", "XYZ");
+  assert.match(await text(page, "#euler-note"), /still read as typed, in degrees, ZYX; once it is valid, this panel shows degrees, XYZ/);
+  assert.match(await page.locator("#panel-euler .label").nth(0).textContent(), /about Z/);
+  await page.locator("input[name=units][value=rad]").check();
+  assert.match(await text(page, "#euler-note"), /still read as typed, in degrees, ZYX; once it is valid, this panel shows radians, XYZ/);
+  assert.match(await page.locator("#panel-euler .label").nth(0).textContent(), /\(°\)$/, "the pending edit's labels keep its unit");
+  // Back to the reading it was typed in: no note.
+  await page.locator("input[name=units][value=deg]").check();
+  await page.selectOption("#seq", "ZYX");
+  assert.equal(await shown(page, "#euler-note"), false);
   noProblems(page);
   await page.close();
 
@@ -71,8 +79,8 @@ test("a pending edit keeps its meaning when the units or the sequence change (is
 
 test("π in an angle field in degree mode is read as radians, shown converted with a note; the link and the code agree (issue 14, item 8)", async () => {
   const page = await open(env);
-  assert.match(await text(page, "#input-hint"), /in degrees, pi\/2 is read as 90°/);
   await type(page, "panel-euler", 0, "pi/2");
+  close(await fields(page, "panel-quat"), quat("ZYX", [90, 20, 10]), 1e-8);
   assert.ok(await shown(page, "#euler-0-note"), "the note next to the field is visible");
   assert.equal(await text(page, "#euler-0-note"), "π/2 read as radians = 90°");
   assert.equal(await field(page, "panel-euler", 0).inputValue(), "pi/2", "the typed text stays");
@@ -93,6 +101,7 @@ test("π in an angle field in degree mode is read as radians, shown converted wi
   await typeAll(page, "panel-quat", [0, 0, 0, 1]);
   await type(page, "panel-quat", 2, "45°");
   assert.match(await text(page, "#quat-error"), /^z: a degree sign \(°\) goes in an angle field only/);
+  assert.match(await text(page, "#input-hint"), /in degrees, pi\/2 is read as 90°/);
   noProblems(page);
   await page.close();
 });
