@@ -30,6 +30,17 @@ export class SlerpPanel {
           hooks.onChange();
         },
         onRevert: () => this.rerender(which, true),
+        // While the edit is invalid, the results show A or B from before it (not a half-typed prefix).
+        onEditStart: () => { this.editStart = { which, rot: this.rot[which], values: this.values[which], typed: this.typed[which] }; },
+        onInvalid: () => {
+          const start = this.editStart;
+          if (start?.which !== which || this.rot[which] === start.rot) return;
+          this.rot[which] = start.rot;
+          this.typed[which] = start.typed;
+          this.values[which] = this.typedValues(which) ?? FORMATS[input.format].values(start.rot, hooks.getCtx());
+          this.update();
+          hooks.onChange();
+        },
       });
       this.inputs[which] = input;
       select.addEventListener("change", () => {
@@ -68,6 +79,13 @@ export class SlerpPanel {
         ? typed.values
         : format.values(this.rot[which], ctx);
     }
+  }
+
+  /** A's or B's numbers as typed, if they were typed in the current settings and format (else null). */
+  typedValues(which) {
+    const format = FORMATS[this.inputs[which].format], typed = this.typed[which];
+    return typed && typed.format === this.inputs[which].format && typed.reading === format.reading(this.hooks.getCtx())
+      ? typed.values : null;
   }
 
   ctxChanged() {

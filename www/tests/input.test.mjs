@@ -157,6 +157,18 @@ test("half-typed numbers neither flash the error box nor move the layout; 1,5 ke
   await linkMatches(page, /from=euler&r=30,20,10&/);
   noProblems(page);
   await page.close();
+
+  // The same for A in the SLERP panel: the angle between A and B stays the one from before the edit.
+  const ab = await open(env, "#units=deg&a=rotvec:0,0,0&b=rotvec:0,0,90");
+  assert.equal(await text(ab, "#ab-angle"), "90°");
+  const a2 = field(ab, "rot-a", 2);
+  await a2.fill("");
+  await a2.pressSequentially("1,5");
+  assert.match(await text(ab, "#a-error"), /write decimals with a point/);
+  assert.equal(await text(ab, "#ab-angle"), "90°");
+  await ab.waitForFunction(() => decodeURIComponent(location.hash).includes("a=rotvec:0,0,0&"));
+  noProblems(ab);
+  await ab.close();
 });
 
 test("gimbal lock is a notice, not styled as an input error, and speaks the page's units (issue 14, item 12)", async () => {
