@@ -14,6 +14,7 @@ import { VectorPanel } from "./vector.js";
 import { showLock, showLockDemo } from "./lock.js";
 import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
+import { PasteBox } from "./paste-box.js";
 import { byId, el, say } from "./dom.js";
 
 const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
@@ -47,6 +48,8 @@ function start() {
     });
     panels[kind] = panel;
   }
+  // A whole pasted rotation fills the panel of its format, as if typed there.
+  new PasteBox({ getCtx: () => ctx, fill: (kind, values) => panels[kind].fill(values) });
 
   /** Make `rotation` the current one; every panel but `except` shows it. */
   function setCurrent(rotation, source, except = null) {
