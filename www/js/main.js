@@ -15,6 +15,7 @@ import { showLock, showLockDemo } from "./lock.js";
 import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
 import { PasteBox } from "./paste-box.js";
+import { showPresetLoaded } from "./preset-status.js";
 import { byId, el, say } from "./dom.js";
 
 const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
@@ -221,9 +222,11 @@ function start() {
   function loadPreset(id) {
     const preset = PRESETS.find((p) => p.id === id);
     const base = defaults(preset.state.units);
+    const before = { ...ctx };
     applyState({ ...base, ...preset.state });
     byId("link-error").hidden = true;
     writeLink();
+    showPresetLoaded(preset, preset.state, before, ctx);
   }
   byId("presets").append(...PRESETS.map((p) =>
     el("li", {}, el("button", { type: "button", "data-preset": p.id }, p.title), " ", el("span", { class: "hint" }, p.text))));

@@ -7,7 +7,8 @@ export const PRESETS = [
   {
     id: "difference",
     title: "Differencing k1 = (π/2, 0, 0), k2 = (0, π/2, 0)",
-    text: "R1ᵀR2 = [[0,0,1],[−1,0,0],[0,−1,0]]: 120° about (−1, 1, −1)/√3. Subtracting the vectors (127.28°) is wrong.",
+    text: "In radians: R1ᵀR2 = [[0,0,1],[−1,0,0],[0,−1,0]], 2π/3 rad (2.0944 rad) about (−1, 1, −1)/√3. " +
+      "Subtracting the vectors gives |k2 − k1| = π/√2 = 2.2214 rad, which is wrong.",
     state: {
       units: "rad", seq: "ZYX", from: "difference",
       a: { format: "rotvec", values: ["pi/2", "0", "0"] },

@@ -1,0 +1,89 @@
+// What a visitor sees after a preset, during a SLERP, and in the gimbal (issue 14,
+// items 9, 10 and 14), in headless Chromium at desktop and phone sizes.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launch, open, fields, close } from "./browser.mjs";
+import { PRESETS } from "../js/presets.js";
+import { Rotation } from "../../pkg/dist/node.js";
+
+let env;
+before(async () => { env = await launch(); });
+after(async () => { await env?.close(); });
+
+const noProblems = (page) => assert.deepEqual(page.problems, [], "console errors, page errors or failed requests");
+const text = (page, sel) => page.locator(sel).textContent();
+const DESKTOP = { width: 1280, height: 800 }, PHONE = { width: 390, height: 844 };
+
+/** Whether an element's box lies (at least `part` of its height) inside the viewport. */
+const inView = (page, sel, part = 1) => page.$eval(sel, (e, part) => {
+  const r = e.getBoundingClientRect();
+  const visible = Math.min(r.bottom, innerHeight) - Math.max(r.top, 0);
+  return r.height > 0 && visible >= part * Math.min(r.height, innerHeight) - 1;
+}, part);
+
+// --- item 9: presets and demo buttons
+test("each preset's text speaks in the units the preset sets (issue 14, item 9)", () => {
+  for (const p of PRESETS) {
+    const words = `${p.title} ${p.text}`;
+    if (p.state.units === "rad") {
+      assert.doesNotMatch(words, /°/, `${p.id} sets radians but speaks in degrees`);
+      assert.match(p.text, /\brad\b|radians/, `${p.id} sets radians: its text says so`);
+    } else {
+      assert.doesNotMatch(words, /\brad\b|radians/, `${p.id} sets degrees but speaks in radians`);
+    }
+  }
+});
+
+test("a preset brings the panels into view and says what it set, with any switch of units, order or sequence (issue 14, item 9)", async () => {
+  const page = await open(env, "", DESKTOP);
+  await page.emulateMedia({ reducedMotion: "reduce" });
+  const click = async (sel) => {
+    await page.locator(sel).scrollIntoViewIfNeeded();
+    assert.equal(await inView(page, "#panels", 0.3), false, "the panels are out of view before the click");
+    await page.locator(sel).click();
+  };
+  await click("#presets [data-preset=difference]");
+  // Reduced motion: the jump is immediate. The status line is just above the first panel.
+  assert.ok(await inView(page, "#preset-status"), "the status line is in view");
+  assert.ok(await inView(page, "#panel-quat"), "the first panel is in view");
+  assert.ok(await inView(page, "#view", 0.5), "most of the 3D view is in view");
+  assert.equal(await page.locator("#preset-status").getAttribute("role"), "status");
+  assert.equal(await text(page, "#preset-status"),
+    `Loaded “${PRESETS[0].title}”: the panels show A⁻¹·B of the SLERP card's A and B. ` +
+    "Angles are now in radians (they were in degrees).");
+
+  await click("#presets [data-preset=rotate-x]");
+  assert.ok(await inView(page, "#preset-status"));
+  assert.ok(await inView(page, "#panel-quat"));
+  assert.match(await text(page, "#preset-status"),
+    /^Loaded “Rotate \(1, 0, 0\) by q = .*”: the quaternion panel holds its numbers and “Rotate a vector” its vector\. Angles are now in degrees \(they were in radians\)\. Quaternions are now in the order w, x, y, z \(it was x, y, z, w\)\.$/);
+
+  // The demo buttons of the gimbal-lock card do the same; a sequence switch is named.
+  await click("#lock-demo [data-preset=gimbal-zyz]");
+  assert.ok(await inView(page, "#preset-status"));
+  assert.ok(await inView(page, "#panel-euler"));
+  assert.match(await text(page, "#preset-status"),
+    /the euler angles panel holds its numbers and the SLERP card its A and B\. Quaternions are now in the order x, y, z, w \(it was w, x, y, z\)\. The Euler sequence is now ZYZ \(it was ZYX\)\.$/);
+  // Nothing switched: nothing is said about settings.
+  await click("#presets [data-preset=gimbal-zyz]");
+  assert.match(await text(page, "#preset-status"), /its A and B\.$/);
+  noProblems(page);
+  await page.close();
+});
+
+test("without reduced motion the panels scroll into view smoothly, at phone width too (issue 14, item 9)", async () => {
+  for (const viewport of [DESKTOP, PHONE]) {
+    const page = await open(env, "", viewport);
+    await page.emulateMedia({ reducedMotion: "no-preference" });
+    await page.locator("#presets [data-preset=wrap]").scrollIntoViewIfNeeded();
+    await page.locator("#presets [data-preset=wrap]").click();
+    await page.waitForFunction(() => {
+      const r = document.getElementById("preset-status").getBoundingClientRect();
+      const panel = document.getElementById("panel-rotvec").getBoundingClientRect();
+      return r.top >= -1 && panel.bottom <= innerHeight;
+    });
+    assert.match(await text(page, "#preset-status"), /^Loaded “\(0, 0, 179°\) and \(0, 0, −179°\) are 2° apart”/);
+    noProblems(page);
+    await page.close();
+  }
+});
