@@ -16,6 +16,7 @@ import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
 import { PasteBox } from "./paste-box.js";
 import { showPresetLoaded } from "./preset-status.js";
+import { SlerpGhosts } from "./slerp-ghosts.js";
 import { byId, el, say } from "./dom.js";
 
 const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
@@ -63,10 +64,13 @@ function start() {
     refresh();
   }
 
+  const ghosts = new SlerpGhosts(byId("slerp"), () => { view.draw(); slerpView.draw(); });
   const view = new View3D(byId("view"), {
     getRotation: () => app.current,
     onRotate: (rotation) => setCurrent(rotation, { kind: "quat", values: FORMATS.quat.values(rotation, ctx) }),
+    getGhosts: () => ghosts.forMainView(app.source.kind),
   });
+  const slerpView = new View3D(byId("slerp-view"), { getRotation: () => ghosts.slerpPoint(), getGhosts: () => ghosts.ab() });
   const gimbal = new GimbalView(byId("gimbal"));
   const vector = new VectorPanel({ getRotation: () => app.current, onChange: scheduleLink });
   const slerp = new SlerpPanel({
@@ -76,15 +80,18 @@ function start() {
       if (app.source.kind === "slerp" || app.source.kind === "difference") {
         setCurrent(slerp.compute(app.source.kind), { kind: app.source.kind });
       } else {
-        scheduleLink();
+        refresh(); // the views show the new A or B
       }
     },
     onSlide: () => setCurrent(slerp.compute("slerp"), { kind: "slerp" }),
     onShowDifference: () => setCurrent(slerp.compute("difference"), { kind: "difference" }),
   });
+  ghosts.slerp = slerp;
+  byId("play").addEventListener("click", () => { if (slerp.playing) ghosts.reveal(); });
 
   function refresh() {
     view.draw();
+    slerpView.draw();
     showLock(app.current, ctx.seq);
     gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
     vector.update();

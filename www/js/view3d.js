@@ -35,12 +35,21 @@ const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
 export class View3D {
-  /** getRotation() → the Rotation to show; onRotate(rotation) is given each new one. */
-  constructor(canvas, { getRotation, onRotate }) {
+  /**
+   * getRotation() → the Rotation to show; onRotate(rotation) is given each new one (a view
+   * without onRotate is not interactive); getGhosts() → [{ rotation, label }]: rotations
+   * drawn faintly behind the body, each labelled at its nose.
+   */
+  constructor(canvas, { getRotation, onRotate, getGhosts = () => [] }) {
     this.canvas = canvas;
     this.getRotation = getRotation;
     this.onRotate = onRotate;
+    this.getGhosts = getGhosts;
     this.drag = null;
+    if (!onRotate) {
+      trackSize(canvas, () => this.draw());
+      return;
+    }
     canvas.addEventListener("pointerdown", (e) => this.down(e));
     canvas.addEventListener("pointermove", (e) => this.move(e));
     canvas.addEventListener("pointerup", () => (this.drag = null));
@@ -54,6 +63,11 @@ export class View3D {
     if (!rotation) return;
     const [ctx, w, h] = begin(this.canvas);
     const project = viewProjector(w, h);
+    const ghosts = this.getGhosts();
+    for (const ghost of ghosts) drawGhost(ctx, project, ghost);
+    // What is drawn, for tests and tools: the body's and the ghosts' quaternions (x, y, z, w).
+    this.canvas.dataset.body = quaternionText(rotation);
+    this.canvas.dataset.ghosts = ghosts.map((g) => `${g.label}:${quaternionText(g.rotation)}`).join(" ");
     const m = viewMatrix(rotation);
     const items = [];
     for (const face of FACES) {
@@ -82,6 +96,7 @@ export class View3D {
       ctx.fillStyle = AXIS_COLORS[name];
       ctx.fillText(name, x, y);
     }
+    for (const ghost of ghosts) labelGhost(ctx, project, ghost);
     this.drawWorldTriad(ctx, h);
   }
 
@@ -143,6 +158,39 @@ export class View3D {
     e.preventDefault();
     this.turn(axis, ((e.shiftKey ? 1 : 5) * Math.PI) / 180, this.getRotation());
   }
+}
+
+const quaternionText = (r) => Array.from(r.toQuaternionArray("xyzw"), (x) => Number(x.toPrecision(6))).join(",");
+
+/** A ghost: the body's faces and axes, faint, painted before (behind) the body. */
+function drawGhost(ctx, project, { rotation }) {
+  const m = viewMatrix(rotation);
+  const faces = FACES.map((face) => {
+    const v = face.pts.map((p) => mul(m, p));
+    return { v, depth: v.reduce((s, p) => s + p[2], 0) / v.length, rgb: face.rgb };
+  }).sort((p, q) => p.depth - q.depth);
+  ctx.save();
+  ctx.globalAlpha = 0.22;
+  for (const f of faces) polygon(ctx, f.v.map(project), `rgb(${f.rgb.join(",")})`);
+  ctx.globalAlpha = 0.55;
+  for (const [i, name] of ["x", "y", "z"].entries()) {
+    const tip = mul(m, [0, 1, 2].map((k) => (k === i ? AXIS_LENGTH : 0)));
+    line(ctx, project([0, 0, 0]), project(tip), AXIS_COLORS[name], 1.5);
+  }
+  ctx.restore();
+}
+
+/** A ghost's label beyond its nose, on a white halo so that it reads over any line. */
+function labelGhost(ctx, project, { rotation, label }) {
+  const [x, y] = project(mul(viewMatrix(rotation), [1.3, 0, 0]));
+  ctx.font = "bold 14px system-ui, sans-serif";
+  ctx.textAlign = "center";
+  ctx.textBaseline = "middle";
+  ctx.lineWidth = 4;
+  ctx.strokeStyle = "rgba(255,255,255,0.9)";
+  ctx.strokeText(label, x, y);
+  ctx.fillStyle = "#333";
+  ctx.fillText(label, x, y);
 }
 
 function polygon(ctx, pts, fill) {

@@ -87,3 +87,66 @@ test("without reduced motion the panels scroll into view smoothly, at phone widt
     await page.close();
   }
 });
+
+// --- item 10: the SLERP card in the 3D views
+const pixels = (page, id) => page.$eval(`#${id}`, (c) => c.toDataURL());
+const quatText = (r) => Array.from(r.toQuaternionArray("xyzw"), (x) => Number(x.toPrecision(6))).join(",");
+const ghostsOf = (page, id) => page.$eval(`#${id}`, (c) => c.dataset.ghosts);
+const bodyOf = (page, id) => page.$eval(`#${id}`, (c) => c.dataset.body);
+const deg = { degrees: true };
+
+test("Play and the slider show A.slerp(B, t) in a view next to the slider, in view at 1280×800 and 390×844 (issue 14, item 10)", async () => {
+  const A = Rotation.identity(), B = Rotation.fromRotationVector([0, 0, 90], deg);
+  for (const viewport of [DESKTOP, PHONE]) {
+    const page = await open(env, "#units=deg&a=rotvec:0,0,0&b=rotvec:0,0,90&t=0", viewport);
+    await page.emulateMedia({ reducedMotion: "reduce" });
+    assert.equal(await ghostsOf(page, "slerp-view"), `A:${quatText(A)} B:${quatText(B)}`);
+    assert.equal(await bodyOf(page, "slerp-view"), quatText(A));
+    // The slider: the card's view follows t, and it sits next to the slider.
+    const before = await pixels(page, "slerp-view");
+    await page.locator("#t").fill("0.5");
+    assert.equal(await bodyOf(page, "slerp-view"), quatText(A.slerp(B, 0.5)));
+    assert.notEqual(await pixels(page, "slerp-view"), before, "the card's view changed");
+    assert.ok(await inView(page, "#slerp-view"), `${viewport.width}: the card's view is in view while the slider is used`);
+    // Play with the Play button at the very top of the window: the view is brought into view.
+    await page.$eval("#play", (b) => b.scrollIntoView({ block: "start" }));
+    await page.locator("#play").click();
+    await page.waitForFunction(() => document.getElementById("t-value").textContent !== "0.5");
+    assert.ok(await inView(page, "#slerp-view"), `${viewport.width}: the card's view is in view during Play`);
+    const t = Number(await page.locator("#t").inputValue());
+    await page.locator("#play").click();
+    const shown = (await bodyOf(page, "slerp-view")).split(",").map(Number);
+    const tNow = Number(await page.locator("#t").inputValue());
+    close(shown, Array.from(A.slerp(B, tNow).toQuaternionArray("xyzw")), 1e-5);
+    assert.ok(t !== 0.5 || tNow !== 0.5, "t moved");
+    noProblems(page);
+    await page.close();
+  }
+});
+
+test("editing A or B draws them (and the slerp point) as ghosts in the 3D view; leaving the card removes them (issue 14, item 10)", async () => {
+  const page = await open(env, "#units=deg&seq=ZYX&from=euler&r=30,20,10&a=rotvec:0,0,0&b=rotvec:0,0,90&t=0.5", DESKTOP);
+  assert.equal(await ghostsOf(page, "view"), "", "no ghosts before the card is used");
+  const before = await pixels(page, "view");
+  await page.locator("#rot-b .fields input").nth(2).fill("120");
+  const A = Rotation.identity(), B = Rotation.fromRotationVector([0, 0, 120], deg);
+  assert.equal(await ghostsOf(page, "view"), `A:${quatText(A)} B:${quatText(B)} t:${quatText(A.slerp(B, 0.5))}`);
+  assert.equal(await bodyOf(page, "view"), quatText(Rotation.fromEuler("ZYX", [30, 20, 10], deg)), "the body is still the panels' rotation");
+  assert.notEqual(await pixels(page, "view"), before, "the ghosts are drawn");
+  assert.equal(await ghostsOf(page, "slerp-view"), `A:${quatText(A)} B:${quatText(B)}`, "the card's view follows B");
+
+  // The slider makes the body the slerp point: A and B stay as ghosts.
+  await page.locator("#t").fill("0.25");
+  assert.equal(await ghostsOf(page, "view"), `A:${quatText(A)} B:${quatText(B)}`);
+  assert.equal(await bodyOf(page, "view"), quatText(A.slerp(B, 0.25)));
+
+  // An edit in the panels ends the card's use: no ghosts.
+  await page.locator("#panel-euler .fields input").nth(0).focus();
+  await page.locator("#panel-euler .fields input").nth(0).fill("40");
+  assert.equal(await ghostsOf(page, "view"), "");
+  // The difference shown in the panels puts the card in use again.
+  await page.locator("#show-difference").click();
+  assert.match(await ghostsOf(page, "view"), /^A:\S+ B:\S+ t:\S+$/);
+  noProblems(page);
+  await page.close();
+});
