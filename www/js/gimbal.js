@@ -4,8 +4,9 @@
 // lock the middle ring lies in the outer ring's plane, and the inner ring's
 // axis lines up with the outer ring's.
 import { Rotation } from "../pkg/index.js";
-import { mul, viewMatrix, projector, trackSize, begin, line, AXIS_COLORS } from "./projection.js";
+import { mul, viewMatrix, projector, trackSize, begin, line } from "./projection.js";
 import { axisVector, isIntrinsic } from "./sequences.js";
+import { ringStyles, legendText } from "./gimbal-colors.js";
 
 const RADII = [1.0, 0.8, 0.6];
 const STEPS = 48;
@@ -18,8 +19,10 @@ function ringOrder(seq, angles) {
 }
 
 export class GimbalView {
-  constructor(canvas) {
+  /** legend: the element that says the rings' colours in words. */
+  constructor(canvas, legend) {
     this.canvas = canvas;
+    this.legend = legend;
     this.state = null;
     trackSize(canvas, () => this.draw());
   }
@@ -35,6 +38,10 @@ export class GimbalView {
     const { letters, angles } = ringOrder(this.state.seq, this.state.angles);
     const [ctx, w, h] = begin(this.canvas);
     const project = projector(w, h, 1.25);
+    const rings = ringStyles(letters);
+    // The rings' colours, for the legend, for tests and tools.
+    this.canvas.dataset.rings = rings.map((r) => `${r.letter}:${r.color}${r.dashed ? ":dashed" : ""}`).join(" ");
+    if (this.legend) this.legend.textContent = legendText(rings);
     const frames = [];
     let frame = Rotation.identity();
     for (let k = 0; k < 3; k++) {
@@ -49,8 +56,9 @@ export class GimbalView {
       const other = k < 2 ? letters[k + 1] : ["X", "Y", "Z"].find((c) => c !== letters[2] && c !== letters[1]);
       const v = axisVector(other);
       const r = RADII[k];
-      const color = AXIS_COLORS[letters[k].toLowerCase()];
+      const { color, dashed } = rings[k];
       for (let s = 0; s < STEPS; s++) {
+        if (dashed && s % 2) continue;
         const a0 = (2 * Math.PI * s) / STEPS, a1 = (2 * Math.PI * (s + 1)) / STEPS;
         const p = mul(m, u.map((c, i) => r * (c * Math.cos(a0) + v[i] * Math.sin(a0))));
         const q = mul(m, u.map((c, i) => r * (c * Math.cos(a1) + v[i] * Math.sin(a1))));
@@ -63,8 +71,27 @@ export class GimbalView {
       }
     }
     items.sort((p, q) => p.depth - q.depth).forEach((it) => it.paint());
-    ctx.font = "12px system-ui, sans-serif";
-    ctx.fillStyle = "#555";
-    ctx.fillText(`outer → inner: ${letters.join(" → ")}`, 8, h - 8);
+    drawLegend(ctx, rings, h);
+  }
+}
+
+/** Along the bottom: a swatch of each ring's line and its place and axis ("outer Z"). */
+function drawLegend(ctx, rings, h) {
+  ctx.font = "12px system-ui, sans-serif";
+  ctx.textBaseline = "middle";
+  ctx.textAlign = "left";
+  let x = 8;
+  const y = h - 10;
+  for (const ring of rings) {
+    if (ring.dashed) {
+      line(ctx, [x, y], [x + 5, y], ring.color, 4);
+      line(ctx, [x + 11, y], [x + 16, y], ring.color, 4);
+    } else {
+      line(ctx, [x, y], [x + 16, y], ring.color, 4);
+    }
+    const label = `${ring.position} ${ring.letter}`;
+    ctx.fillStyle = "#444";
+    ctx.fillText(label, x + 22, y);
+    x += 30 + ctx.measureText(label).width;
   }
 }

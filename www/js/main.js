@@ -71,7 +71,7 @@ function start() {
     getGhosts: () => ghosts.forMainView(app.source.kind),
   });
   const slerpView = new View3D(byId("slerp-view"), { getRotation: () => ghosts.slerpPoint(), getGhosts: () => ghosts.ab() });
-  const gimbal = new GimbalView(byId("gimbal"));
+  const gimbal = new GimbalView(byId("gimbal"), byId("gimbal-legend"));
   const vector = new VectorPanel({ getRotation: () => app.current, onChange: scheduleLink });
   const slerp = new SlerpPanel({
     getCtx: () => ctx,

@@ -150,3 +150,74 @@ test("editing A or B draws them (and the slerp point) as ghosts in the 3D view; 
   noProblems(page);
   await page.close();
 });
+
+// --- item 14: what "the lecture" is; the gimbal's rings in symmetric sequences
+test("the page says what the lecture is where it first mentions it, and no heading leans on it (issue 14, item 14)", async () => {
+  const page = await open(env);
+  const body = await page.evaluate(() => document.body.innerText);
+  const first = body.search(/lecture/i);
+  assert.ok(first >= 0);
+  const sentence = body.slice(body.lastIndexOf(".", first) + 1, body.indexOf(".", first + 40) + 1);
+  assert.match(sentence, /the lecture “Four different ways to represent rotation”, a course lecture on 3D rotations/);
+  const headings = await page.$$eval("h1, h2, h3, legend", (els) => els.map((e) => e.textContent));
+  for (const h of headings) assert.doesNotMatch(h, /lecture/i, h);
+  noProblems(page);
+  await page.close();
+});
+
+test("in symmetric sequences (ZYZ, XYX, …) each gimbal ring has its own colour with 3:1 contrast, and a legend tells them apart (issue 14, item 14)", async () => {
+  const page = await open(env, "#units=deg&seq=ZYZ&from=euler&r=30,40,50");
+  const look = () => page.evaluate(() => {
+    const canvas = document.getElementById("gimbal");
+    // A copy, read once (reading the page's canvas again and again makes Chromium warn).
+    const copy = document.createElement("canvas");
+    [copy.width, copy.height] = [canvas.width, canvas.height];
+    const context = copy.getContext("2d", { willReadFrequently: true });
+    context.drawImage(canvas, 0, 0);
+    const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
+    const counts = {};
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] !== 255) continue;
+      const hex = "#" + [0, 1, 2].map((k) => data[i + k].toString(16).padStart(2, "0")).join("");
+      counts[hex] = (counts[hex] || 0) + 1;
+    }
+    return { rings: canvas.dataset.rings, counts, legend: document.getElementById("gimbal-legend").textContent };
+  });
+  for (const [seq, expected] of [
+    ["ZYZ", "Rings: outer Z (blue), middle Y (green), inner Z (orange, dashed)."],
+    ["ZXZ", "Rings: outer Z (blue), middle X (red), inner Z (orange, dashed)."],
+    ["XYX", "Rings: outer X (red), middle Y (green), inner X (purple, dashed)."],
+    ["YZY", "Rings: outer Y (green), middle Z (blue), inner Y (orange, dashed)."],
+    ["zyz", "Rings: outer Z (blue), middle Y (green), inner Z (orange, dashed)."],
+    ["ZYX", "Rings: outer Z (blue), middle Y (green), inner X (red)."],
+  ]) {
+    await page.selectOption("#seq", seq);
+    const { rings, counts, legend } = await look();
+    assert.equal(legend, expected, seq);
+    const colors = rings.split(" ").map((r) => r.split(":")[1]);
+    assert.equal(new Set(colors).size, 3, `${seq}: three ring colours (${rings})`);
+    // Each ring's colour is painted (solid pixels of the 5 px line), and the legend's swatches.
+    for (const c of colors) assert.ok((counts[c] || 0) > 40, `${seq}: ${c} painted ${counts[c] || 0} px`);
+  }
+  // Every ring colour has at least 3:1 contrast with the canvas background.
+  const worst = await page.evaluate(async () => {
+    const { AXIS_COLORS } = await import("./js/projection.js");
+    const { SECOND_AXIS_COLORS } = await import("./js/gimbal-colors.js");
+    const canvas = document.getElementById("gimbal");
+    const rgb = (text) => [...text.matchAll(/rgba?\((\d+), (\d+), (\d+)/g)].map((m) => m.slice(1, 4).map(Number));
+    const hex = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+    const luminance = (c) => c.map((v) => { v /= 255; return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; })
+      .reduce((sum, v, i) => sum + v * [0.2126, 0.7152, 0.0722][i], 0);
+    const backgrounds = rgb(getComputedStyle(canvas).backgroundImage);
+    const ratio = (a, b) => { const [x, y] = [luminance(a), luminance(b)].sort((p, q) => q - p); return (x + 0.05) / (y + 0.05); };
+    if (backgrounds.length < 2) return { error: "no background read" };
+    return Object.fromEntries([...Object.values(AXIS_COLORS), ...Object.values(SECOND_AXIS_COLORS)]
+      .map((c) => [c, Math.min(...backgrounds.map((b) => ratio(hex(c), b)))]));
+  });
+  assert.equal(worst.error, undefined);
+  for (const [c, r] of Object.entries(worst)) assert.ok(r >= 3, `${c}: ${r.toFixed(2)}:1`);
+  const described = await page.$eval("#gimbal", (c) => c.getAttribute("aria-describedby"));
+  assert.match(described, /gimbal-legend/);
+  noProblems(page);
+  await page.close();
+});
