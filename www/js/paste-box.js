@@ -83,7 +83,10 @@ export class PasteBox {
     this.choices.hidden = true;
     this.orderButton.hidden = true;
     let how, values = numbers, panel = kind;
-    if (kind === "quat") {
+    if (kind === "quat" && this.pending.named) {
+      how = "a quaternion by the names of its components (w, x, y, z)";
+      values = ctx.order.split("").map((c) => this.pending.named[c]);
+    } else if (kind === "quat") {
       how = `a quaternion in the page's quaternion order ${orderWords(ctx.order)}`;
       this.orderButton.textContent = `Read as ${orderWords(ctx.order === "xyzw" ? "wxyz" : "xyzw")} instead`;
       this.orderButton.hidden = false;

@@ -121,14 +121,44 @@ export function matrix4Reading(n, picked) {
   return { layout, switched: layout !== (picked === "column-major" ? "column-major" : "row-major"), translation };
 }
 
+// A named quaternion component: "w: 1", "x=0.5", "'y': 0", three.js's "_z: 0".
+const NAMED = /(?<![\w.])["']?_?([wxyz])["']?\s*[:=]\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?)(?![\w.])/gi;
+
 /**
- * Read a paste: its numbers and the formats their count allows (see formatsForCount).
+ * A quaternion written with named components, in any order: `{x: 0, y: 0, z: 0, w: 1}`,
+ * three.js's console `Quaternion {isQuaternion: true, _x: 0, _y: 0, _z: 0, _w: 1}`,
+ * `w=1, x=0, y=0, z=0`. Returns { w, x, y, z }, or null when the text is not one
+ * (not each of w, x, y, z exactly once, or other numbers beside them).
+ *
+ * @example
+ * namedQuaternion("{x: 0, y: 0, z: 0, w: 1}"); // { x: 0, y: 0, z: 0, w: 1 }
+ */
+export function namedQuaternion(text) {
+  if (typeof text !== "string" || text.length > MAX_PASTE_LENGTH) return null;
+  const cleaned = text.replace(/\u2212/g, "-");
+  const found = {};
+  for (const [, name, value] of cleaned.matchAll(NAMED)) {
+    const key = name.toLowerCase();
+    if (key in found) return null;
+    found[key] = Number(value);
+  }
+  if (Object.keys(found).length !== 4) return null;
+  if (/\d/.test(cleaned.replace(NAMED, ""))) return null;
+  if (!Object.values(found).every(Number.isFinite)) return null;
+  return found;
+}
+
+/**
+ * Read a paste: its numbers and the formats their count allows (see formatsForCount);
+ * a quaternion with named components (see namedQuaternion) comes with `named`.
  * Throws a PasteError with the page's message.
  *
  * @example
  * readPaste("0.5 0.5 0.5 0.5"); // { numbers: [0.5, 0.5, 0.5, 0.5], formats: ["quat"] }
  */
 export function readPaste(text) {
+  const named = namedQuaternion(text);
+  if (named) return { numbers: [named.x, named.y, named.z, named.w], formats: ["quat"], named };
   const numbers = pastedNumbers(text);
   // "1,5 2,5": commas between digits and spaces between the groups are decimal commas,
   // which would be read as twice as many numbers.

@@ -1,7 +1,7 @@
 // Unit tests of the paste box's reader (www/js/paste.js): plain node:test, no browser.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { pastedNumbers, formatsForCount, readPaste, rowMajor3, matrix4Reading, PasteError, MAX_PASTE_LENGTH } from "../js/paste.js";
+import { pastedNumbers, formatsForCount, readPaste, namedQuaternion, rowMajor3, matrix4Reading, PasteError, MAX_PASTE_LENGTH } from "../js/paste.js";
 
 const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 const refused = (text, pattern) => assert.throws(() => readPaste(text), (err) => {
@@ -104,4 +104,28 @@ test("a 4×4: the picked layout, unless only the other one ends in (0, 0, 0, 1);
   // No translation: both layouts end in (0, 0, 0, 1); the picked one is used.
   const noTranslation = [0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
   assert.deepEqual(matrix4Reading(noTranslation, "column-major"), { layout: "column-major", switched: false, translation: [0, 0, 0] });
+});
+
+test("a quaternion with named components is read by its names, in any order", () => {
+  const q = { x: 0, y: 0, z: 0.7071, w: 0.7071 };
+  for (const form of [
+    "{x: 0, y: 0, z: 0.7071, w: 0.7071}",
+    '{"w": 0.7071, "x": 0, "y": 0, "z": 0.7071}',
+    "Quaternion {isQuaternion: true, _x: 0, _y: 0, _z: 0.7071, _w: 0.7071}",
+    "w=0.7071, x=0, y=0, z=0.7071",
+    "Quaternion(w=0.7071, x=0.0, y=0.0, z=0.7071)",
+    "W: 7.071e-1 X: 0 Y: 0 Z: 0.7071",
+  ]) {
+    const paste = readPaste(form);
+    assert.deepEqual(paste.named, q, form);
+    assert.deepEqual(paste.formats, ["quat"]);
+    assert.deepEqual(paste.numbers, [0, 0, 0.7071, 0.7071]);
+  }
+  // Not a named quaternion: a name twice, one missing, other numbers beside them.
+  assert.equal(namedQuaternion("{x: 0, y: 0, z: 1}"), null);
+  assert.equal(namedQuaternion("{x: 0, x: 0, y: 0, z: 1}"), null);
+  assert.equal(namedQuaternion("{x: 0, y: 0, z: 0, w: 1, t: 5}"), null);
+  assert.equal(namedQuaternion("x: 0 y: 0 z: 0 w: 1 2"), null);
+  assert.equal(namedQuaternion("0.5 0.5 0.5 0.5"), null);
+  refused("{x: 0, y: 0, z: 0, w: 1, t: 5}", /^“x:” is not a number/);
 });

@@ -35,6 +35,12 @@ test("4 numbers are a quaternion in the page's order, which the box names; one c
   // In w, x, y, z order a new paste is read that way.
   await paste(page, "0 1 0 0");
   close(await fields(page, "panel-axis"), [1, 0, 0, 180]);
+  // Named components (three.js's console, a JSON object) are read by name, whatever the order.
+  await paste(page, `Quaternion {isQuaternion: true, _x: 0, _y: 0, _z: ${H}, _w: ${H}}`);
+  close(await fields(page, "panel-quat"), [H, 0, 0, H]);
+  close(await fields(page, "panel-axis"), [0, 0, 1, 90]);
+  assert.equal(await text(page, "#paste-status"), "Read as a quaternion by the names of its components (w, x, y, z).");
+  assert.equal(await shown(page, "#paste-other-order"), false, "no other order to offer");
   noProblems(page);
   await page.close();
 });
@@ -155,4 +161,17 @@ test("a pasted rotation is in the link and the code like a typed one", async () 
   noProblems(page);
   await page.close();
   await again.close();
+});
+
+test("the paste box and the new view modules evaluate nothing and write no HTML (strict CSP)", async () => {
+  const { readFile } = await import("node:fs/promises");
+  const { join } = await import("node:path");
+  const { ROOT } = await import("./browser.mjs");
+  const code = (source) => source.replace(/\/\*[\s\S]*?\*\/|\/\/.*$/gm, "");
+  for (const f of ["paste", "paste-box", "preset-status", "slerp-ghosts", "gimbal-colors"]) {
+    const source = code(await readFile(join(ROOT, `www/js/${f}.js`), "utf8"));
+    assert.doesNotMatch(source, /innerHTML|outerHTML|insertAdjacentHTML|document\.write|eval\(|new Function|setTimeout\(\s*["'`]/, f);
+  }
+  const html = await readFile(join(ROOT, "www/index.html"), "utf8");
+  assert.match(html, /script-src 'self' 'wasm-unsafe-eval';/, "the CSP is unchanged");
 });
