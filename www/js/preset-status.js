@@ -43,9 +43,24 @@ export function presetMessage(preset, state, before, after) {
  */
 export function showPresetLoaded(preset, state, before, after) {
   const status = byId("preset-status");
+  hideOnNextEdit(status);
   const panel = byId(FORMATS[state.from] ? `panel-${state.from}` : "panel-quat");
   panel.before(status);
   say(status, presetMessage(preset, state, before, after));
   const reduced = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
   status.scrollIntoView({ behavior: reduced ? "auto" : "smooth", block: "start" });
+}
+
+let hideListening = false;
+
+/** The next edit or setting change by the visitor makes the status line stale: hide it then. */
+function hideOnNextEdit(status) {
+  if (hideListening) return;
+  hideListening = true;
+  const hide = () => {
+    say(status, "");
+    hideListening = false;
+    for (const type of ["input", "change"]) document.removeEventListener(type, hide, true);
+  };
+  for (const type of ["input", "change"]) document.addEventListener(type, hide, true);
 }

@@ -67,6 +67,13 @@ test("a preset brings the panels into view and says what it set, with any switch
   // Nothing switched: nothing is said about settings.
   await click("#presets [data-preset=gimbal-zyz]");
   assert.match(await text(page, "#preset-status"), /its A and B\.$/);
+  // The next edit makes the line stale: it goes.
+  await page.locator("#panel-euler .fields input").nth(0).fill("5");
+  assert.equal(await page.locator("#preset-status").isVisible(), false);
+  await click("#presets [data-preset=negated]");
+  assert.equal(await page.locator("#preset-status").isVisible(), true);
+  await page.locator("input[name=units][value=rad]").check();
+  assert.equal(await page.locator("#preset-status").isVisible(), false, "a switch of units hides it too");
   noProblems(page);
   await page.close();
 });
