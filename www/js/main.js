@@ -14,6 +14,9 @@ import { VectorPanel } from "./vector.js";
 import { showLock, showLockDemo } from "./lock.js";
 import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
+import { PasteBox } from "./paste-box.js";
+import { showPresetLoaded } from "./preset-status.js";
+import { SlerpGhosts } from "./slerp-ghosts.js";
 import { byId, el, say } from "./dom.js";
 
 const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
@@ -57,6 +60,8 @@ function start() {
     });
     panels[kind] = panel;
   }
+  // A whole pasted rotation fills the panel of its format, as if typed there.
+  new PasteBox({ getCtx: () => ctx, fill: (kind, values) => panels[kind].fill(values) });
 
   let editStart = null;
   /** Back to the state from before an edit (its panel keeps what is typed). */
@@ -80,11 +85,14 @@ function start() {
     refresh();
   }
 
+  const ghosts = new SlerpGhosts(byId("slerp"), () => { view.draw(); slerpView.draw(); });
   const view = new View3D(byId("view"), {
     getRotation: () => app.current,
     onRotate: (rotation) => setCurrent(rotation, { kind: "quat", values: FORMATS.quat.values(rotation, ctx) }),
+    getGhosts: () => ghosts.forMainView(app.source.kind),
   });
-  const gimbal = new GimbalView(byId("gimbal"));
+  const slerpView = new View3D(byId("slerp-view"), { getRotation: () => ghosts.slerpPoint(), getGhosts: () => ghosts.ab() });
+  const gimbal = new GimbalView(byId("gimbal"), byId("gimbal-legend"));
   const vector = new VectorPanel({ getRotation: () => app.current, onChange: scheduleLink });
   const slerp = new SlerpPanel({
     getCtx: () => ctx,
@@ -93,15 +101,18 @@ function start() {
       if (app.source.kind === "slerp" || app.source.kind === "difference") {
         setCurrent(slerp.compute(app.source.kind), { kind: app.source.kind });
       } else {
-        scheduleLink();
+        refresh(); // the views show the new A or B
       }
     },
     onSlide: () => setCurrent(slerp.compute("slerp"), { kind: "slerp" }),
     onShowDifference: () => setCurrent(slerp.compute("difference"), { kind: "difference" }),
   });
+  ghosts.slerp = slerp;
+  byId("play").addEventListener("click", () => { if (slerp.playing) ghosts.reveal(); });
 
   function refresh() {
     view.draw();
+    slerpView.draw();
     showLock(app.current, ctx.seq, ctx.units);
     gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
     vector.update();
@@ -239,9 +250,11 @@ function start() {
   function loadPreset(id) {
     const preset = PRESETS.find((p) => p.id === id);
     const base = defaults(preset.state.units);
+    const before = { ...ctx };
     applyState({ ...base, ...preset.state });
     byId("link-error").hidden = true;
     writeLink();
+    showPresetLoaded(preset, preset.state, before, ctx);
   }
   byId("presets").append(...PRESETS.map((p) =>
     el("li", {}, el("button", { type: "button", "data-preset": p.id }, p.title), " ", el("span", { class: "hint" }, p.text))));
