@@ -111,7 +111,12 @@ test("half-typed numbers neither flash the error box nor move the layout; 1,5 ke
   const before = await fields(page, "panel-quat");
   const box = async () => {
     // The panels' column: every panel's box and the hint below them.
-    return page.$$eval("#panels > *", (els) => els.map((e) => { const r = e.getBoundingClientRect(); return [r.y + window.scrollY, r.height]; }));
+    // A hidden box has no position (its rect is all zeros, so r.y + scrollY would be the scroll).
+    return page.$$eval("#panels > *", (els) => els.map((e) => {
+      if (e.getClientRects().length === 0) return "hidden";
+      const r = e.getBoundingClientRect();
+      return [r.y + window.scrollY, r.height];
+    }));
   };
   const layout = await box();
   const input = field(page, "panel-euler", 1);
