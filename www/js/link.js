@@ -5,12 +5,15 @@
 // part of the hash is ever used as markup or code.
 import { parseDecimal } from "./numbers.js";
 import { isSequence } from "./sequences.js";
+import { DAVENPORT_AXES_IDS, DAVENPORT_ORDERS, DEFAULT_DAVENPORT_AXES } from "./davenport-axes.js";
+import { DEFAULT_DIGITS, MAX_DIGITS } from "./precision.js";
 
 export const MAX_LINK_LENGTH = 4096;
-const COUNTS = { quat: 4, matrix: 9, axis: 4, rotvec: 3, euler: 3 };
+const COUNTS = { quat: 4, matrix: 9, axis: 4, rotvec: 3, euler: 3, mrp: 3, davenport: 3, matrix4: 16 };
 export const SOURCE_KINDS = [...Object.keys(COUNTS), "slerp", "difference"];
 export const AB_FORMATS = ["rotvec", "quat", "euler", "axis"];
-const KEYS = ["units", "order", "seq", "from", "r", "ortho", "a", "b", "t", "vec"];
+const KEYS = ["units", "order", "seq", "from", "r", "ortho", "a", "b", "t", "vec", "digits", "layout", "dav", "davorder"];
+export const LAYOUTS = ["row-major", "column-major"];
 
 export class LinkError extends Error {}
 
@@ -87,7 +90,7 @@ export function decodeLink(hash) {
   }
   if (raw.has("ortho")) {
     out.ortho = oneOf("ortho", raw.get("ortho"), ["0", "1"]) === "1";
-    if (out.ortho && out.from !== "matrix") throw new LinkError("ortho=1 needs from=matrix");
+    if (out.ortho && out.from !== "matrix" && out.from !== "matrix4") throw new LinkError("ortho=1 needs from=matrix or from=matrix4");
   }
   if (raw.has("a")) out.a = rotationSpec("a", raw.get("a"));
   if (raw.has("b")) out.b = rotationSpec("b", raw.get("b"));
@@ -97,6 +100,15 @@ export function decodeLink(hash) {
     out.t = t;
   }
   if (raw.has("vec")) out.vec = numbers("vec", raw.get("vec"), 3);
+  if (raw.has("digits")) {
+    const text = raw.get("digits");
+    const n = /^[1-9][0-9]?$/.test(text) ? Number(text) : NaN;
+    if (!(n <= MAX_DIGITS)) throw new LinkError(`digits must be a whole number from 1 to ${MAX_DIGITS}; got ${quote(text)}`);
+    out.digits = n;
+  }
+  if (raw.has("layout")) out.layout = oneOf("layout", raw.get("layout"), LAYOUTS);
+  if (raw.has("dav")) out.dav = oneOf("dav", raw.get("dav"), DAVENPORT_AXES_IDS);
+  if (raw.has("davorder")) out.davOrder = oneOf("davorder", raw.get("davorder"), DAVENPORT_ORDERS);
   return out;
 }
 
@@ -109,5 +121,10 @@ export function encodeLink(s) {
   if (s.ortho) parts.push("ortho=1");
   parts.push(`a=${s.a.format}:${join(s.a.values)}`, `b=${s.b.format}:${join(s.b.values)}`);
   parts.push(`t=${join([s.t])}`, `vec=${join(s.vec)}`);
+  // Display and Davenport settings: only where they differ from the defaults.
+  if (s.digits !== undefined && s.digits !== DEFAULT_DIGITS) parts.push(`digits=${s.digits}`);
+  if (s.layout !== undefined && s.layout !== LAYOUTS[0]) parts.push(`layout=${s.layout}`);
+  if (s.dav !== undefined && s.dav !== DEFAULT_DAVENPORT_AXES) parts.push(`dav=${s.dav}`);
+  if (s.davOrder !== undefined && s.davOrder !== DAVENPORT_ORDERS[0]) parts.push(`davorder=${s.davOrder}`);
   return parts.join("&");
 }

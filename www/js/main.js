@@ -15,8 +15,15 @@ import { showLock, showLockDemo } from "./lock.js";
 import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
 import { byId, el, say } from "./dom.js";
+import { DEFAULT_DIGITS, setDisplayDigits } from "./precision.js";
+import { buildSettingsControls, syncSettingsControls, onSettingsChange, copyForm } from "./settings.js";
+import { copyText, toClipboard } from "./copy.js";
+import { otherSolutionText } from "./euler-alt.js";
+import { threeSnippet, rosSnippet, scipySnippet } from "./snippets.js";
 
-const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
+const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler", "mrp", "davenport", "matrix4"];
+/** Display and Davenport settings a link or preset may leave out. */
+const SETTINGS_DEFAULTS = { digits: DEFAULT_DIGITS, layout: "row-major", dav: "xyz", davOrder: "intrinsic" };
 
 /** The state a page without a link (or with a partial one) starts from. */
 function defaults(units) {
@@ -26,14 +33,15 @@ function defaults(units) {
     r: deg ? [30, 20, 10] : ["pi/6", "pi/9", "pi/18"],
     a: { format: "rotvec", values: [0, 0, 0] },
     b: { format: "rotvec", values: deg ? [60, -40, 90] : ["pi/3", "-2pi/9", "pi/2"] },
-    t: 0, vec: [1, 0, 0],
+    t: 0, vec: [1, 0, 0], ...SETTINGS_DEFAULTS,
   };
 }
 
 function start() {
   started();
 
-  const ctx = { units: "deg", order: "xyzw", seq: "ZYX" };
+  const ctx = { units: "deg", order: "xyzw", seq: "ZYX", ...SETTINGS_DEFAULTS };
+  buildSettingsControls();
   const app = { current: Rotation.identity(), source: { kind: "quat", values: [0, 0, 0, 1] }, loading: false };
 
   // --- the five representation panels
@@ -46,6 +54,17 @@ function start() {
       onRevert: () => panel.render(app.current, { force: true }),
     });
     panels[kind] = panel;
+    // Copy the panel's numbers at full precision (the exact values behind the fields).
+    const copied = byId(`${kind}-copied`);
+    panel.root.querySelector("[data-action=copy]").addEventListener("click", () => {
+      const { values, bad } = panel.read();
+      if (panel.inError || bad.length) {
+        copied.textContent = "Fix or discard the edit first: there is no value to copy.";
+        return;
+      }
+      const shape = kind === "matrix" ? { n: 3, layout: ctx.layout } : kind === "matrix4" ? { n: 4, layout: ctx.layout } : null;
+      toClipboard(copyText(values, copyForm(), shape), copied, "the values");
+    });
   }
 
   /** Make `rotation` the current one; every panel but `except` shows it. */
@@ -82,6 +101,7 @@ function start() {
   function refresh() {
     view.draw();
     showLock(app.current, ctx.seq);
+    say(byId("euler-alt"), otherSolutionText(app.current, ctx.seq, ctx.units === "deg"));
     gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
     vector.update();
     if (!byId("code").hidden) showCode();
@@ -98,6 +118,7 @@ function start() {
     for (const r of document.querySelectorAll("input[name=units]")) r.checked = r.value === ctx.units;
     for (const r of document.querySelectorAll("input[name=order]")) r.checked = r.value === ctx.order;
     seqSelect.value = ctx.seq;
+    syncSettingsControls(ctx);
   }
 
   /** Units, order or sequence changed: show the same rotations the new way. */
@@ -134,6 +155,18 @@ function start() {
       ctxChanged();
     }));
   seqSelect.addEventListener("change", () => { ctx.seq = seqSelect.value; ctxChanged(); });
+  onSettingsChange((key, value) => {
+    if (key === "layout" && value !== ctx.layout) {
+      // A matrix edit in progress keeps each number with its entry (a transpose).
+      for (const [input, n] of [[panels.matrix, 3], [panels.matrix4, 4]]) {
+        if (input.inError) input.reorder(Array.from({ length: n * n }, (_, i) => (i % n) * n + Math.floor(i / n)));
+      }
+    }
+    ctx[key] = value;
+    if (key === "digits") setDisplayDigits(value);
+    syncSettingsControls(ctx);
+    ctxChanged();
+  });
 
   // --- state in the URL hash
   let linkTimer = null;
@@ -173,7 +206,8 @@ function start() {
   function applyState(s) {
     app.loading = true;
     slerp.stop();
-    Object.assign(ctx, { units: s.units, order: s.order, seq: s.seq });
+    Object.assign(ctx, { units: s.units, order: s.order, seq: s.seq, digits: s.digits, layout: s.layout, dav: s.dav, davOrder: s.davOrder });
+    setDisplayDigits(ctx.digits);
     syncControls();
     for (const panel of Object.values(panels)) {
       panel.relabel();
@@ -228,14 +262,24 @@ function start() {
     b.addEventListener("click", () => loadPreset(b.dataset.preset)));
 
   // --- copy as code
-  function showCode() {
+  // The code box shows the JS (Copy as code) or a snippet for another library, and follows edits.
+  const CODE = {
+    js: ["JavaScript that reproduces the current conversion", () => codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current })],
+    three: ["three.js code for the current rotation", () => threeSnippet(app.current, ctx.seq)],
+    ros: ["ROS (tf2) code for the current rotation", () => rosSnippet(app.current)],
+    scipy: ["numpy and scipy code for the current rotation", () => scipySnippet(app.current, ctx.seq)],
+  };
+  app.codeKind = "js";
+  function showCode(kind = app.codeKind) {
+    app.codeKind = kind;
     const pre = byId("code");
-    pre.textContent = codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current });
+    pre.textContent = CODE[kind][1]();
+    pre.setAttribute("aria-label", CODE[kind][0]);
     pre.hidden = false;
     return pre.textContent;
   }
   byId("copy-code").addEventListener("click", async () => {
-    const code = showCode();
+    const code = showCode("js");
     const status = byId("copy-status");
     try {
       await navigator.clipboard.writeText(code);
@@ -243,6 +287,15 @@ function start() {
     } catch {
       status.textContent = "The clipboard is not available here: copy the code from the box below.";
     }
+  });
+  // Snippets for other libraries: shown in the code box and copied.
+  for (const [kind, what] of [["three", "the three.js snippet"], ["ros", "the ROS snippet"], ["scipy", "the numpy / scipy snippet"]]) {
+    byId(`copy-${kind}`).addEventListener("click", () => toClipboard(showCode(kind), byId("copy-status"), what));
+  }
+  byId("copy-link").addEventListener("click", () => {
+    clearTimeout(linkTimer);
+    writeLink();
+    toClipboard(location.href, byId("copy-status"), "the link");
   });
 
   showLockDemo();

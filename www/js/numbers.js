@@ -4,6 +4,7 @@
 // fraction of π ("pi/2", "-π/4", "2pi/3", "3*pi"), with "−" (U+2212) read as
 // "-". Anything else is not a number: parseNumber returns null and the caller
 // hands the raw text to the library, whose message says what is wrong.
+import { displayDigits, zeroBelow } from "./precision.js";
 
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
 const PI = /^([+-]?(?:\d+\.?\d*|\.\d+)?)\s*\*?\s*(?:pi|π)(?:\s*\/\s*((?:\d+\.?\d*|\.\d+)))?$/i;
@@ -38,12 +39,13 @@ export function parseDecimal(text) {
   return Number.isFinite(x) ? x : null;
 }
 
-/** Short display form: 9 significant digits, tiny values and -0 shown as 0. */
+/** Short display form: the digits setting's significant digits (9 by default), tiny values
+ *  and -0 shown as 0. */
 export function formatNumber(x) {
   if (typeof x !== "number") return String(x);
   if (!Number.isFinite(x)) return String(x);
-  if (Math.abs(x) < 5e-13) return "0";
-  return String(Number(x.toPrecision(9)));
+  if (Math.abs(x) < zeroBelow()) return "0";
+  return String(Number(x.toPrecision(displayDigits())));
 }
 
 /** Exact form (round-trips through Number()), used in links and code. */

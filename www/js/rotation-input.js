@@ -5,6 +5,7 @@
 import { FORMATS } from "./formats.js";
 import { parseNumber, formatNumber, formatTuple, invalidFields } from "./numbers.js";
 import { el, say } from "./dom.js";
+import { fitFields } from "./fit.js";
 
 // The exact number behind a field's short display text: untouched fields
 // keep full precision.
@@ -95,6 +96,7 @@ export class RotationInput {
     if (this.inError && !force) return false;
     const values = this.spec.values(rotation, this.getCtx());
     values.forEach((x, i) => setField(this.inputs[i], x));
+    fitFields(this.fieldsHost, this.inputs);
     this.clearError();
     say(this.noteEl, "");
     return true;
@@ -115,6 +117,7 @@ export class RotationInput {
         else this.inputs[i].value = String(x);
       }
     });
+    fitFields(this.fieldsHost, this.inputs);
     return this.edited(options);
   }
 
@@ -172,7 +175,7 @@ export class RotationInput {
     if (this.revertBtn) this.revertBtn.hidden = false;
     // The library marks a matrix with a nearest rotation as "not-orthogonal"
     // (a reflection or a singular matrix is "not-a-rotation").
-    if (this.nearestBtn) this.nearestBtn.hidden = !(this.format === "matrix" && !bad.length && err.code === "not-orthogonal");
+    if (this.nearestBtn) this.nearestBtn.hidden = !((this.format === "matrix" || this.format === "matrix4") && !bad.length && err.code === "not-orthogonal");
   }
 
   clearError() {

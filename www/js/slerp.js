@@ -1,5 +1,5 @@
 // The SLERP panel: rotations A and B (each in a chosen format), the angle
-// between them, their difference A⁻¹·B, and t with a slider and a play button.
+// between them, their difference A⁻¹·B and composition A·B, and t with a slider and a play button.
 import { Rotation } from "../pkg/index.js";
 import { RotationInput } from "./rotation-input.js";
 import { FORMATS } from "./formats.js";
@@ -142,11 +142,13 @@ export class SlerpPanel {
     const unit = degrees ? "°" : " rad";
     const { a, b } = this.rot;
     byId("ab-angle").textContent = formatNumber(a.angleTo(b, { degrees })) + unit;
-    const d = a.difference(b);
-    const { axis, angle } = d.toAxisAngle({ degrees });
-    byId("ab-difference").textContent = `${formatNumber(angle)}${unit} about ${formatTuple(axis)}`;
-    const rows = d.toMatrix().map((row) => el("tr", {}, ...row.map((x) => el("td", {}, formatNumber(x)))));
-    byId("ab-matrix").replaceChildren(...rows);
+    // The difference A⁻¹·B and the composition A·B (B acts first), as angle, axis and matrix.
+    for (const [r, textId, matrixId] of [[a.difference(b), "ab-difference", "ab-matrix"], [a.compose(b), "ab-composition", "ab-compose-matrix"]]) {
+      const { axis, angle } = r.toAxisAngle({ degrees });
+      byId(textId).textContent = `${formatNumber(angle)}${unit} about ${formatTuple(axis)}`;
+      const rows = r.toMatrix().map((row) => el("tr", {}, ...row.map((x) => el("td", {}, formatNumber(x)))));
+      byId(matrixId).replaceChildren(...rows);
+    }
     // The wrong answer by subtraction, where it is one: both as rotation vectors, and
     // |kB − kA| not the angle between them as shown (for A = identity it is the angle).
     const bothVectors = this.inputs.a.format === "rotvec" && this.inputs.b.format === "rotvec";
