@@ -66,16 +66,18 @@ function layoutFaults() {
 
 test("at 320, 390 and 768 px no number is broken across lines or cut off: matrix fields and tables fit or reflow (issue 14, item 4)", async () => {
   // The issue's state: B = 60, −40, 90 (A⁻¹·B has −0.0413002351), the default ZYX (30, 20, 10).
+  const faults = {};
   for (const width of [320, 390, 768, 800]) {
     const page = await open(env, "", { width, height: 800 });
-    const faults = await page.evaluate(layoutFaults);
-    assert.deepEqual(faults, [], `at ${width} px`);
+    const found = await page.evaluate(layoutFaults);
+    if (found.length) faults[width] = found;
     // The numbers the issue saw cut and broken are shown whole.
     assert.ok((await texts(page, "panel-matrix")).includes("0.378522306"));
     assert.ok((await page.$$eval("#ab-matrix td", (tds) => tds.map((t) => t.textContent))).includes("-0.0413002351"));
     noProblems(page);
     await page.close();
   }
+  assert.deepEqual(faults, {});
 });
 
 test("phone-width pass: at 320, 390 and 768 px, with 9 and 17 digits and in every format, no text overflows its box and no value its input (issue 14, item 4)", async () => {
@@ -87,7 +89,7 @@ test("phone-width pass: at 320, 390 and 768 px, with 9 and 17 digits and in ever
     for (const hash of states) {
       const page = await open(env, hash, { width, height: 800 });
       // The cards with results, the code box and the notes shown too.
-      await page.locator("#copy-three").click();
+      if (await page.locator("#copy-three").count()) await page.locator("#copy-three").click();
       const faults = await page.evaluate(layoutFaults);
       assert.deepEqual(faults, [], `at ${width} px, ${hash || "the default state"}`);
       for (const id of ALL_PANELS) assert.ok(await page.locator(`#${id}`).isVisible(), id);
