@@ -17,10 +17,11 @@ function show(x) {
  */
 export function codeFor({ source, ctx, ab, rotation }) {
   const lines = ['import { Rotation } from "rotations";', ""];
-  if (source.kind === "slerp" || source.kind === "difference") {
+  if (source.kind === "slerp" || source.kind === "difference" || source.kind === "composition") {
     lines.push(`const a = ${FORMATS[ab.a.format].code(ab.a.values, ctx)};`);
     lines.push(`const b = ${FORMATS[ab.b.format].code(ab.b.values, ctx)};`);
-    lines.push(source.kind === "slerp" ? `const r = a.slerp(b, ${exactNumber(ab.t)});` : "const r = a.difference(b); // a⁻¹ · b");
+    lines.push(source.kind === "slerp" ? `const r = a.slerp(b, ${exactNumber(ab.t)});`
+      : source.kind === "composition" ? "const r = a.compose(b); // a · b: b first, then a" : "const r = a.difference(b); // a⁻¹ · b");
   } else {
     const o = { orthonormalize: source.orthonormalize };
     lines.push(`const r = ${FORMATS[source.kind].code(source.values, ctx, o)};`);

@@ -10,7 +10,7 @@ import { DEFAULT_DIGITS, MAX_DIGITS } from "./precision.js";
 
 export const MAX_LINK_LENGTH = 4096;
 const COUNTS = { quat: 4, matrix: 9, axis: 4, rotvec: 3, euler: 3, mrp: 3, davenport: 3, matrix4: 16 };
-export const SOURCE_KINDS = [...Object.keys(COUNTS), "slerp", "difference"];
+export const SOURCE_KINDS = [...Object.keys(COUNTS), "slerp", "difference", "composition"];
 export const AB_FORMATS = ["rotvec", "quat", "euler", "axis"];
 const KEYS = ["units", "order", "seq", "from", "r", "ortho", "a", "b", "t", "vec", "digits", "layout", "dav", "davorder"];
 export const LAYOUTS = ["row-major", "column-major"];

@@ -88,7 +88,7 @@ function start() {
     getCtx: () => ctx,
     getCurrent: () => app.current,
     onChange: () => {
-      if (app.source.kind === "slerp" || app.source.kind === "difference") {
+      if (["slerp", "difference", "composition"].includes(app.source.kind)) {
         setCurrent(slerp.compute(app.source.kind), { kind: app.source.kind });
       } else {
         scheduleLink();
@@ -96,6 +96,7 @@ function start() {
     },
     onSlide: () => setCurrent(slerp.compute("slerp"), { kind: "slerp" }),
     onShowDifference: () => setCurrent(slerp.compute("difference"), { kind: "difference" }),
+    onShowComposition: () => setCurrent(slerp.compute("composition"), { kind: "composition" }),
   });
 
   function refresh() {

@@ -9,7 +9,7 @@ import { byId, el, say } from "./dom.js";
 const PLAY_SECONDS = 2.5; // one sweep from A to B
 
 export class SlerpPanel {
-  /** hooks: getCtx, getCurrent, onChange (A or B edited), onSlide (t moved), onShowDifference */
+  /** hooks: getCtx, getCurrent, onChange (A or B edited), onSlide (t moved), onShowDifference, onShowComposition */
   constructor(hooks) {
     this.hooks = hooks;
     this.rot = { a: Rotation.identity(), b: Rotation.identity() };
@@ -46,12 +46,15 @@ export class SlerpPanel {
     this.playButton = byId("play");
     this.playButton.addEventListener("click", () => (this.playing ? this.stop() : this.play()));
     byId("show-difference").addEventListener("click", () => hooks.onShowDifference());
+    byId("show-composition").addEventListener("click", () => hooks.onShowComposition());
     this.t = Number(this.slider.value);
     this.update();
   }
 
-  /** The rotation a source kind stands for: "slerp" (A slerp B at t) or "difference" (A⁻¹ B). */
+  /** The rotation a source kind stands for: "slerp" (A slerp B at t), "difference" (A⁻¹ B)
+   *  or "composition" (A B). */
   compute(kind) {
+    if (kind === "composition") return this.rot.a.compose(this.rot.b);
     return kind === "difference" ? this.rot.a.difference(this.rot.b) : this.rot.a.slerp(this.rot.b, this.t);
   }
 

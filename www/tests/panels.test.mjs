@@ -389,6 +389,16 @@ test("the SLERP card shows the composition A·B next to A⁻¹·B (issue 14, ite
   close(a.compose(b).apply([1, 0, 0]), [0, 0, 1], 1e-15);
   assert.notDeepEqual(await page.$$eval("#ab-compose-matrix td", (tds) => tds.map((t) => t.textContent)),
     b.compose(a).toMatrix().flat().map((x) => String(Number(x.toPrecision(9)))));
+  // "Show A·B in the panels": the panels, the link and the code follow.
+  await page.locator("#show-composition").click();
+  close(await fields(page, "panel-quat"), a.compose(b).toQuaternionArray(), 1e-9);
+  await page.waitForFunction(() => location.hash.includes("from=composition"));
+  await page.locator("#copy-code").click();
+  assert.match(await text(page, "#code"), /const r = a\.compose\(b\);/);
+  const again = await open(env, await page.evaluate(() => location.hash));
+  close(await fields(again, "panel-quat"), a.compose(b).toQuaternionArray(), 1e-9);
+  noProblems(again);
+  await again.close();
   // It follows edits of A.
   await typeAll(page, "rot-a", [0, 0, 0]);
   close(await page.$$eval("#ab-compose-matrix td", (tds) => tds.map((t) => Number(t.textContent))), b.toMatrix().flat(), 1e-8);
