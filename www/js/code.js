@@ -2,6 +2,7 @@
 // the library's answers as comments (full precision).
 import { FORMATS } from "./formats.js";
 import { exactNumber } from "./numbers.js";
+import { davenportAxes } from "./davenport-axes.js";
 
 function show(x) {
   if (typeof x === "number") return exactNumber(x);
@@ -35,7 +36,14 @@ export function codeFor({ source, ctx, ab, rotation }) {
     [`r.toAxisAngle(${opt})`, rotation.toAxisAngle(deg)],
     [`r.toRotationVector(${opt})`, rotation.toRotationVector(deg)],
     [`r.toEuler(${JSON.stringify(ctx.seq)}${opt ? ", " + opt : ""})`, rotation.toEuler(ctx.seq, deg)],
+    ["r.toModifiedRodrigues()", rotation.toModifiedRodrigues()],
   ];
+  const { axes } = davenportAxes(ctx.dav);
+  const order = ctx.davOrder ?? "intrinsic";
+  calls.push([`r.toDavenport(${JSON.stringify(axes)}, ${JSON.stringify(order)}${opt ? ", " + opt : ""})`, rotation.toDavenport(axes, order, deg)]);
+  const columns = ctx.layout === "column-major";
+  if (columns) calls.push(['r.toMatrixArray("column-major")', rotation.toMatrixArray("column-major")]);
+  calls.push([`r.toMatrix4(${columns ? '{ layout: "column-major" }' : ""})`, rotation.toMatrix4(columns ? { layout: "column-major" } : {})]);
   for (const [call, answer] of calls) lines.push(`${call}; // ${show(answer)}`);
   return lines.join("\n") + "\n";
 }

@@ -508,3 +508,36 @@ test("numpy/scipy snippet: Rotation.from_quat([x, y, z, w]) and from_euler, run 
   noProblems(page);
   await page.close();
 });
+
+test("Copy as code shows the new representations too, and runs in Node with the page's answers (issue 14, item 18c)", async () => {
+  const { mkdtemp, mkdir, symlink, writeFile, rm } = await import("node:fs/promises");
+  const { join } = await import("node:path");
+  const { tmpdir } = await import("node:os");
+  const { ROOT } = await import("./browser.mjs");
+  const page = await open(env, "#from=euler&r=30,20,10&dav=zy-xz&davorder=extrinsic&layout=column-major");
+  await page.locator("#copy-code").click();
+  const code = await text(page, "#code");
+  assert.match(code, /^r\.toModifiedRodrigues\(\); \/\/ \[/m);
+  assert.match(code, /^r\.toDavenport\(\[\[0,0,1\],\[0,1,0\],\[1,0,1\]\], "extrinsic", \{ degrees: true \}\); \/\/ \{ angles: \[/m);
+  assert.match(code, /^r\.toMatrix4\(\{ layout: "column-major" \}\); \/\/ \[/m);
+  const dir = await mkdtemp(join(tmpdir(), "rotations-code-"));
+  try {
+    await mkdir(join(dir, "node_modules"));
+    await symlink(join(ROOT, "pkg"), join(dir, "node_modules", "rotations"), "dir");
+    const runnable = code.split("\n").map((l) => (l.startsWith("r.") ? `console.log(JSON.stringify(Array.from(Object.values(${l.split(";")[0]}))));` : l)).join("\n");
+    await writeFile(join(dir, "code.mjs"), runnable);
+    const { stdout } = await promisify(execFile)(process.execPath, [join(dir, "code.mjs")], { cwd: dir });
+    const lines = stdout.trim().split("\n").map((l) => JSON.parse(l));
+    const r = Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true });
+    assert.ok(sameBits(lines[5], r.toModifiedRodrigues()));
+    assert.ok(sameBits(lines[6][0], r.toDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 1]], "extrinsic", { degrees: true }).angles));
+    assert.ok(sameBits(lines[7], Array.from(r.toMatrixArray("column-major"))));
+    assert.ok(sameBits(lines[8], Array.from(r.toMatrix4({ layout: "column-major" }))));
+    // The page's fields show the same numbers.
+    close(await fields(page, "panel-davenport"), lines[6][0], 1e-6);
+  } finally {
+    await rm(dir, { recursive: true, force: true });
+  }
+  noProblems(page);
+  await page.close();
+});
