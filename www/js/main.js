@@ -164,7 +164,10 @@ function start() {
       }
     }
     ctx[key] = value;
-    if (key === "digits") setDisplayDigits(value);
+    if (key === "digits") {
+      setDisplayDigits(value);
+      showLockDemo();
+    }
     syncSettingsControls(ctx);
     ctxChanged();
   });
@@ -209,6 +212,7 @@ function start() {
     slerp.stop();
     Object.assign(ctx, { units: s.units, order: s.order, seq: s.seq, digits: s.digits, layout: s.layout, dav: s.dav, davOrder: s.davOrder });
     setDisplayDigits(ctx.digits);
+    showLockDemo();
     syncControls();
     for (const panel of Object.values(panels)) {
       panel.relabel();
@@ -253,7 +257,9 @@ function start() {
   function loadPreset(id) {
     const preset = PRESETS.find((p) => p.id === id);
     const base = defaults(preset.state.units);
-    applyState({ ...base, ...preset.state });
+    // A preset keeps the display settings (digits, layout, Davenport axes) the visitor chose.
+    const kept = { digits: ctx.digits, layout: ctx.layout, dav: ctx.dav, davOrder: ctx.davOrder };
+    applyState({ ...base, ...kept, ...preset.state });
     byId("link-error").hidden = true;
     writeLink();
   }

@@ -131,6 +131,14 @@ test("the digits setting: every output follows it, 1 to 17 significant digits, a
   assert.equal(await text(page, "#ab-angle"), "115.3°");
   assert.match(await text(page, "#euler-alt"), /\(-150, 160, -170\)°/);
   assert.equal(await text(page, "#vec-out"), "(0.8138, 0.4698, -0.342)");
+  const demo = Rotation.fromEuler("ZYX", [0, 90, 0], { degrees: true }).angleTo(Rotation.fromEuler("ZYX", [90, 89, 90], { degrees: true }), { degrees: true });
+  assert.equal(await text(page, "#demo-zyx"), `${Number(demo.toPrecision(4))}°`, "the gimbal-lock card too");
+  // A preset keeps the chosen digits.
+  await page.locator("#presets [data-preset]").first().click();
+  assert.equal(await page.locator("#digits").inputValue(), "4");
+  assert.ok((await texts(page, "panel-quat")).every((t) => t.replace(/^-?0?\.?0*/, "").replace(".", "").length <= 4));
+  await page.goto(env.url + "#from=euler&r=30,20,10&a=rotvec:0,0,0&b=rotvec:60,-40,90&digits=4");
+  await page.waitForSelector("html[data-ready=true]");
   // Typing keeps working at any setting: the typed text stays, the others follow.
   await type(page, "panel-euler", 0, "45");
   assert.deepEqual(await texts(page, "panel-euler"), ["45", "20", "10"]);
