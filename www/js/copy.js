@@ -2,6 +2,8 @@
 // array or plain text (space-separated), each number in its shortest form that
 // reads back to the same bits (JavaScript's String(x), Python's repr(x)).
 import { exactNumber } from "./numbers.js";
+import { copyForm } from "./settings.js";
+import { byId } from "./dom.js";
 
 export const COPY_FORMS = ["json", "numpy", "plain"];
 
@@ -38,4 +40,19 @@ export async function toClipboard(text, status, what) {
     status.textContent = `The clipboard is not available here: ${what} is ${text}`;
     return false;
   }
+}
+
+/** A panel's Copy values button: its numbers (the exact values behind the fields, as typed
+ *  where typed) in the chosen form; nothing while an edit is in error. */
+export function wirePanelCopy(panel, kind, getCtx) {
+  const status = byId(`${kind}-copied`);
+  panel.root.querySelector("[data-action=copy]").addEventListener("click", () => {
+    const { values, bad } = panel.read();
+    if (panel.inError || bad.length) {
+      status.textContent = "Fix or discard the edit first: there is no value to copy.";
+      return;
+    }
+    const n = { matrix: 3, matrix4: 4 }[kind];
+    toClipboard(copyText(values, copyForm(), n ? { n, layout: getCtx().layout } : null), status, "the values");
+  });
 }

@@ -16,8 +16,8 @@ import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
 import { byId, el, say } from "./dom.js";
 import { DEFAULT_DIGITS, setDisplayDigits } from "./precision.js";
-import { buildSettingsControls, syncSettingsControls, onSettingsChange, copyForm } from "./settings.js";
-import { copyText, toClipboard } from "./copy.js";
+import { buildSettingsControls, syncSettingsControls, onSettingsChange } from "./settings.js";
+import { toClipboard, wirePanelCopy } from "./copy.js";
 import { otherSolutionText } from "./euler-alt.js";
 import { threeSnippet, rosSnippet, scipySnippet } from "./snippets.js";
 
@@ -54,17 +54,7 @@ function start() {
       onRevert: () => panel.render(app.current, { force: true }),
     });
     panels[kind] = panel;
-    // Copy the panel's numbers at full precision (the exact values behind the fields).
-    const copied = byId(`${kind}-copied`);
-    panel.root.querySelector("[data-action=copy]").addEventListener("click", () => {
-      const { values, bad } = panel.read();
-      if (panel.inError || bad.length) {
-        copied.textContent = "Fix or discard the edit first: there is no value to copy.";
-        return;
-      }
-      const shape = kind === "matrix" ? { n: 3, layout: ctx.layout } : kind === "matrix4" ? { n: 4, layout: ctx.layout } : null;
-      toClipboard(copyText(values, copyForm(), shape), copied, "the values");
-    });
+    wirePanelCopy(panel, kind, () => ctx);
   }
 
   /** Make `rotation` the current one; every panel but `except` shows it. */
