@@ -2,6 +2,7 @@
 // the library's answers as comments (full precision).
 import { FORMATS } from "./formats.js";
 import { exactNumber } from "./numbers.js";
+import { davenportAxes } from "./davenport-axes.js";
 
 function show(x) {
   if (typeof x === "number") return exactNumber(x);
@@ -17,10 +18,11 @@ function show(x) {
  */
 export function codeFor({ source, ctx, ab, rotation }) {
   const lines = ['import { Rotation } from "rotations";', ""];
-  if (source.kind === "slerp" || source.kind === "difference") {
+  if (source.kind === "slerp" || source.kind === "difference" || source.kind === "composition") {
     lines.push(`const a = ${FORMATS[ab.a.format].code(ab.a.values, ctx)};`);
     lines.push(`const b = ${FORMATS[ab.b.format].code(ab.b.values, ctx)};`);
-    lines.push(source.kind === "slerp" ? `const r = a.slerp(b, ${exactNumber(ab.t)});` : "const r = a.difference(b); // a⁻¹ · b");
+    lines.push(source.kind === "slerp" ? `const r = a.slerp(b, ${exactNumber(ab.t)});`
+      : source.kind === "composition" ? "const r = a.compose(b); // a · b: b first, then a" : "const r = a.difference(b); // a⁻¹ · b");
   } else {
     const o = { orthonormalize: source.orthonormalize };
     lines.push(`const r = ${FORMATS[source.kind].code(source.values, ctx, o)};`);
@@ -34,7 +36,14 @@ export function codeFor({ source, ctx, ab, rotation }) {
     [`r.toAxisAngle(${opt})`, rotation.toAxisAngle(deg)],
     [`r.toRotationVector(${opt})`, rotation.toRotationVector(deg)],
     [`r.toEuler(${JSON.stringify(ctx.seq)}${opt ? ", " + opt : ""})`, rotation.toEuler(ctx.seq, deg)],
+    ["r.toModifiedRodrigues()", rotation.toModifiedRodrigues()],
   ];
+  const { axes } = davenportAxes(ctx.dav);
+  const order = ctx.davOrder ?? "intrinsic";
+  calls.push([`r.toDavenport(${JSON.stringify(axes)}, ${JSON.stringify(order)}${opt ? ", " + opt : ""})`, rotation.toDavenport(axes, order, deg)]);
+  const columns = ctx.layout === "column-major";
+  if (columns) calls.push(['r.toMatrixArray("column-major")', rotation.toMatrixArray("column-major")]);
+  calls.push([`r.toMatrix4(${columns ? '{ layout: "column-major" }' : ""})`, rotation.toMatrix4(columns ? { layout: "column-major" } : {})]);
   for (const [call, answer] of calls) lines.push(`${call}; // ${show(answer)}`);
   return lines.join("\n") + "\n";
 }

@@ -18,8 +18,15 @@ import { PasteBox } from "./paste-box.js";
 import { showPresetLoaded } from "./preset-status.js";
 import { SlerpGhosts } from "./slerp-ghosts.js";
 import { byId, el, say } from "./dom.js";
+import { DEFAULT_DIGITS, setDisplayDigits } from "./precision.js";
+import { buildSettingsControls, syncSettingsControls, onSettingsChange } from "./settings.js";
+import { toClipboard, wirePanelCopy } from "./copy.js";
+import { otherSolutionText } from "./euler-alt.js";
+import { threeSnippet, rosSnippet, scipySnippet } from "./snippets.js";
 
-const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler"];
+const PANEL_KINDS = ["quat", "matrix", "axis", "rotvec", "euler", "mrp", "davenport", "matrix4"];
+/** Display and Davenport settings a link or preset may leave out. */
+const SETTINGS_DEFAULTS = { digits: DEFAULT_DIGITS, layout: "row-major", dav: "xyz", davOrder: "intrinsic" };
 
 /** The state a page without a link (or with a partial one) starts from. */
 function defaults(units) {
@@ -29,14 +36,15 @@ function defaults(units) {
     r: deg ? [30, 20, 10] : ["pi/6", "pi/9", "pi/18"],
     a: { format: "rotvec", values: [0, 0, 0] },
     b: { format: "rotvec", values: deg ? [60, -40, 90] : ["pi/3", "-2pi/9", "pi/2"] },
-    t: 0, vec: [1, 0, 0],
+    t: 0, vec: [1, 0, 0], ...SETTINGS_DEFAULTS,
   };
 }
 
 function start() {
   started();
 
-  const ctx = { units: "deg", order: "xyzw", seq: "ZYX" };
+  const ctx = { units: "deg", order: "xyzw", seq: "ZYX", ...SETTINGS_DEFAULTS };
+  buildSettingsControls();
   const app = { current: Rotation.identity(), source: { kind: "quat", values: [0, 0, 0, 1] }, loading: false };
 
   // --- the five representation panels
@@ -59,6 +67,7 @@ function start() {
       onInvalid: () => { if (editStart?.panel === panel && app.current !== editStart.rotation) restore(editStart); },
     });
     panels[kind] = panel;
+    wirePanelCopy(panel, kind, () => ctx);
   }
   // A whole pasted rotation fills the panel of its format, as if typed there.
   new PasteBox({ getCtx: () => ctx, fill: (kind, values) => panels[kind].fill(values) });
@@ -98,7 +107,7 @@ function start() {
     getCtx: () => ctx,
     getCurrent: () => app.current,
     onChange: () => {
-      if (app.source.kind === "slerp" || app.source.kind === "difference") {
+      if (["slerp", "difference", "composition"].includes(app.source.kind)) {
         setCurrent(slerp.compute(app.source.kind), { kind: app.source.kind });
       } else {
         refresh(); // the views show the new A or B
@@ -106,6 +115,7 @@ function start() {
     },
     onSlide: () => setCurrent(slerp.compute("slerp"), { kind: "slerp" }),
     onShowDifference: () => setCurrent(slerp.compute("difference"), { kind: "difference" }),
+    onShowComposition: () => setCurrent(slerp.compute("composition"), { kind: "composition" }),
   });
   ghosts.slerp = slerp;
   byId("play").addEventListener("click", () => { if (slerp.playing) ghosts.reveal(); });
@@ -114,6 +124,7 @@ function start() {
     view.draw();
     slerpView.draw();
     showLock(app.current, ctx.seq, ctx.units);
+    say(byId("euler-alt"), otherSolutionText(app.current, ctx.seq, ctx.units === "deg"));
     gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
     vector.update();
     if (!byId("code").hidden) showCode();
@@ -130,6 +141,7 @@ function start() {
     for (const r of document.querySelectorAll("input[name=units]")) r.checked = r.value === ctx.units;
     for (const r of document.querySelectorAll("input[name=order]")) r.checked = r.value === ctx.order;
     seqSelect.value = ctx.seq;
+    syncSettingsControls(ctx);
   }
 
   /** Units, order or sequence changed: show the same rotations the new way. */
@@ -166,6 +178,21 @@ function start() {
       ctxChanged();
     }));
   seqSelect.addEventListener("change", () => { ctx.seq = seqSelect.value; ctxChanged(); });
+  onSettingsChange((key, value) => {
+    if (key === "layout" && value !== ctx.layout) {
+      // A matrix edit in progress keeps each number with its entry (a transpose).
+      for (const [input, n] of [[panels.matrix, 3], [panels.matrix4, 4]]) {
+        if (input.inError) input.reorder(Array.from({ length: n * n }, (_, i) => (i % n) * n + Math.floor(i / n)));
+      }
+    }
+    ctx[key] = value;
+    if (key === "digits") {
+      setDisplayDigits(value);
+      showLockDemo();
+    }
+    syncSettingsControls(ctx);
+    ctxChanged();
+  });
 
   // --- state in the URL hash
   let linkTimer = null;
@@ -205,7 +232,9 @@ function start() {
   function applyState(s) {
     app.loading = true;
     slerp.stop();
-    Object.assign(ctx, { units: s.units, order: s.order, seq: s.seq });
+    Object.assign(ctx, { units: s.units, order: s.order, seq: s.seq, digits: s.digits, layout: s.layout, dav: s.dav, davOrder: s.davOrder });
+    setDisplayDigits(ctx.digits);
+    showLockDemo();
     syncControls();
     for (const panel of Object.values(panels)) {
       panel.relabel();
@@ -251,7 +280,9 @@ function start() {
     const preset = PRESETS.find((p) => p.id === id);
     const base = defaults(preset.state.units);
     const before = { ...ctx };
-    applyState({ ...base, ...preset.state });
+    // A preset keeps the display settings (digits, layout, Davenport axes) the visitor chose.
+    const kept = { digits: ctx.digits, layout: ctx.layout, dav: ctx.dav, davOrder: ctx.davOrder };
+    applyState({ ...base, ...kept, ...preset.state });
     byId("link-error").hidden = true;
     writeLink();
     showPresetLoaded(preset, preset.state, before, ctx);
@@ -262,14 +293,24 @@ function start() {
     b.addEventListener("click", () => loadPreset(b.dataset.preset)));
 
   // --- copy as code
-  function showCode() {
+  // The code box shows the JS (Copy as code) or a snippet for another library, and follows edits.
+  const CODE = {
+    js: ["JavaScript that reproduces the current conversion", () => codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current })],
+    three: ["three.js code for the current rotation", () => threeSnippet(app.current, ctx.seq)],
+    ros: ["ROS (tf2) code for the current rotation", () => rosSnippet(app.current)],
+    scipy: ["numpy and scipy code for the current rotation", () => scipySnippet(app.current, ctx.seq)],
+  };
+  app.codeKind = "js";
+  function showCode(kind = app.codeKind) {
+    app.codeKind = kind;
     const pre = byId("code");
-    pre.textContent = codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current });
+    pre.textContent = CODE[kind][1]();
+    pre.setAttribute("aria-label", CODE[kind][0]);
     pre.hidden = false;
     return pre.textContent;
   }
   byId("copy-code").addEventListener("click", async () => {
-    const code = showCode();
+    const code = showCode("js");
     const status = byId("copy-status");
     try {
       await navigator.clipboard.writeText(code);
@@ -277,6 +318,15 @@ function start() {
     } catch {
       status.textContent = "The clipboard is not available here: copy the code from the box below.";
     }
+  });
+  // Snippets for other libraries: shown in the code box and copied.
+  for (const [kind, what] of [["three", "the three.js snippet"], ["ros", "the ROS snippet"], ["scipy", "the numpy / scipy snippet"]]) {
+    byId(`copy-${kind}`).addEventListener("click", () => toClipboard(showCode(kind), byId("copy-status"), what));
+  }
+  byId("copy-link").addEventListener("click", () => {
+    clearTimeout(linkTimer);
+    writeLink();
+    toClipboard(location.href, byId("copy-status"), "the link");
   });
 
   showLockDemo();

@@ -5,6 +5,7 @@
 // Text that is not a number gives null here; field-text.js says why, in the
 // page's words, and what π and ° mean in an angle field.
 import { evaluate } from "./expression.js";
+import { displayDigits, zeroBelow } from "./precision.js";
 
 const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
 
@@ -28,12 +29,13 @@ export function parseDecimal(text) {
   return Number.isFinite(x) ? x : null;
 }
 
-/** Short display form: 9 significant digits, tiny values and -0 shown as 0. */
+/** Short display form: the digits setting's significant digits (9 by default), tiny values
+ *  and -0 shown as 0. */
 export function formatNumber(x) {
   if (typeof x !== "number") return String(x);
   if (!Number.isFinite(x)) return String(x);
-  if (Math.abs(x) < 5e-13) return "0";
-  return String(Number(x.toPrecision(9)));
+  if (Math.abs(x) < zeroBelow()) return "0";
+  return String(Number(x.toPrecision(displayDigits())));
 }
 
 /** Exact form (round-trips through Number()), used in links and code. */

@@ -14,6 +14,7 @@ import { formatNumber, formatTuple } from "./numbers.js";
 import { readFieldText } from "./field-text.js";
 import { refusal } from "./messages.js";
 import { el, say } from "./dom.js";
+import { fitFields } from "./fit.js";
 
 /** How long a half-typed field may stay so before its error shows. */
 export const PAUSE_MS = 1500;
@@ -161,6 +162,7 @@ export class RotationInput {
     const values = this.spec.values(rotation, this.getCtx());
     values.forEach((x, i) => setField(this.inputs[i], x));
     this.fieldNotes.forEach((note) => say(note, ""));
+    fitFields(this.fieldsHost, this.inputs);
     say(this.noteEl, "");
     return true;
   }
@@ -182,6 +184,7 @@ export class RotationInput {
         else this.inputs[i].value = String(x);
       }
     });
+    fitFields(this.fieldsHost, this.inputs);
     return this.edited(options);
   }
 
@@ -276,7 +279,7 @@ export class RotationInput {
     if (this.revertBtn) this.revertBtn.hidden = false;
     // The library marks a matrix with a nearest rotation as "not-orthogonal"
     // (a reflection or a singular matrix is "not-a-rotation").
-    if (this.nearestBtn) this.nearestBtn.hidden = !(this.format === "matrix" && err?.code === "not-orthogonal");
+    if (this.nearestBtn) this.nearestBtn.hidden = !((this.format === "matrix" || this.format === "matrix4") && err?.code === "not-orthogonal");
   }
 
   clearError() {
