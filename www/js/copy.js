@@ -47,8 +47,9 @@ export async function toClipboard(text, status, what) {
 export function wirePanelCopy(panel, kind, getCtx) {
   const status = byId(`${kind}-copied`);
   panel.root.querySelector("[data-action=copy]").addEventListener("click", () => {
-    const { values, bad } = panel.read();
-    if (panel.inError || bad.length) {
+    const fields = panel.read();
+    const values = fields.map((f) => (f.read.ok ? f.read.value : NaN));
+    if (panel.inError || !values.every(Number.isFinite)) {
       status.textContent = "Fix or discard the edit first: there is no value to copy.";
       return;
     }
