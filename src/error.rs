@@ -310,6 +310,18 @@ pub enum Error {
         /// The largest n allowed.
         max: u32,
     },
+    // Rigid transforms (issue 15).
+    /// A dual quaternion whose real part (the rotation) is zero, so it has
+    /// no rotation (scipy returns the identity for it).
+    ZeroRealPart,
+    /// A tolerance among several (e.g. `rotationTolerance`) that is negative
+    /// or not finite.
+    InvalidNamedTolerance {
+        /// The tolerance's name as the JS user writes it, e.g. `"rotationTolerance"`.
+        argument: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// An error in one element of a batch.
     AtIndex {
         /// The element (rotation) index, from 0.
@@ -349,7 +361,9 @@ impl Error {
             | Error::ReflectedTransform { .. }
             | Error::Shear { .. }
             | Error::ParallelDirections { .. }
-            | Error::GroupOrder { .. } => ErrorClass::Range,
+            | Error::GroupOrder { .. }
+            | Error::ZeroRealPart
+            | Error::InvalidNamedTolerance { .. } => ErrorClass::Range,
             Error::UnknownSequence { .. }
             | Error::UnknownFormat { .. }
             | Error::UnknownOption { .. }
@@ -416,6 +430,8 @@ impl Error {
             Error::SameAxis { .. } => "same-axis",
             Error::UnknownGroup { .. } => "unknown-group",
             Error::GroupOrder { .. } => "out-of-range",
+            Error::ZeroRealPart => "zero-length",
+            Error::InvalidNamedTolerance { .. } => "invalid-tolerance",
             Error::AtIndex { error, .. } => error.code(),
         }
     }
@@ -722,6 +738,16 @@ impl fmt::Display for Error {
                 "group {}: n must be a whole number from 1 to {max}, such as \"D6\"",
                 Quoted(group)
             ),
+            Error::ZeroRealPart => f.write_str(
+                "the real part of the dual quaternion (its first 4 numbers, the rotation) is zero, \
+                 so it holds no rotation; give a non-zero real part (it is normalised), \
+                 such as 0, 0, 0, 1 (x, y, z, w) for no rotation",
+            ),
+            Error::InvalidNamedTolerance { argument, value } => write!(
+                f,
+                "{argument} is {}; give a finite number >= 0",
+                js_number(*value)
+            ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
     }
@@ -738,6 +764,15 @@ pub(crate) fn finite(argument: impl FnOnce() -> String, value: f64) -> Result<f6
             argument: argument(),
             value,
         })
+    }
+}
+
+/// Checks a named tolerance (one of several): finite and `>= 0`.
+pub(crate) fn check_named_tolerance(argument: &'static str, value: f64) -> Result<f64, Error> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidNamedTolerance { argument, value })
     }
 }
 
