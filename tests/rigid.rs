@@ -460,14 +460,14 @@ fn exp_coords_screws() {
 #[test]
 fn exp_coords_round_trip_at_every_angle() {
     let mut numbers = Numbers(11);
-    for angle in [0.0, 5e-324, 1e-300, 1e-12, 1e-8, 1e-4, 0.5, 1.0, 1.999, 2.0, 2.5, 3.0, 3.14159, std::f64::consts::PI] {
+    for angle in [0.0, 5e-324, 1e-300, 1e-12, 1e-8, 1e-4, 0.5, 1.0, 1.999, 2.0, 2.5, 3.0, std::f64::consts::PI - 1e-5, std::f64::consts::PI] {
         for _ in 0..20 {
             let axis = rotations_unit(numbers.vec3(1.0));
             let u = numbers.vec3(5.0);
             let v = [axis[0] * angle, axis[1] * angle, axis[2] * angle, u[0], u[1], u[2]];
             let tf = RigidTransform::from_exp_coords(v).unwrap();
             let back = tf.to_exp_coords().unwrap();
-            if angle > 3.14 {
+            if angle > 3.0 {
                 // At a half turn, (ω, u) and the log of the other axis (θ
                 // rounded just above π) are both logarithms: compare transforms.
                 let again = RigidTransform::from_exp_coords(back).unwrap();
