@@ -93,9 +93,8 @@ fn rotate(m: &Matrix3, v: [f64; 3], what: &'static str) -> Result<[f64; 3], Erro
         1.0
     };
     let v = v.map(|c| c * scale);
-    let out: [f64; 3] = std::array::from_fn(|r| {
-        ((m[r][0] * v[0] + m[r][1] * v[1]) + m[r][2] * v[2]) / scale
-    });
+    let out: [f64; 3] =
+        std::array::from_fn(|r| ((m[r][0] * v[0] + m[r][1] * v[1]) + m[r][2] * v[2]) / scale);
     if out.iter().all(|c| c.is_finite()) {
         Ok(out)
     } else {
@@ -187,10 +186,7 @@ impl RigidTransform {
     /// assert_eq!(tf.to_matrix4_rows(), m);
     /// # Ok::<(), rotations::Error>(())
     /// ```
-    pub fn from_matrix4_rows(
-        m: &Matrix4,
-        options: MatrixOptions,
-    ) -> Result<RigidTransform, Error> {
+    pub fn from_matrix4_rows(m: &Matrix4, options: MatrixOptions) -> Result<RigidTransform, Error> {
         let rotation = Rotation::from_matrix4_rows(m, options)?;
         RigidTransform::from_components([m[0][3], m[1][3], m[2][3]], rotation)
     }
@@ -280,7 +276,11 @@ impl RigidTransform {
     /// ```
     pub fn compose(&self, other: &RigidTransform) -> Result<RigidTransform, Error> {
         let r = self.rotation();
-        let moved = rotate(&r.to_matrix(), other.translation, "the composed translation")?;
+        let moved = rotate(
+            &r.to_matrix(),
+            other.translation,
+            "the composed translation",
+        )?;
         let translation = add(moved, self.translation, "the composed translation")?;
         Ok(RigidTransform {
             rotation: canonical(r.compose(&other.rotation()).unit()),
@@ -300,7 +300,11 @@ impl RigidTransform {
     /// ```
     pub fn inverse(&self) -> Result<RigidTransform, Error> {
         let inverse = self.rotation().inverse();
-        let back = rotate(&inverse.to_matrix(), self.translation, "the inverse's translation")?;
+        let back = rotate(
+            &inverse.to_matrix(),
+            self.translation,
+            "the inverse's translation",
+        )?;
         Ok(RigidTransform {
             rotation: canonical(inverse.unit()),
             translation: back.map(|v| 0.0 - v),
@@ -352,8 +356,10 @@ impl RigidTransform {
             std::array::from_fn(|k| self.translation[k] - other.translation[k]);
         // An overflowing difference is infinite: farther than any tolerance.
         let distance = norm::norm(&difference);
-        Ok(self.rotation().angle_to(&other.rotation()) <= rotation_tolerance
-            && distance <= translation_tolerance)
+        Ok(
+            self.rotation().angle_to(&other.rotation()) <= rotation_tolerance
+                && distance <= translation_tolerance,
+        )
     }
 }
 

@@ -107,4 +107,3 @@ impl RigidTransform {
         [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]]
     }
 }
-

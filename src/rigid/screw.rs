@@ -270,7 +270,29 @@ impl RigidTransform {
         if t == 1.0 {
             return Ok(*other);
         }
-        let relative = self.inverse()?.compose(other)?;
+        // From the nearer end: a (a⁻¹b)ᵗ = b (b⁻¹a)¹⁻ᵗ on the same screw, and
+        // the rounding grows with the part of the screw travelled.
+        if t > 0.5 {
+            other.screw_towards(self, 1.0 - t)
+        } else {
+            self.screw_towards(other, t)
+        }
+    }
+
+    /// `self · (self⁻¹ · other)ᵗ`, `t` finite.
+    fn screw_towards(&self, other: &RigidTransform, t: f64) -> Result<RigidTransform, Error> {
+        // self⁻¹ other = (Rᵀ R_o, Rᵀ (t_o − t)): one rotation of the
+        // difference (exact for nearby translations), not two.
+        let inverse = self.rotation().inverse();
+        let difference: [f64; 3] =
+            std::array::from_fn(|k| other.translation[k] - self.translation[k]);
+        if !difference.iter().all(|v| v.is_finite()) {
+            return Err(Error::Overflow {
+                argument: "the difference of the translations",
+            });
+        }
+        let moved = super::rotate(&inverse.to_matrix(), difference, "the relative translation")?;
+        let relative = RigidTransform::from_components(moved, inverse.compose(&other.rotation()))?;
         let log = relative.to_exp_coords()?;
         let scaled = log.map(|v| v * t);
         if !scaled.iter().all(|v| v.is_finite()) {
