@@ -18,6 +18,7 @@ pub mod geometry;
 pub mod interpolate;
 pub mod matrix4;
 pub mod parse;
+pub mod rigid;
 pub mod rotation;
 
 /// Awkward values: signed zeros, NaNs with payloads, infinities, the extremes

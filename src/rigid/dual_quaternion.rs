@@ -93,8 +93,9 @@ impl RigidTransform {
         let q = self.rotation;
         let real = [q.w, q.x, q.y, q.z];
         let [tx, ty, tz] = self.translation;
-        let p = product([0.0, tx, ty, tz], real);
-        let dual = p.map(|v| 0.5 * v + 0.0);
+        // Halved first (exact, but for subnormals): every component of ½t·q
+        // is then at most ½·√3·max|tᵢ|, so none overflows.
+        let dual = product([0.0, 0.5 * tx, 0.5 * ty, 0.5 * tz], real).map(|v| v + 0.0);
         let write = |v: [f64; 4]| {
             order.write(crate::Quaternion {
                 w: v[0],
