@@ -1121,3 +1121,38 @@ fn display_writes_numbers_as_javascript_does() {
         "RigidTransform(translation=[1.5, -2, 1e+21], rotation=Rotation(w=0, x=1, y=0, z=0))"
     );
 }
+
+#[test]
+fn huge_translations_do_not_overflow_the_dual_quaternion() {
+    let turn = Rotation::from_rotation_vector([0.3, -0.2, 0.9]).unwrap();
+    let tf = RigidTransform::from_components([f64::MAX, -f64::MAX, f64::MAX], turn).unwrap();
+    let dq = tf.to_dual_quaternion(XYZW);
+    assert!(dq.iter().all(|v| v.is_finite()), "{dq:?}");
+    // Reading it back doubles the dual part: within f64 here, or a typed overflow.
+    match RigidTransform::from_dual_quaternion(dq, XYZW) {
+        Ok(back) => assert!(back.translation().iter().all(|v| v.is_finite())),
+        Err(e) => assert!(matches!(e, Error::Overflow { .. }), "{e:?}"),
+    }
+    let tf = RigidTransform::from_components([1e300, -2e300, 3e300], turn).unwrap();
+    let back = RigidTransform::from_dual_quaternion(tf.to_dual_quaternion(WXYZ), WXYZ).unwrap();
+    close(&back.translation(), &tf.translation(), 1e286);
+}
+
+#[test]
+fn interpolation_is_the_same_screw_from_either_end() {
+    let mut numbers = Numbers(13);
+    for _ in 0..100 {
+        let (a, b) = (numbers.transform(), numbers.transform());
+        let t = numbers.next() * 2.0;
+        let forward = a.interpolate(&b, t).unwrap();
+        let backward = b.interpolate(&a, 1.0 - t).unwrap();
+        // (unless the screw between them is a half turn, where the two ends
+        // may pick different screws)
+        if a.rotation().angle_to(&b.rotation()) < 3.0 {
+            assert!(
+                forward.equals(&backward, 1e-14, 1e-12).unwrap(),
+                "{a:?} {b:?} {t}"
+            );
+        }
+    }
+}
