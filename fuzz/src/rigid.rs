@@ -54,7 +54,8 @@ pub fn check_transform(tf: &RigidTransform, what: &str) {
     let r = tf.rotation();
     check_unit(&r, what);
     let _ = tf.to_string();
-    assert_eq!(*tf, *tf);
+    let copy = *tf;
+    assert_eq!(copy, *tf);
 
     // 4×4: finite, affine, the parts as given; read back within rounding.
     for layout in [MatrixLayout::RowMajor, MatrixLayout::ColumnMajor] {
