@@ -48,7 +48,11 @@ from_dual_quaternion → to_exp_coords → from_exp_coords; the truth is the inp
 Categories: ``random`` (angles anywhere, translations 1e-3 … 1e3 per
 coordinate), ``near_zero`` (angles 1e-8, 1e-12, 1e-300 and log-uniform
 1e-16 … 1e-2), ``near_pi`` (π − 1e-12 … π − 1e-2; for ``from_exp_coords``
-also the rounded π itself).
+also the rounded π itself), ``exactly_pi`` (half turns: the quaternion
+``(0, axis)``, whose w stays exactly 0 when rounded; the log takes the
+canonical axis, first non-zero component positive; ``from_exp_coords`` at
+the rounded π; ``interpolate`` between transforms a near-π screw apart, as at
+exactly π the rounding of the end may turn the screw the other way).
 """
 
 from __future__ import annotations
@@ -72,7 +76,7 @@ ROOT = base.ROOT
 DEFAULT_OUTPUT = ROOT / "tests" / "fixtures" / "rigid.json"
 GENERATOR = "scripts/generate_rigid_fixture.py"
 PER_KIND = 60
-CATEGORIES = ("random", "near_zero", "near_pi")
+CATEGORIES = ("random", "near_zero", "near_pi", "exactly_pi")
 OPERATIONS = ("from_exp_coords", "to_exp_coords", "from_dual_quaternion", "to_dual_quaternion",
               "from_matrix4", "compose", "inverse", "apply", "pow", "interpolate", "round_trip")
 ZERO_ANGLES = (mpf("1e-8"), mpf("1e-12"), mpf("1e-300"))
@@ -202,7 +206,10 @@ def angle_for(rng, category, k):
 
 def random_transform(rng, category, k):
     """7 f64 (q xyzw rounded, maybe scaled and negated; t) and the exact transform they stand for."""
-    q = base.axis_angle_quat(random_axis(rng), angle_for(rng, category, k))
+    if category == "exactly_pi":
+        q = base.half_turn_quat(random_axis(rng))  # w = 0 exactly, also after rounding
+    else:
+        q = base.axis_angle_quat(random_axis(rng), angle_for(rng, category, k))
     scale = rng.choice([1.0, 1.0, -1.0, 3.0, 1e-3])
     qf = [f64(c * scale) for c in (q[1], q[2], q[3], q[0])]
     t = random_translation(rng)
@@ -211,7 +218,7 @@ def random_transform(rng, category, k):
 
 
 def rounded_exp_coords(rng, category, k):
-    if category == "near_pi" and k % 5 == 0:
+    if category == "exactly_pi" or (category == "near_pi" and k % 5 == 0):
         theta = mpf(math.pi)  # the rounded pi itself
     else:
         theta = angle_for(rng, category, k)
@@ -314,7 +321,8 @@ def generate(rng):
         for k in range(PER_KIND):
             # b = a · c with c of this category's angle: the screw between them has it.
             x, a = random_transform(rng, "random", k)
-            z, c = random_transform(rng, category, k)
+            # (at exactly π the rounding of b may turn the screw the other way: near π instead)
+            z, c = random_transform(rng, "near_pi" if category == "exactly_pi" else category, k)
             b_exact = compose(a, c)
             b = [f64(v) for v in (b_exact[0][1], b_exact[0][2], b_exact[0][3], b_exact[0][0])]
             b += [f64(v) for v in b_exact[1]]

@@ -1009,8 +1009,18 @@ fn pow_scipy_examples_and_laws() {
         matches!(&e, Error::NonFinite { argument, .. } if argument == "exponent"),
         "{e:?}"
     );
-    let e = g.pow(1e308).unwrap_err();
+    // n·θ·(axial part of t) beyond f64: through the log (θ = 0) and directly.
+    let e = RigidTransform::from_translation([10.0, 0.0, 0.0])
+        .unwrap()
+        .pow(1e308)
+        .unwrap_err();
     assert!(matches!(e, Error::Overflow { .. }), "{e:?}");
+    let big = transform([100.0, 50.0, 20.0], [0.2, -0.4, 0.1, -0.8]);
+    let e = big.pow(1e308).unwrap_err();
+    assert!(matches!(e, Error::Overflow { .. }), "{e:?}");
+    // A huge exponent whose result fits: the axial part of g's translation is small.
+    let far = g.pow(1e308).unwrap();
+    assert!(far.translation().iter().all(|v| v.is_finite()));
 }
 
 #[test]

@@ -70,6 +70,11 @@ const C3_SERIES: [f64; 20] = [
     2.36502241570063e-32,
 ];
 
+/// From this angle on `pow` maps the translation in one step
+/// ([`RigidTransform::direct_power`]); below it, through the exp coords
+/// (whose maps are the identity plus small terms there).
+const DIRECT_POWER: f64 = 1.0;
+
 /// Below this angle `c₂` and `c₃` are their series.
 const SERIES_LIMIT: f64 = 2.0;
 
@@ -111,24 +116,68 @@ fn c3(theta: f64) -> f64 {
     }
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+/// Veltkamp's split of `v` (|v| ≤ 1e300) into two halves of 26 bits:
+/// `v = hi + lo` exactly.
+#[inline]
+fn split(v: f64) -> (f64, f64) {
+    let c = 134_217_729.0 * v; // 2²⁷ + 1
+    let hi = c - (c - v);
+    (hi, v - hi)
+}
+
+/// Dekker's product: `a·b = p + e` exactly (no FMA: wasm has none), unless
+/// it under- or overflows.
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+/// Knuth's sum: `a + b = s + e` exactly.
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// A double-double `hi + lo`.
+type Wide = (f64, f64);
+
+/// `a × x` as double-doubles: each component `aᵢxⱼ − aⱼxᵢ` with both
+/// products exact (`x` given as double-doubles, its low parts' products plain).
+fn wide_cross(a: [f64; 3], x: [Wide; 3]) -> [Wide; 3] {
+    std::array::from_fn(|k| {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (p1, e1) = two_product(a[i], x[j].0);
+        let (p2, e2) = two_product(a[j], x[i].0);
+        let (s, es) = two_sum(p1, -p2);
+        let lo = es + (e1 - e2) + (a[i] * x[j].1 - a[j] * x[i].1);
+        two_sum(s, lo)
+    })
 }
 
 /// `x + p (a × x) + q a × (a × x)` for a unit `a`; `None` when it overflows.
+/// The cross products and the sum in double-double arithmetic, rounded once:
+/// what is left is the rounding of `a`, `p` and `q` (about an ulp each).
 fn screw_map(a: [f64; 3], x: [f64; 3], p: f64, q: f64) -> Option<[f64; 3]> {
-    // Scale huge vectors by a power of two (exact) so that the products
-    // cannot overflow before the sum does.
+    // Scale huge vectors by a power of two (exact) so that neither the
+    // products nor the splits overflow before the sum does.
     let largest = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let scale = if largest > 1e300 { 2f64.powi(-4) } else { 1.0 };
+    let scale = if largest > 1e290 { 2f64.powi(-32) } else { 1.0 };
     let x = x.map(|v| v * scale);
-    let ax = cross(a, x);
-    let aax = cross(a, ax);
-    let out: [f64; 3] = std::array::from_fn(|k| (x[k] + (p * ax[k] + q * aax[k])) / scale);
+    let ax = wide_cross(a, x.map(|v| (v, 0.0)));
+    let aax = wide_cross(a, ax);
+    let out: [f64; 3] = std::array::from_fn(|k| {
+        let (p1, e1) = two_product(p, ax[k].0);
+        let (q1, f1) = two_product(q, aax[k].0);
+        let (s, es) = two_sum(x[k], p1);
+        let (s, et) = two_sum(s, q1);
+        let tail = es + et + e1 + f1 + p * ax[k].1 + q * aax[k].1;
+        (s + tail) / scale
+    });
     out.iter().all(|v| v.is_finite()).then_some(out)
 }
 
@@ -233,6 +282,15 @@ impl RigidTransform {
         if n == -1.0 {
             return self.inverse();
         }
+        let q = self.rotation;
+        let v = [q.x, q.y, q.z];
+        // The angle from the (canonical) quaternion directly, with the
+        // platform's atan2 (within an ulp): its rounding is multiplied by n.
+        let theta = 2.0 * norm::norm(&v).atan2(q.w);
+        if theta >= DIRECT_POWER {
+            let axis = norm::normalize(v).unwrap_or([1.0, 0.0, 0.0]);
+            return self.direct_power(n, axis, theta);
+        }
         let log = self.to_exp_coords()?;
         let scaled = log.map(|v| v * n);
         if !scaled.iter().all(|v| v.is_finite()) {
@@ -241,6 +299,43 @@ impl RigidTransform {
             });
         }
         RigidTransform::from_exp_coords(scaled)
+    }
+
+    /// `pow` for angles θ ≥ [`DIRECT_POWER`] about the unit axis `a`: the rotation `exp(n θ a)` and the
+    /// translation `n V(nω) V(ω)⁻¹ t` in one step. Both `V`s are
+    /// `I + α A + β A²` in the same `A = [a]×`, and with `A³ = −A` their
+    /// product is `I + γ₁ A + γ₂ A²`, `γ₁ = c₁(φ)(θ/2)cot(θ/2) − (θ/2) sin φ/φ`,
+    /// `γ₂ = 1 − (sin φ/φ)(θ/2)cot(θ/2) − c₁(φ) θ/2` (`φ = nθ`, `c₁` odd in φ):
+    /// one rounding of the map instead of two and of the twist between.
+    fn direct_power(&self, n: f64, a: [f64; 3], theta: f64) -> Result<RigidTransform, Error> {
+        let phi = n * theta;
+        if !phi.is_finite() {
+            return Err(Error::Overflow {
+                argument: "exponent × the rotation angle",
+            });
+        }
+        let rotation = Rotation::from_axis_angle(a, phi)?;
+        let h = 0.5 * theta;
+        let (sin, cos) = fastmath::sin_cos(h);
+        let h_cot_h = h * cos / sin;
+        let alpha = c1(phi.abs()).copysign(phi);
+        let sinc = if phi == 0.0 {
+            1.0
+        } else {
+            fastmath::sin(phi) / phi
+        };
+        let gamma1 = alpha * h_cot_h - h * sinc;
+        let gamma2 = (1.0 - sinc * h_cot_h) - alpha * h;
+        let mapped = screw_map(a, self.translation, gamma1, gamma2);
+        let translation = mapped.map(|t| t.map(|v| v * n));
+        match translation {
+            Some(t) if t.iter().all(|v| v.is_finite()) => {
+                RigidTransform::from_components(t, rotation)
+            }
+            _ => Err(Error::Overflow {
+                argument: "the translation of the power",
+            }),
+        }
     }
 
     /// Screw linear interpolation: `self · (self⁻¹ · other)ᵗ`, the motion
