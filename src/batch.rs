@@ -16,6 +16,7 @@
 use crate::error::{finite, Error};
 
 pub use crate::format::{element_count, ConvertOptions, Element, Format};
+pub use crate::transform_points::{transform_points, transform_points_into};
 
 /// The element count of a pairwise operation: equal counts, or one side
 /// with exactly one element that is used for every element of the other.

@@ -60,6 +60,7 @@ mod rotation;
 pub mod sequence;
 mod spline;
 mod swing_twist;
+mod transform_points;
 mod weights;
 
 pub use align::Alignment;

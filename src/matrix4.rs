@@ -63,7 +63,7 @@ const AFFINE_ROW: [f64; 4] = [0.0, 0.0, 0.0, 1.0];
 /// The error of a matrix whose last row is not [`AFFINE_ROW`], read in
 /// `layout` (`None`: given as rows); it says whether the numbers look
 /// transposed (the last column affine instead).
-fn not_affine(m: &Matrix4, layout: Option<MatrixLayout>) -> Error {
+pub(crate) fn not_affine(m: &Matrix4, layout: Option<MatrixLayout>) -> Error {
     Error::NotAffine {
         row: m[3],
         layout,

@@ -11,6 +11,8 @@ export {
 } from "./batch.js";
 export { WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto } from "./wasm-array.js";
 export type { ArrayOf } from "./wasm-array.js";
+export { transformPoints, transformPointsInto } from "./transform-points.js";
+export type { TransformPointsLayout, TransformPointsOptions } from "./transform-points.js";
 export { alignVectors, randomQuaternions } from "./fitting.js";
 export { angularVelocities } from "./velocities.js";
 export type { VelocityFrame, AngularVelocityOptions } from "./velocities.js";

@@ -33,7 +33,7 @@ function convertFlags(fn: string, o: object | undefined): [degrees: number, orth
 }
 
 /** The `out` option: absent, or a Float64Array or Float32Array (checked against the result by `target`). */
-function outOption(fn: string, o: object | undefined): Float64Array | Float32Array | undefined {
+export function outOption(fn: string, o: object | undefined): Float64Array | Float32Array | undefined {
   if (o === undefined) return undefined;
   const value = member(fn, "options", o, "out");
   if (value === undefined) return undefined;
@@ -46,7 +46,7 @@ function outOption(fn: string, o: object | undefined): Float64Array | Float32Arr
  * Where a result of `length` numbers goes: `out`, once it is checked to be of
  * the element type of `like` and of that length, or a new typed array.
  */
-function target(fn: string, out: Float64Array | Float32Array | undefined, like: FloatArray, length: number): Float64Array | Float32Array {
+export function target(fn: string, out: Float64Array | Float32Array | undefined, like: FloatArray, length: number): Float64Array | Float32Array {
   const single = like instanceof Float32Array;
   if (out === undefined) return single ? new Float32Array(length) : new Float64Array(length);
   if (out instanceof Float32Array !== single) {
@@ -67,7 +67,7 @@ function target(fn: string, out: Float64Array | Float32Array | undefined, like: 
  * `out` (`outStride` per element) chunk by chunk would overwrite numbers of it
  * not yet read: when they share bytes other than as the same elements.
  */
-function readable<T extends FloatArray>(input: T, inStride: number, out: FloatArray, outStride: number): T {
+export function readable<T extends FloatArray>(input: T, inStride: number, out: FloatArray, outStride: number): T {
   if (input.buffer !== out.buffer || input.length === 0 || out.length === 0) return input;
   const a = input.byteOffset, b = out.byteOffset;
   const disjoint = a + input.byteLength <= b || b + out.byteLength <= a;
@@ -97,7 +97,7 @@ function chunkElements(bytes: number): number {
  * whole array, after copying the results of the elements before the bad one
  * (at `at` in wasm memory, in numbers, `stride` each) into `out`.
  */
-function chunkFailure(fn: string, out: FloatArray, stride: number, at: number, first: number): never {
+export function chunkFailure(fn: string, out: FloatArray, stride: number, at: number, first: number): never {
   const bad = glue.error_index();
   // (The heap view is fetched again: keeping the error may have grown wasm memory.)
   const heap = out instanceof Float32Array ? heap32() : heap64();
@@ -107,7 +107,7 @@ function chunkFailure(fn: string, out: FloatArray, stride: number, at: number, f
 }
 
 /** Two typed arrays of one element type (the second named after the first), as they are. */
-function sameType(
+export function sameType(
   fn: string,
   first: string,
   a: unknown,

@@ -176,7 +176,7 @@ export class WasmArray<T extends ElementType = "float64"> {
 }
 
 /** The blocks of the inputs and the output of an `…Into` call, checked. */
-function checkedBlocks(fn: string, inputs: [string, unknown][], output: unknown): [number, number, boolean][] {
+export function checkedBlocks(fn: string, inputs: [string, unknown][], output: unknown): [number, number, boolean][] {
   const all = inputs.map(([name, value]) => blockOf(value as WasmArray<ElementType>, fn, name));
   const out = blockOf(output as WasmArray<ElementType>, fn, "output");
   for (const [name, value] of inputs) {

@@ -22,4 +22,5 @@ pub mod rodrigues;
 pub mod rotation;
 pub mod scratch;
 pub mod status;
+pub mod transform_points;
 pub mod velocities;
