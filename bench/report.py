@@ -387,7 +387,8 @@ def targets(acc, speed_node, speed_native):
             ok = speedup >= (SPEEDUP_SMALL if small else SPEEDUP_LARGE)
             floor_note = ""
             if not small and not ok and n in native_by_n:
-                floor = number(native_by_n[n]["ops"][op["key"]]["ns"].get("memcpy (output size)"))
+                native_op = native_by_n[n]["ops"].get(op["key"])  # (not every op is measured natively)
+                floor = number(native_op["ns"].get("memcpy (output size)")) if native_op else None
                 if floor and b64 <= FLOOR_FACTOR * floor:
                     ok, floor_note = True, f" (within {b64 / floor:.2f}× of the memory floor)"
             met = met and ok

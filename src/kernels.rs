@@ -355,7 +355,7 @@ fn load_pair<T: Element, const N: usize>(source: &[[T; N]; 2]) -> [f64x2; N] {
 /// Two consecutive numbers as lanes (`f32` widened by one vector
 /// instruction in the SIMD build, not one number at a time).
 #[inline(always)]
-fn two_numbers<T: Element>(values: &[T]) -> f64x2 {
+pub(crate) fn two_numbers<T: Element>(values: &[T]) -> f64x2 {
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     if std::mem::size_of::<T>() == 4 {
         use core::arch::wasm32::{f64x2_promote_low_f32x4, v128, v128_load64_zero};
@@ -372,7 +372,7 @@ fn two_numbers<T: Element>(values: &[T]) -> f64x2 {
 
 /// Stores the two lanes of `v` as two consecutive numbers ([`two_numbers`] backwards).
 #[inline(always)]
-fn store_two_numbers<T: Element>(v: f64x2, target: &mut [T]) {
+pub(crate) fn store_two_numbers<T: Element>(v: f64x2, target: &mut [T]) {
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     if std::mem::size_of::<T>() == 4 {
         use core::arch::wasm32::{f32x4_demote_f64x2_zero, v128, v128_store64_lane};

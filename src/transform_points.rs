@@ -12,10 +12,18 @@
 //! Each element is checked after it is computed, without branches: any
 //! non-finite entry of the 3×4 part or of the point makes the result
 //! non-finite, so one test of the result and one of the last row find every
-//! bad element; only then does the cold [`diagnose`] say what is wrong.
+//! bad element; only then does the cold [`diagnose`] say what is wrong. The
+//! arithmetic runs in pairs of lanes (`f64x2`, one SIMD instruction each in
+//! the wasm build): a matrix's columns as `(m₀ⱼ, m₁ⱼ)`, `(m₂ⱼ, m₃ⱼ)`, loaded
+//! two numbers at a time (row-major input transposed by shuffles), so that
+//! one element takes 6 multiplications and 6 additions of pairs.
+
+use wide::f64x2;
 
 use crate::error::{finite, Error};
 use crate::format::{element_count, Element};
+use crate::kernels::{store_two_numbers, two_numbers};
+use crate::lanes::{lanes, Real, Shuffle};
 use crate::matrix::MatrixLayout;
 use crate::matrix4::{not_affine, read_matrix4};
 
@@ -156,48 +164,93 @@ fn dispatch<T: Element, const COLUMN_MAJOR: bool>(
     }
 }
 
-/// The index of `m[row][column]` among 16 numbers.
+/// The last row's exact value, as two pairs: `(m₃₀, m₃₁)` and `(m₃₂, m₃₃)`.
+const LAST_ROW: ([f64; 2], [f64; 2]) = ([0.0, 0.0], [0.0, 1.0]);
+
+/// Above this, an `f64` rounds to an infinite `f32` (2¹²⁸ − 2¹⁰³, halfway
+/// between `f32::MAX` and 2¹²⁸, rounds to even: up).
+const F32_LIMIT: f64 = 3.4028235677973366e38;
+
+/// The largest magnitude a result of `T` may have (exclusive).
 #[inline(always)]
-const fn at<const COLUMN_MAJOR: bool>(row: usize, column: usize) -> usize {
-    if COLUMN_MAJOR {
-        4 * column + row
+fn limit<T: Element>() -> f64 {
+    if std::mem::size_of::<T>() == 4 {
+        F32_LIMIT
     } else {
-        4 * row + column
+        f64::INFINITY
     }
 }
 
-/// `M[0..3][0..3]·p + M[0..3][3]`, in three.js's order of operations.
+/// A matrix as its columns, each as two pairs of lanes `(m₀ⱼ, m₁ⱼ)` and
+/// `(m₂ⱼ, m₃ⱼ)`: loaded two numbers at a time (vector loads), row-major
+/// numbers transposed by shuffles.
 #[inline(always)]
-fn affine<const COLUMN_MAJOR: bool>(m: &[f64; 16], p: [f64; 3]) -> [f64; 3] {
-    let row = |r: usize| {
-        m[at::<COLUMN_MAJOR>(r, 0)] * p[0]
-            + m[at::<COLUMN_MAJOR>(r, 1)] * p[1]
-            + m[at::<COLUMN_MAJOR>(r, 2)] * p[2]
-            + m[at::<COLUMN_MAJOR>(r, 3)]
-    };
-    [row(0), row(1), row(2)]
+fn columns<T: Element, const COLUMN_MAJOR: bool>(m: &[T; 16]) -> [(f64x2, f64x2); 4] {
+    let q = |k: usize| two_numbers(&m[2 * k..2 * k + 2]);
+    if COLUMN_MAJOR {
+        [(q(0), q(1)), (q(2), q(3)), (q(4), q(5)), (q(6), q(7))]
+    } else {
+        // Rows r as (m_r0, m_r1), (m_r2, m_r3).
+        let (r0a, r0b, r1a, r1b) = (q(0), q(1), q(2), q(3));
+        let (r2a, r2b, r3a, r3b) = (q(4), q(5), q(6), q(7));
+        let (low, high) = (Shuffle::Low, Shuffle::High);
+        [
+            (low.apply(r0a, r1a), low.apply(r2a, r3a)),
+            (high.apply(r0a, r1a), high.apply(r2a, r3a)),
+            (low.apply(r0b, r1b), low.apply(r2b, r3b)),
+            (high.apply(r0b, r1b), high.apply(r2b, r3b)),
+        ]
+    }
 }
 
-/// Whether the last row is exactly `(0, 0, 0, 1)` (NaN is not), without branches.
+/// `M·(x, y, z, 1)` as `((x', y'), (z', w'))`, in three.js's order of
+/// operations per row: `((m₀x + m₁y) + m₂z) + m₃`.
 #[inline(always)]
-fn affine_row<const COLUMN_MAJOR: bool>(m: &[f64; 16]) -> bool {
-    (m[at::<COLUMN_MAJOR>(3, 0)] == 0.0)
-        & (m[at::<COLUMN_MAJOR>(3, 1)] == 0.0)
-        & (m[at::<COLUMN_MAJOR>(3, 2)] == 0.0)
-        & (m[at::<COLUMN_MAJOR>(3, 3)] == 1.0)
+fn affine(c: &[(f64x2, f64x2); 4], p: [f64; 3]) -> (f64x2, f64x2) {
+    let (x, y, z) = (f64x2::splat(p[0]), f64x2::splat(p[1]), f64x2::splat(p[2]));
+    (
+        c[0].0 * x + c[1].0 * y + c[2].0 * z + c[3].0,
+        c[0].1 * x + c[1].1 * y + c[2].1 * z + c[3].1,
+    )
+}
+
+/// Per lane: the last row is exactly `(0, 0, 0, 1)` (NaN is not).
+#[inline(always)]
+fn affine_row(c: &[(f64x2, f64x2); 4]) -> f64x2 {
+    let high = Shuffle::High;
+    let (first, second) = (high.apply(c[0].1, c[1].1), high.apply(c[2].1, c[3].1));
+    first.eq(f64x2::new(LAST_ROW.0)) & second.eq(f64x2::new(LAST_ROW.1))
+}
+
+/// Per lane: `(x', y')` and `z'` below `limit` in magnitude (NaN is not).
+#[inline(always)]
+fn in_range(result: (f64x2, f64x2), limit: f64) -> f64x2 {
+    let bound = f64x2::splat(limit);
+    let z = Shuffle::Low.apply(result.1, result.1);
+    result.0.abs().lt(bound) & z.abs().lt(bound)
+}
+
+/// True when both lanes of `mask` are set.
+#[inline(always)]
+fn every_lane(mask: f64x2) -> bool {
+    mask.to_bitmask() == 0b11
+}
+
+/// Writes `(x', y')` and `z'` to `target` (rounded to `T`).
+#[inline(always)]
+fn store<T: Element>(target: &mut [T; 3], result: (f64x2, f64x2)) {
+    store_two_numbers(result.0, &mut target[..2]);
+    target[2] = T::from_f64(lanes(result.1)[0]);
 }
 
 #[inline(always)]
-fn widen<T: Element, const N: usize>(values: &[T; N]) -> [f64; N] {
-    values.map(|v| v.to_f64())
+fn point<T: Element>(p: &[T; 3]) -> [f64; 3] {
+    [p[0].to_f64(), p[1].to_f64(), p[2].to_f64()]
 }
 
-/// The result rounded to `T`, and whether all of it is finite.
 #[inline(always)]
-fn narrow<T: Element>(values: [f64; 3]) -> ([T; 3], bool) {
-    let out = values.map(T::from_f64);
-    let finite = out[0].is_finite() & out[1].is_finite() & out[2].is_finite();
-    (out, finite)
+fn matrix<T: Element>(m: &[T; 16]) -> [f64; 16] {
+    std::array::from_fn(|k| m[k].to_f64())
 }
 
 /// The element-wise loop: `matrices[i]` on `points[i]` (of equal counts).
@@ -207,14 +260,15 @@ fn each<T: Element, const COLUMN_MAJOR: bool>(
     points: &[[T; 3]],
     output: &mut [[T; 3]],
 ) -> Result<(), Error> {
+    let bound = limit::<T>();
     let elements = matrices.iter().zip(points).zip(output.iter_mut());
     for (i, ((m, p), target)) in elements.enumerate() {
-        let (m, p) = (widen(m), widen(p));
-        let (out, finite) = narrow::<T>(affine::<COLUMN_MAJOR>(&m, p));
-        if !(finite & affine_row::<COLUMN_MAJOR>(&m)) {
-            return Err(diagnose::<T>(&m, p, COLUMN_MAJOR).at_index(i));
+        let c = columns::<T, COLUMN_MAJOR>(m);
+        let result = affine(&c, point(p));
+        if !every_lane(affine_row(&c) & in_range(result, bound)) {
+            return Err(diagnose::<T>(&matrix(m), point(p), COLUMN_MAJOR).at_index(i));
         }
-        *target = out;
+        store(target, result);
     }
     Ok(())
 }
@@ -223,21 +277,21 @@ fn each<T: Element, const COLUMN_MAJOR: bool>(
 /// 0's), then only the results are.
 #[inline(never)]
 fn one_matrix<T: Element, const COLUMN_MAJOR: bool>(
-    matrix: &[T; 16],
+    m: &[T; 16],
     points: &[[T; 3]],
     output: &mut [[T; 3]],
 ) -> Result<(), Error> {
-    let m = widen(matrix);
-    if !(affine_row::<COLUMN_MAJOR>(&m) && m.iter().all(|v| v.is_finite())) {
-        return Err(diagnose::<T>(&m, [0.0; 3], COLUMN_MAJOR).at_index(0));
+    let bound = limit::<T>();
+    let c = columns::<T, COLUMN_MAJOR>(m);
+    if !(every_lane(affine_row(&c)) && matrix(m).iter().all(|v| v.is_finite())) {
+        return Err(diagnose::<T>(&matrix(m), [0.0; 3], COLUMN_MAJOR).at_index(0));
     }
     for (i, (p, target)) in points.iter().zip(output.iter_mut()).enumerate() {
-        let p = widen(p);
-        let (out, finite) = narrow::<T>(affine::<COLUMN_MAJOR>(&m, p));
-        if !finite {
-            return Err(diagnose::<T>(&m, p, COLUMN_MAJOR).at_index(i));
+        let result = affine(&c, point(p));
+        if !every_lane(in_range(result, bound)) {
+            return Err(diagnose::<T>(&matrix(m), point(p), COLUMN_MAJOR).at_index(i));
         }
-        *target = out;
+        store(target, result);
     }
     Ok(())
 }

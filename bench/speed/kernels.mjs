@@ -8,10 +8,10 @@
 //   process reports its fastest rep instead of the median, for a busy machine)
 import { spawnSync } from "node:child_process";
 import { makeData } from "./node.mjs";
-import { plainQuaternionsToMatrices, plainMatricesToQuaternions, plainCompose, plainRotate } from "./plain.mjs";
+import { plainQuaternionsToMatrices, plainMatricesToQuaternions, plainCompose, plainRotate, plainTransformPoints } from "./plain.mjs";
 import { time } from "./timing.mjs";
 
-const OPS = { q2m: 9, m2q: 4, qmul: 4, rotate: 3 };
+const OPS = { q2m: 9, m2q: 4, qmul: 4, rotate: 3, tpoints: 3 };
 
 async function child(kind, n) {
   const d = makeData(n);
@@ -26,18 +26,20 @@ async function child(kind, n) {
       m2q: () => plainMatricesToQuaternions(a.m, out.m2q, n),
       qmul: () => plainCompose(a.q, a.q2, out.qmul, n),
       rotate: () => plainRotate(a.q, a.v, out.rotate, n),
+      tpoints: () => plainTransformPoints(a.m4, a.v, out.tpoints, n),
     };
   } else {
     const L = await import(new URL(process.argv[5], `file://${process.cwd()}/`).href);
     const type = precision === "f64" ? "float64" : "float32";
     const put = (x) => L.WasmArray.from(x);
-    const q = put(a.q), q2 = put(a.q2), m = put(a.m), v = put(a.v);
+    const q = put(a.q), q2 = put(a.q2), m = put(a.m), v = put(a.v), m4 = put(a.m4);
     const out = Object.fromEntries(Object.entries(OPS).map(([k, s]) => [k, new L.WasmArray(s * n, type)]));
     runs = {
       q2m: () => L.convertInto(q, "quaternion", out.q2m, "matrix"),
       m2q: () => L.convertInto(m, "matrix", out.m2q, "quaternion"),
       qmul: () => L.composeQuaternionsInto(q, q2, out.qmul),
       rotate: () => L.rotateVectorsInto(q, v, out.rotate),
+      tpoints: () => L.transformPointsInto(m4, v, out.tpoints, { layout: "column-major" }),
     };
   }
   const result = {};

@@ -5,7 +5,8 @@
 // here asserts a time.
 //
 //   node bench/speed/node.mjs OUT.json [--reps-small 11] [--reps-large 7] [--sizes 10000,1000000]
-//   (--group peer or --group rotations measures one side only)
+//   (--group peer or --group rotations measures one side only; --ops tpoints,rotate
+//   measures those operations only)
 //
 // Adding a column is one adapter: a function (op, data) -> a closure that
 // processes all N elements of `data` once (or null: "n/a"), pushed onto COLUMNS.
@@ -19,7 +20,7 @@ import { readFileSync, rmSync, writeFileSync } from "node:fs";
 import { loadavg, tmpdir } from "node:os";
 import { join } from "node:path";
 import * as THREE from "three";
-import { glMatrix, mat3, quat, vec3 } from "gl-matrix";
+import { glMatrix, mat3, mat4, quat, vec3 } from "gl-matrix";
 import { splitmix } from "./random.mjs";
 import * as plain64 from "./plain.mjs?f64";
 import * as plain32 from "./plain.mjs?f32";
@@ -40,6 +41,7 @@ export const OPS = [
   { key: "slerp", in: 8, label: "slerp", out: 4 },
   { key: "e2q", in: 3, label: "Euler ZYX → quaternion", out: 4 },
   { key: "q2e", in: 4, label: "quaternion → Euler ZYX", out: 3 },
+  { key: "tpoints", in: 19, label: "transform a point (4×4)", out: 3 },
 ];
 const T = plain64.T; // slerp parameter
 
@@ -80,7 +82,18 @@ export function makeData(n) {
     eDeg[3 * i + 1] = (e[3 * i + 1] * 180) / Math.PI;
     eDeg[3 * i + 2] = (e[3 * i] * 180) / Math.PI;
   }
-  const f64 = { q, q2, m, mc, v, e };
+  // Affine 4×4 transforms T·R·S, column-major (three.js Matrix4.elements, gl-matrix
+  // mat4): the rotations of q, scales in [0.5, 2], translations in [-10, 10]; from a
+  // stream of their own, so the other data stay as they were.
+  const rnd4 = splitmix(0x5eed0015);
+  const m4 = new Float64Array(16 * n);
+  for (let i = 0; i < n; i++) {
+    const s = [0.5 + 1.5 * rnd4(), 0.5 + 1.5 * rnd4(), 0.5 + 1.5 * rnd4()];
+    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) m4[16 * i + 4 * c + r] = m[9 * i + 3 * r + c] * s[c];
+    for (let r = 0; r < 3; r++) m4[16 * i + 12 + r] = 20 * rnd4() - 10;
+    m4[16 * i + 15] = 1;
+  }
+  const f64 = { q, q2, m, mc, v, e, m4 };
   const f32 = Object.fromEntries(Object.entries(f64).map(([k, a]) => [k, Float32Array.from(a)]));
   const out = { 3: new Float64Array(3 * n), 4: new Float64Array(4 * n), 9: new Float64Array(9 * n) };
   const out32 = { 3: new Float32Array(3 * n), 4: new Float32Array(4 * n), 9: new Float32Array(9 * n) };
@@ -97,7 +110,7 @@ let sink; // keeps results alive, so no call can be optimised away
 // result; with `out` (preallocated here, once) it allocates nothing.
 const batch = (precision, withOut) => (op, d) => {
   const a = d[precision];
-  const { convert, composeQuaternions, rotateVectors, slerpQuaternions } = rotations;
+  const { convert, composeQuaternions, rotateVectors, slerpQuaternions, transformPoints } = rotations;
   const into = withOut ? { out: (precision === "f64" ? d.out : d.out32)[OPS.find((o) => o.key === op).out] } : undefined;
   switch (op) {
     case "q2m": return () => (sink = convert(a.q, "quaternion", "matrix", into));
@@ -107,6 +120,7 @@ const batch = (precision, withOut) => (op, d) => {
     case "slerp": return () => (sink = slerpQuaternions(a.q, a.q2, T, into));
     case "e2q": return () => (sink = convert(a.e, "euler-ZYX", "quaternion", into));
     case "q2e": return () => (sink = convert(a.q, "quaternion", "euler-ZYX", into));
+    case "tpoints": return () => (sink = transformPoints(a.m4, a.v, { layout: "column-major", ...into }));
   }
   return null;
 };
@@ -114,12 +128,12 @@ const batch = (precision, withOut) => (op, d) => {
 // This package's zero-copy API: inputs and outputs live in wasm memory
 // (WasmArray), filled once here; the timed closure only runs the kernel.
 const wasmArrays = (precision) => (op, d) => {
-  const { WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto } = rotations;
+  const { WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, transformPointsInto } = rotations;
   const type = precision === "f64" ? "float64" : "float32";
   const a = d[precision];
   const put = (values) => WasmArray.from(values);
   const out = new WasmArray(d.n * OPS.find((o) => o.key === op).out, type);
-  const q = put(a.q), q2 = put(a.q2), m = put(a.m), v = put(a.v), e = put(a.e);
+  const q = put(a.q), q2 = put(a.q2), m = put(a.m), v = put(a.v), e = put(a.e), m4 = put(a.m4);
   const run = {
     q2m: () => convertInto(q, "quaternion", out, "matrix"),
     m2q: () => convertInto(m, "matrix", out, "quaternion"),
@@ -128,6 +142,7 @@ const wasmArrays = (precision) => (op, d) => {
     slerp: () => slerpQuaternionsInto(q, q2, T, out),
     e2q: () => convertInto(e, "euler-ZYX", out, "quaternion"),
     q2e: () => convertInto(q, "quaternion", out, "euler-ZYX"),
+    tpoints: () => transformPointsInto(m4, v, out, { layout: "column-major" }),
   }[op];
   return () => { run(); return (sink = out.array); };
 };
@@ -181,7 +196,7 @@ function objectApi(op, d) {
 const plainLoops = { f64: plain64, f32: plain32 };
 const plainJs = (precision) => (op, d) => {
   const p = plainLoops[precision];
-  const { q, q2, m, v, e } = d[precision];
+  const { q, q2, m, v, e, m4 } = d[precision];
   const out = precision === "f64" ? d.out : d.out32;
   const n = d.n;
   switch (op) {
@@ -192,6 +207,7 @@ const plainJs = (precision) => (op, d) => {
     case "slerp": { const o = out[4]; return () => p.plainSlerp(q, q2, o, n); }
     case "e2q": { const o = out[4]; return () => p.plainEulerToQuaternions(e, o, n); }
     case "q2e": { const o = out[3]; return () => p.plainQuaternionsToEuler(q, o, n); }
+    case "tpoints": { const o = out[3]; return () => p.plainTransformPoints(m4, v, o, n); }
   }
   return null;
 };
@@ -200,7 +216,7 @@ const plainJs = (precision) => (op, d) => {
 // library call, the result copied out. It has no quaternion -> Euler. Top-level
 // loops of their arrays, like the plain JS ones.
 const gl = {
-  qa: quat.create(), qb: quat.create(), qo: quat.create(), m3: mat3.create(),
+  qa: quat.create(), qb: quat.create(), qo: quat.create(), m3: mat3.create(), m4: mat4.create(),
   va: vec3.create(), vo: vec3.create(),
 };
 function glLoad4(dst, src, j) { dst[0] = src[j]; dst[1] = src[j + 1]; dst[2] = src[j + 2]; dst[3] = src[j + 3]; }
@@ -241,8 +257,17 @@ function glEulerToQuaternions(deg, o, n) {
   for (let i = 0; i < n; i++) { quat.fromEuler(qo, deg[3 * i], deg[3 * i + 1], deg[3 * i + 2], "zyx"); glStore(o, qo, 4 * i, 4); }
   return o;
 }
+function glTransformPoints(m4, v, o, n) {
+  const { m4: m, va, vo } = gl;
+  for (let i = 0; i < n; i++) {
+    for (let c = 0; c < 16; c++) m[c] = m4[16 * i + c];
+    va[0] = v[3 * i]; va[1] = v[3 * i + 1]; va[2] = v[3 * i + 2];
+    vec3.transformMat4(vo, va, m); glStore(o, vo, 3 * i, 3);
+  }
+  return o;
+}
 function glMatrixColumn(op, d) {
-  const { q, q2, mc, v } = d.f64;
+  const { q, q2, mc, v, m4 } = d.f64;
   const n = d.n;
   switch (op) {
     case "q2m": { const o = d.out[9]; return () => glQuaternionsToMatrices(q, o, n); }
@@ -251,6 +276,7 @@ function glMatrixColumn(op, d) {
     case "rotate": { const o = d.out[3]; return () => glRotate(q, v, o, n); }
     case "slerp": { const o = d.out[4]; return () => glSlerp(q, q2, o, n); }
     case "e2q": { const o = d.out[4], deg = d.eDeg; return () => glEulerToQuaternions(deg, o, n); }
+    case "tpoints": { const o = d.out[3]; return () => glTransformPoints(m4, v, o, n); }
   }
   return null;
 }
@@ -302,8 +328,13 @@ function threeQuaternionsToEuler(q, o, n) {
   }
   return o;
 }
+function threeTransformPoints(m4, v, o, n) {
+  const { m4: m, va } = three;
+  for (let i = 0; i < n; i++) va.fromArray(v, 3 * i).applyMatrix4(m.fromArray(m4, 16 * i)).toArray(o, 3 * i);
+  return o;
+}
 function threeColumn(op, d) {
-  const { q, q2, mc, v, e } = d.f64;
+  const { q, q2, mc, v, e, m4 } = d.f64;
   const n = d.n;
   switch (op) {
     case "q2m": { const o = d.out[9]; return () => threeQuaternionsToMatrices(q, o, n); }
@@ -313,6 +344,7 @@ function threeColumn(op, d) {
     case "slerp": { const o = d.out[4]; return () => threeSlerp(q, q2, o, n); }
     case "e2q": { const o = d.out[4]; return () => threeEulerToQuaternions(e, o, n); }
     case "q2e": { const o = d.out[3]; return () => threeQuaternionsToEuler(q, o, n); }
+    case "tpoints": { const o = d.out[3]; return () => threeTransformPoints(m4, v, o, n); }
   }
   return null;
 }
@@ -368,7 +400,7 @@ function deviation(op, ref, out, layout) {
         const kk = layout === "column-major" ? 3 * (k % 3) + Math.floor(k / 3) : k;
         d = Math.max(d, Math.abs(ref[9 * i + k] - out[9 * i + kk]));
       }
-    } else if (op === "rotate" || op === "q2e") {
+    } else if (op === "rotate" || op === "q2e" || op === "tpoints") {
       for (let k = 0; k < 3; k++) {
         const x = Math.abs(ref[3 * i + k] - out[3 * i + k]);
         d = Math.max(d, op === "q2e" ? Math.min(x, Math.abs(2 * Math.PI - x)) : x);
@@ -492,6 +524,11 @@ async function main() {
   const repsLarge = Number(opt("--reps-large", "7"));
   const sizes = opt("--sizes", "10000,1000000").split(",").map(Number);
   const group = opt("--group", "all"); // all, rotations or peer
+  const only = opt("--ops", null); // e.g. tpoints,rotate: measure these ops only
+  if (only) {
+    const keep = new Set(only.split(","));
+    for (let k = OPS.length - 1; k >= 0; k--) if (!keep.has(OPS[k].key)) OPS.splice(k, 1);
+  }
   const log = (s) => console.error(s);
   const measureAll = (columns) =>
     sizes.map((n) => measure(n, n <= 100000 ? repsSmall : repsLarge, log, columns));

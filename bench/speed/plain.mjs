@@ -117,3 +117,13 @@ export function plainQuaternionsToEuler(q, o, n) {
   }
   return o;
 }
+export function plainTransformPoints(m4, v, o, n) {
+  // Column-major affine 4×4 (three.js Matrix4.elements): p' = M[0..3][0..3]·p + M[0..3][3].
+  for (let i = 0; i < n; i++) {
+    const j = 16 * i, x = v[3 * i], y = v[3 * i + 1], z = v[3 * i + 2];
+    o[3 * i] = m4[j] * x + m4[j + 4] * y + m4[j + 8] * z + m4[j + 12];
+    o[3 * i + 1] = m4[j + 1] * x + m4[j + 5] * y + m4[j + 9] * z + m4[j + 13];
+    o[3 * i + 2] = m4[j + 2] * x + m4[j + 6] * y + m4[j + 10] * z + m4[j + 14];
+  }
+  return o;
+}
