@@ -830,6 +830,16 @@ export class Values {
       const n = context.count ?? (context.count = rng.pick([0, 1, 2, 5]));
       return make(Array.from({ length: n }, () => element(rng, format)).flat(), `${n} plausible ${format}`);
     }
+    if (/matrices4/.test(name)) {
+      // transformPoints: as many 4×4 transforms as points (or one for all), with a translation.
+      const n = rng.chance(0.3) ? 1 : (context.pairs ??= context.count ?? (context.count = rng.pick([1, 2, 3, 8])));
+      const one = () => {
+        const m = element(rng, "matrix4");
+        for (const k of [3, 7, 11]) m[k] = (rng.float() - 0.5) * rng.pick([1, 100, 1e6]);
+        return m;
+      };
+      return make(Array.from({ length: n }, one).flat(), `${n} 4×4 transforms (row-major)`);
+    }
     if (/matrix|matrices/.test(name)) return make(matrixOf(unitQuaternion(rng)).flat(), "9 matrix numbers");
     if (/quaternion/.test(name)) return make(unitQuaternion(rng), "4 quaternion numbers");
     return this.typed(0, Type === Array ? Float64Array : Type);

@@ -105,7 +105,8 @@ test(`${COUNT} Rotations made and used without any free()`, async () => {
 
 test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe sampling, refused input)`, async () => {
   const { convert, composeQuaternions, rotateVectors, slerpQuaternions, continuousQuaternions, unwrapEulerAngles, randomQuaternions, alignVectors, angularVelocities,
-    WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, Slerp, RotationSpline, Rotation } = mod;
+    WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, Slerp, RotationSpline, Rotation,
+    transformPoints, transformPointsInto } = mod;
   const q64 = new Float64Array([0, 0, 0, 1, 0, Math.SQRT1_2, 0, Math.SQRT1_2, 0.5, 0.5, 0.5, 0.5]);
   const q32 = Float32Array.from(q64);
   const v64 = new Float64Array([1, 2, 3, -1, 0, 4, 0, 0, 1]);
@@ -122,6 +123,10 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
   const quaternions = new WasmArray(12);
   const vectors = WasmArray.from(v64);
   const rotated = new WasmArray(9); // 3 quaternions × 3 vectors
+  // Three 4×4 transforms (row-major: a translation, a scale, a rotation about z) for the points v64.
+  const m4 = new Float64Array([1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1, 2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 0, 0, 0, 1,
+    0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  const m4Wasm = WasmArray.from(m4), moved = new WasmArray(9);
   let refused = 0, checksum = 0;
   const refuse = (f) => { try { f(); } catch (e) { if (e instanceof TypeError || e instanceof RangeError) refused++; else throw e; } };
   const steps = {
@@ -141,6 +146,8 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
     composeQuaternionsInto: () => { composeQuaternionsInto(input, input, quaternions); checksum += quaternions.array[3]; },
     rotateVectorsInto: () => { rotateVectorsInto(input, vectors, rotated); checksum += rotated.array[1]; },
     slerpQuaternionsInto: (i) => { slerpQuaternionsInto(input, input, (i % 10) / 10, quaternions); checksum += quaternions.array[0]; },
+    transformPoints: (i) => { checksum += transformPoints(m4, v64)[i % 9] + transformPoints(Float32Array.from(m4.subarray(0, 16)), Float32Array.from(v64), { layout: "row-major" })[0]; },
+    transformPointsInto: () => { transformPointsInto(m4Wasm, vectors, moved); checksum += moved.array[2]; },
     "WasmArray, freed": () => {
       const a = WasmArray.from(q64), m = new WasmArray(9 * 3);
       convertInto(a, "quaternion", m, "matrix");
@@ -154,6 +161,7 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
     "refused: unknown format": (i) => refuse(() => convert(q64, "quaternion", i % 2 ? "matrx" : "euler-ZZY")),
     "refused: freed WasmArray": () => { const w = new WasmArray(4); w.free(); refuse(() => convertInto(w, "quaternion", output, "matrix")); },
     "refused: same output as input": () => refuse(() => convertInto(input, "quaternion", input, "matrix")),
+    "refused: a projection as a 4×4 transform": () => refuse(() => transformPoints(m4.subarray(0, 16), v64, { layout: "column-major" })),
     "refused: angular velocities of times not increasing": () => refuse(() => angularVelocities(q64, [0, 1, 1])),
     "refused: keyframe outside the times": () => refuse(() => new Slerp([1, 0], q64.subarray(0, 8))),
   };
@@ -167,7 +175,7 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
   console.log(`soak: batch: ${list.length} kinds of call; ${refused} refused calls among them (each a TypeError or RangeError)`);
   assert.ok(Number.isFinite(checksum));
   assert.ok(refused >= (COUNT / list.length) * 7 - 7, `the error paths ran (${refused} refused)`);
-  for (const w of [input, input32, output, quaternions, vectors, rotated, slerp, spline]) w.free();
+  for (const w of [input, input32, output, quaternions, vectors, rotated, m4Wasm, moved, slerp, spline]) w.free();
 });
 
 for (const [name, make, count] of [

@@ -5,6 +5,7 @@
 // part of its message; tsc must report nothing else. Never run.
 import { Rotation, WasmArray, angularVelocities, convert, convertInto, composeQuaternions, composeQuaternionsInto, rotateVectors, slerpQuaternions, type Vec3 } from "rotations";
 import { Rotation as InlineRotation } from "rotations/inline";
+import { transformPoints, transformPointsInto } from "rotations";
 
 const q64 = new Float64Array([0, 0, 0, 1]);
 const q32 = new Float32Array([0, 0, 0, 1]);
@@ -80,3 +81,11 @@ r.reduce(r); // error TS2345: Argument of type 'Rotation' is not assignable to p
 const angle: string = r.swingTwist([0, 0, 1]).twistAngle; // error TS2322: Type 'number' is not assignable to type 'string'
 
 export { group, angle };
+
+// transformPoints (issue 15): one element type, literal layouts, checked options.
+transformPoints(q64, q32); // error TS2345: Argument of type 'Float32Array<ArrayBuffer>' is not assignable to parameter of type 'Float64Array<ArrayBuffer>'
+transformPoints(q64, q64, { layout: "col-major" }); // error TS2820: Type '"col-major"' is not assignable to type 'MatrixLayout | undefined'. Did you mean '"column-major"'?
+const moved: Float32Array = transformPoints(q64, q64); // error TS2322: Type 'Float64Array<ArrayBuffer>' is not assignable to type 'Float32Array<ArrayBufferLike>'
+transformPoints(q64, q64, { out: new Float32Array(3) }); // error TS2322: Type 'Float32Array<ArrayBuffer>' is not assignable to type 'Float64Array<ArrayBufferLike>'
+transformPointsInto(WasmArray.from(q64), WasmArray.from(q64), new WasmArray(3, "float32")); // error TS2345: Argument of type 'WasmArray<"float32">' is not assignable to parameter of type 'WasmArray<"float64">'
+transformPointsInto(WasmArray.from(q64), WasmArray.from(q64), new WasmArray(3), { out: q64 }); // error TS2353: 'out' does not exist in type 'TransformPointsLayout'

@@ -36,6 +36,7 @@ import init, {
 } from "rotations";
 import { Rotation as InlineRotation, convert as inlineConvert } from "rotations/inline";
 import type { BodyAxis, GroupAxis, LookAtOptions, RotationGroupName } from "rotations";
+import { transformPoints, transformPointsInto, type TransformPointsLayout, type TransformPointsOptions } from "rotations";
 
 export async function main(): Promise<number> {
   await init();
@@ -179,4 +180,19 @@ export function geometry(): number {
   const d6 = Rotation.rotationGroup(name, groupAxis);
   const reduced: Rotation = r.reduce(cube).reduce(undefined, d6).reduce(cube, new Float64Array([0, 0, 0, 1]));
   return twistAngle + parts.w + camera.w + gltf.w + cube.length + reduced.w;
+}
+
+// Issue 15: points moved by 4×4 transforms (three.js Matrix4.elements are column-major).
+export function points(): number {
+  const elements = new Float32Array(16);
+  const moved32: Float32Array = transformPoints(elements, new Float32Array(6), { layout: "column-major" });
+  const moved64: Float64Array = transformPoints(new Float64Array(16), new Float64Array(3), { out: new Float64Array(3) });
+  const options: TransformPointsOptions<Float64Array> = { layout: "row-major", out: new Float64Array(3) };
+  const inPlace = new Float64Array(3);
+  const same: Float64Array = transformPoints(new Float64Array(16), inPlace, { ...options, out: inPlace });
+  const layout: TransformPointsLayout = { layout: "column-major" };
+  const output = new WasmArray(3, "float32");
+  transformPointsInto(WasmArray.from(elements), WasmArray.from(new Float32Array(3)), output, layout);
+  transformPointsInto(new WasmArray(16), new WasmArray(3), new WasmArray(3));
+  return moved32[0]! + moved64[0]! + same[0]! + output.array[0]!;
 }
