@@ -1,4 +1,5 @@
-//! The batch kernels (`rotations::batch::*`, `rotations::sequence::*`) fed
+//! The batch kernels (`rotations::batch::*`, `rotations::sequence::*`,
+//! `transform_points` included) fed
 //! the fuzzer's bytes reinterpreted as `f64` or `f32`, against the scalar API
 //! element by element: the same success or failure (and the index of the
 //! first bad element), the same rotations, the output conventions, and no
@@ -233,7 +234,7 @@ pub fn run<T: Number>(data: &[u8]) {
     };
     let (a, b) = values.split_at(cut);
 
-    match op % 7 {
+    match op % 8 {
         0 => convert::<T>(&values, from, to, &options, None),
         1 => convert::<T>(&values, from, to, &options, Some(split as usize % 5)),
         2 => pairwise::<T>(
@@ -260,7 +261,23 @@ pub fn run<T: Number>(data: &[u8]) {
             |a, b| batch::slerp_quaternions(a, b, t),
         ),
         5 => continuous(&widen(&values)),
-        _ => unwrap(&widen(&values), options.unit),
+        6 => unwrap(&widen(&values), options.unit),
+        _ => {
+            let layout = if (op / 8) % 2 == 0 {
+                MatrixLayout::RowMajor
+            } else {
+                MatrixLayout::ColumnMajor
+            };
+            let mut matrices = a.to_vec();
+            if op >= 128 {
+                for chunk in matrices.chunks_exact_mut(16) {
+                    for (k, v) in last_row(layout).into_iter().zip([0.0, 0.0, 0.0, 1.0]) {
+                        chunk[k] = T::from_f64(v);
+                    }
+                }
+            }
+            transform_points::<T>(&matrices, b, layout)
+        }
     }
 }
 
@@ -556,6 +573,90 @@ fn unwrap(values: &[f64], unit: AngleUnit) {
                 values.len() % 3 != 0 || !all_finite(values),
                 "refused {values:?}: {e}"
             );
+        }
+    }
+}
+
+/// What one element of `transform_points` must give: its result in `f64`
+/// (three.js's order of operations), or the code of its error.
+fn transformed_point(m: &[f64], p: &[f64], layout: MatrixLayout, max: f64) -> Result<[f64; 3], &'static str> {
+    let at = |r: usize, c: usize| match layout {
+        MatrixLayout::RowMajor => m[4 * r + c],
+        MatrixLayout::ColumnMajor => m[4 * c + r],
+    };
+    if !all_finite(m) {
+        return Err("non-finite");
+    }
+    if [at(3, 0), at(3, 1), at(3, 2), at(3, 3)] != [0.0, 0.0, 0.0, 1.0] {
+        return Err("not-affine");
+    }
+    if !all_finite(p) {
+        return Err("non-finite");
+    }
+    let out: [f64; 3] =
+        std::array::from_fn(|r| at(r, 0) * p[0] + at(r, 1) * p[1] + at(r, 2) * p[2] + at(r, 3));
+    // (Rounded to T: beyond T's range is an overflow.)
+    if out.iter().any(|v| !(v.abs() <= max) || !v.is_finite()) {
+        return Err("overflow");
+    }
+    Ok(out)
+}
+
+/// `transform_points` against the element-wise formula: the same results
+/// to the bit (rounded once to T), the first bad element's error.
+fn transform_points<T: Number>(m: &[T], p: &[T], layout: MatrixLayout) {
+    let what = format!("transform_points ({layout:?})");
+    let result = batch::transform_points(m, p, layout);
+    if m.len() % 16 != 0 || p.len() % 3 != 0 {
+        let e = result.expect_err(&what);
+        check_error(&e);
+        assert_eq!(e.code(), "wrong-length", "{what}: {e}");
+        return;
+    }
+    let (wm, wp) = (widen(m), widen(p));
+    let (nm, np) = (m.len() / 16, p.len() / 3);
+    let Some(n) = paired(nm, np) else {
+        let e = result.expect_err(&what);
+        assert_eq!(e.code(), "length-mismatch", "{what}: {e}");
+        return;
+    };
+    let pick = |values: &'_ [f64], count: usize, stride: usize, i: usize| {
+        let k = if count == 1 { 0 } else { i };
+        values[k * stride..(k + 1) * stride].to_vec()
+    };
+    // One matrix for all: its own error is element 0's, points or not.
+    let single_matrix_error = if nm == 1 && np != 1 {
+        transformed_point(&wm, &[0.0; 3], layout, f64::MAX).err().filter(|c| *c != "overflow")
+    } else {
+        None
+    };
+    let scalar: Vec<Result<[f64; 3], &'static str>> = (0..n)
+        .map(|i| {
+            let r = transformed_point(&pick(&wm, nm, 16, i), &pick(&wp, np, 3, i), layout, f64::MAX)?;
+            if r.iter().any(|v| !T::from_f64(*v).is_finite()) {
+                return Err("overflow");
+            }
+            Ok(r)
+        })
+        .collect();
+    let first = match single_matrix_error {
+        Some(code) => Some((0, code)),
+        None => scalar.iter().enumerate().find_map(|(i, r)| r.err().map(|c| (i, c))),
+    };
+    match result {
+        Ok(out) => {
+            assert!(first.is_none(), "{what}: accepted a bad element {first:?}");
+            assert_eq!(out.len(), 3 * n, "{what}: output length");
+            for (i, (chunk, truth)) in out.chunks(3).zip(&scalar).enumerate() {
+                let truth = truth.unwrap().map(T::from_f64);
+                assert_eq!(chunk, &truth[..], "{what}, element {i}: not the formula's result");
+            }
+        }
+        Err(e) => {
+            check_error(&e);
+            let (index, code) = first.unwrap_or_else(|| panic!("{what}: refused valid input: {e}"));
+            assert_eq!(e.index(), Some(index), "{what}: {e} names the wrong element (first bad: {index}, {code})");
+            assert_eq!(e.code(), code, "{what}: {e}");
         }
     }
 }
