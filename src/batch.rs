@@ -273,6 +273,10 @@ fn convert_loop(
     rounding: f64,
     output: &mut [f64],
 ) -> Result<(), Error> {
+    if from.is_transform() && to.is_transform() {
+        // Rotation and translation: the translation is kept.
+        return crate::transform_formats::convert_transforms(input, from, to, options, output);
+    }
     if to.write_can_fail() {
         return convert_loop_fallible(input, from, to, options, rounding, output);
     }

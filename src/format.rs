@@ -7,6 +7,7 @@ use crate::angle::AngleUnit;
 use crate::error::Error;
 use crate::euler::EulerSequence;
 use crate::matrix::{MatrixLayout, MatrixOptions};
+use crate::rigid::RigidTransform;
 use crate::rotation::{QuaternionOrder, Rotation};
 
 /// The layout of one rotation in a flat array.
@@ -29,18 +30,39 @@ pub enum Format {
     Rodrigues,
     /// 16 numbers, `"matrix4"` (row-major) or `"matrix4-column-major"`
     /// (three.js `Matrix4.elements`, gl-matrix `mat4`): an affine 4×4
-    /// transform `T·R·S`; read with the translation ignored and the scale
-    /// removed (see [`Rotation::from_matrix4`]), written with translation 0
-    /// and last row (0, 0, 0, 1).
+    /// transform `T·R·S`, read with the scale removed (see
+    /// [`Rotation::from_matrix4`]) and written as `[[R, t], [0, 1]]`. A
+    /// transform format: to another transform format (`"matrix4"` itself
+    /// included) the translation is kept; to a rotation format it is
+    /// dropped; from a rotation format it is 0.
     Matrix4(MatrixLayout),
+    /// 8 numbers, `"dual-quaternion"` (the real part x,y,z,w, then the dual
+    /// part x,y,z,w: gl-matrix `quat2`) or `"dual-quaternion-wxyz"` (each
+    /// part w,x,y,z): a unit dual quaternion, read as
+    /// [`RigidTransform::from_dual_quaternion`] (normalised; a zero real part
+    /// is an error) and written canonical (real part `w ≥ 0`). A transform
+    /// format, as [`Format::Matrix4`].
+    DualQuaternion(QuaternionOrder),
+    /// 6 numbers, `"exp-coords"`: the rotation vector, then the translation
+    /// part of the twist (scipy's `as_exp_coords`), always in radians; see
+    /// [`RigidTransform::from_exp_coords`]. A transform format, as
+    /// [`Format::Matrix4`].
+    ExpCoords,
+    /// 7 numbers, `"translation-quaternion"`: the translation x, y, z, then
+    /// the x,y,z,w quaternion (a ROS pose: position, then orientation). A
+    /// transform format, as [`Format::Matrix4`].
+    TranslationQuaternion,
 }
 
 impl Format {
     /// Parses a format name: `"quaternion"` (also `"quaternion-xyzw"`),
     /// `"quaternion-wxyz"`, `"matrix"` (also `"matrix-row-major"`),
     /// `"matrix-column-major"`, `"rotation-vector"`, `"axis-angle"`,
-    /// `"modified-rodrigues"`, `"rodrigues"`, or `"euler-"` followed by any
-    /// of the 24 sequences.
+    /// `"modified-rodrigues"`, `"rodrigues"`, `"euler-"` followed by any
+    /// of the 24 sequences, or a transform format: `"matrix4"` (also
+    /// `"matrix4-row-major"`), `"matrix4-column-major"`, `"dual-quaternion"`
+    /// (also `"dual-quaternion-xyzw"`), `"dual-quaternion-wxyz"`,
+    /// `"exp-coords"`, `"translation-quaternion"`.
     ///
     /// ```
     /// use rotations::batch::Format;
@@ -60,6 +82,12 @@ impl Format {
             "rodrigues" => Format::Rodrigues,
             "matrix4" | "matrix4-row-major" => Format::Matrix4(MatrixLayout::RowMajor),
             "matrix4-column-major" => Format::Matrix4(MatrixLayout::ColumnMajor),
+            "dual-quaternion" | "dual-quaternion-xyzw" => {
+                Format::DualQuaternion(QuaternionOrder::Xyzw)
+            }
+            "dual-quaternion-wxyz" => Format::DualQuaternion(QuaternionOrder::Wxyz),
+            "exp-coords" => Format::ExpCoords,
+            "translation-quaternion" => Format::TranslationQuaternion,
             _ => match name.strip_prefix("euler-") {
                 Some(sequence) => Format::Euler(EulerSequence::parse(sequence)?),
                 None => {
@@ -85,6 +113,10 @@ impl Format {
             Format::Rodrigues => "rodrigues".to_owned(),
             Format::Matrix4(MatrixLayout::RowMajor) => "matrix4".to_owned(),
             Format::Matrix4(MatrixLayout::ColumnMajor) => "matrix4-column-major".to_owned(),
+            Format::DualQuaternion(QuaternionOrder::Xyzw) => "dual-quaternion".to_owned(),
+            Format::DualQuaternion(QuaternionOrder::Wxyz) => "dual-quaternion-wxyz".to_owned(),
+            Format::ExpCoords => "exp-coords".to_owned(),
+            Format::TranslationQuaternion => "translation-quaternion".to_owned(),
         }
     }
 
@@ -98,6 +130,9 @@ impl Format {
             | Format::ModifiedRodrigues
             | Format::Rodrigues => 3,
             Format::Matrix4(_) => 16,
+            Format::DualQuaternion(_) => 8,
+            Format::ExpCoords => 6,
+            Format::TranslationQuaternion => 7,
         }
     }
 
@@ -148,6 +183,11 @@ impl Format {
             Format::Matrix4(layout) => {
                 let flat: [f64; 16] = std::array::from_fn(|k| values[k]);
                 Rotation::from_matrix4(&flat, layout, options.matrix)
+            }
+            // The rotation of the whole transform, every number checked (as
+            // "matrix4" checks its translation).
+            Format::DualQuaternion(_) | Format::ExpCoords | Format::TranslationQuaternion => {
+                Ok(self.read_transform(values, options)?.rotation())
             }
         }
     }
@@ -230,6 +270,21 @@ impl Format {
             Format::ModifiedRodrigues => put(&rotation.to_modified_rodrigues()),
             Format::Rodrigues => put(&rotation.to_rodrigues().unwrap_or([0.0; 3])),
             Format::Matrix4(_) => put(&rotation.to_matrix_array(MatrixLayout::RowMajor)),
+            // Transform formats, translation 0.
+            Format::DualQuaternion(order) => {
+                put(&RigidTransform::from_rotation(*rotation).to_dual_quaternion(order))
+            }
+            // (The logarithm fails only when its translation part overflows:
+            // with translation 0 it never does.)
+            Format::ExpCoords => put(
+                &RigidTransform::from_rotation(*rotation)
+                    .to_exp_coords()
+                    .unwrap_or([0.0; 6]),
+            ),
+            Format::TranslationQuaternion => {
+                let q = rotation.to_quaternion_array(QuaternionOrder::Xyzw);
+                put(&[0.0, 0.0, 0.0, q[0], q[1], q[2], q[3]]);
+            }
         }
         out
     }

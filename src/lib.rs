@@ -61,6 +61,7 @@ mod rotation;
 pub mod sequence;
 mod spline;
 mod swing_twist;
+mod transform_formats;
 mod transform_points;
 mod weights;
 

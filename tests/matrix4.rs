@@ -405,7 +405,7 @@ fn the_batch_formats_read_and_write_16_numbers() {
     assert_eq!(out[..16], back.to_matrix4(MatrixLayout::RowMajor, [0.0; 3]));
     // 4×4 to 4×4 (16 in, 16 out), f32 too.
     let same = convert(&elements, columns, columns, &options).unwrap();
-    assert_eq!(same[12..16], [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(same[12..16], [1.0, 2.0, 3.0, 1.0]);
     let single: Vec<f32> = elements.iter().map(|v| *v as f32).collect();
     let same32 = convert(&single, columns, rows, &options).unwrap();
     assert_eq!(same32.len(), 32);

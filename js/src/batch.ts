@@ -138,10 +138,16 @@ function pairedCount(a: number, b: number): number {
  * `"modified-rodrigues"` (3: axis · tan(θ/4), the |p| ≤ 1 set on output), `"rodrigues"`
  * (3: the Gibbs vector axis · tan(θ/2); a half turn has none, a `RangeError` with code
  * `"half-turn"` and the element's `index`), `"euler-<SEQ>"` for any of the 24 sequences,
- * `"matrix4"` (a 4×4 transform T·R·S, 16 numbers row-major) and `"matrix4-column-major"`
- * (three.js `Matrix4.elements`, gl-matrix `mat4`): read as `Rotation.fromMatrix4` does
- * (translation ignored, scale removed, a shear refused unless `orthonormalize`), written
- * with translation 0 and last row (0, 0, 0, 1). A Float32Array gives a Float32Array, a
+ * and the transform formats (a rotation and a translation): `"matrix4"` (a 4×4 transform
+ * T·R·S, 16 numbers row-major) and `"matrix4-column-major"` (three.js `Matrix4.elements`,
+ * gl-matrix `mat4`), read as `Rotation.fromMatrix4` does (scale removed, a shear refused
+ * unless `orthonormalize`) and written as [[R, t], [0, 0, 0, 1]]; `"dual-quaternion"` (8:
+ * the real part x,y,z,w then the dual part, gl-matrix `quat2`; a zero real part is a
+ * `RangeError`) and `"dual-quaternion-wxyz"`; `"exp-coords"` (6: the rotation vector, then
+ * the translation part of the twist, as scipy; always radians); `"translation-quaternion"`
+ * (7: x, y, z, qx, qy, qz, qw, a ROS pose). Between two transform formats the translation is
+ * kept; a transform format to a rotation format drops it; a rotation format to a transform
+ * format writes translation 0. A Float32Array gives a Float32Array, a
  * Float64Array a Float64Array. Options: `degrees` (angles in and out), `orthonormalize`
  * and `tolerance` (matrix input, as in `Rotation.fromMatrix`), and `out`: a typed array
  * of the input's element type and exactly the result's length to write into and return
@@ -153,6 +159,7 @@ function pairedCount(a: number, b: number): number {
  * convert(new Float64Array([0, 0, 90]), "euler-ZYX", "quaternion", { degrees: true }); // Float64Array [0, 0, 0.7071…, 0.7071…]
  * const m = new Float32Array(9 * 2); // reused every frame: nothing allocated
  * convert(new Float32Array([0, 0, 0, 1, 0, 0, 1, 0]), "quaternion", "matrix-column-major", { out: m }); // m
+ * convert(new Float64Array([1, 2, 3, 0, 0, 0, 1]), "translation-quaternion", "dual-quaternion"); // [0, 0, 0, 1, 0.5, 1, 1.5, 0]
  */
 export function convert<T extends FloatArray>(input: T, from: Format, to: Format, options?: ConvertOutOptions<T>): ArrayOf<T> {
   const F = "convert";

@@ -165,13 +165,20 @@ export type MatrixLayout = "row-major" | "column-major";
  * `"matrix-row-major"`), `"matrix-column-major"`, `"rotation-vector"` (3),
  * `"axis-angle"` (x,y,z,angle), `"modified-rodrigues"` (3: axis · tan(θ/4), |p| ≤ 1 out),
  * `"rodrigues"` (3: the Gibbs vector axis · tan(θ/2); a half turn is an error),
- * `"euler-"` with any of the 24 sequences, or
- * `"matrix4"` (a 4×4 transform T·R·S, 16 numbers row-major; also `"matrix4-row-major"`)
- * and `"matrix4-column-major"` (three.js `Matrix4.elements`, gl-matrix `mat4`): read with
- * the translation ignored and the scale removed, written with translation 0.
+ * `"euler-"` with any of the 24 sequences, or a transform format (rotation and
+ * translation): `"matrix4"` (a 4×4 transform T·R·S, 16 numbers row-major; also
+ * `"matrix4-row-major"`) and `"matrix4-column-major"` (three.js `Matrix4.elements`,
+ * gl-matrix `mat4`), read with the scale removed; `"dual-quaternion"` (8: the real part
+ * x,y,z,w, then the dual part x,y,z,w, as gl-matrix `quat2`; also `"dual-quaternion-xyzw"`)
+ * and `"dual-quaternion-wxyz"`; `"exp-coords"` (6: the rotation vector, then the
+ * translation part of the twist, scipy's convention, always radians);
+ * `"translation-quaternion"` (7: x, y, z, then qx, qy, qz, qw: a ROS pose). Between two
+ * transform formats the translation is kept; to a rotation format it is dropped; from a
+ * rotation format it is 0.
  *
  * @example
  * const f: Format = "euler-ZYX";
+ * const pose: Format = "translation-quaternion";
  */
 export type Format =
   | "quaternion" | "quaternion-xyzw" | "quaternion-wxyz"
@@ -179,7 +186,9 @@ export type Format =
   | "rotation-vector" | "axis-angle"
   | "modified-rodrigues" | "rodrigues"
   | `euler-${Sequence}`
-  | "matrix4" | "matrix4-row-major" | "matrix4-column-major";
+  | "matrix4" | "matrix4-row-major" | "matrix4-column-major"
+  | "dual-quaternion" | "dual-quaternion-xyzw" | "dual-quaternion-wxyz"
+  | "exp-coords" | "translation-quaternion";
 
 /**
  * The element types of `WasmArray`: `"float64"` (the default) or `"float32"`.

@@ -41,6 +41,12 @@ const EULER: u32 = 8;
 /// The code of `"matrix4"`; `"matrix4-column-major"` is the next.
 const MATRIX4: u32 = 32;
 
+/// The codes of the other transform formats: `"dual-quaternion"`, then
+/// `"dual-quaternion-wxyz"`, `"exp-coords"`, `"translation-quaternion"`.
+const DUAL_QUATERNION: u32 = 34;
+const EXP_COORDS: u32 = 36;
+const TRANSLATION_QUATERNION: u32 = 37;
+
 /// The format of a code from [`parse_format`].
 #[inline(always)]
 pub fn format(code: u32) -> Format {
@@ -55,6 +61,10 @@ pub fn format(code: u32) -> Format {
         7 => Format::Rodrigues,
         MATRIX4 => Format::Matrix4(MatrixLayout::RowMajor),
         33 => Format::Matrix4(MatrixLayout::ColumnMajor),
+        DUAL_QUATERNION => Format::DualQuaternion(QuaternionOrder::Xyzw),
+        35 => Format::DualQuaternion(QuaternionOrder::Wxyz),
+        EXP_COORDS => Format::ExpCoords,
+        TRANSLATION_QUATERNION => Format::TranslationQuaternion,
         _ => Format::Euler(sequence(code.saturating_sub(EULER))),
     }
 }
@@ -75,6 +85,10 @@ pub fn parse_format(name: &str) -> i32 {
             Format::Euler(s) => EULER as i32 + sequence_code(s),
             Format::Matrix4(MatrixLayout::RowMajor) => MATRIX4 as i32,
             Format::Matrix4(MatrixLayout::ColumnMajor) => MATRIX4 as i32 + 1,
+            Format::DualQuaternion(QuaternionOrder::Xyzw) => DUAL_QUATERNION as i32,
+            Format::DualQuaternion(QuaternionOrder::Wxyz) => DUAL_QUATERNION as i32 + 1,
+            Format::ExpCoords => EXP_COORDS as i32,
+            Format::TranslationQuaternion => TRANSLATION_QUATERNION as i32,
         },
         Err(e) => {
             fail(e);
