@@ -16,7 +16,8 @@ use std::f64::consts::PI;
 use crate::check::*;
 use crate::Input;
 
-/// Every format: 8 named ones, the 24 Euler sequences and the two 4×4 ones.
+/// Every format: 8 named ones, the 24 Euler sequences, the two 4×4 ones
+/// and the other transform formats.
 pub fn formats() -> Vec<Format> {
     let mut all = vec![
         Format::Quaternion(QuaternionOrder::Xyzw),
@@ -32,6 +33,10 @@ pub fn formats() -> Vec<Format> {
     all.extend([
         Format::Matrix4(MatrixLayout::RowMajor),
         Format::Matrix4(MatrixLayout::ColumnMajor),
+        Format::DualQuaternion(QuaternionOrder::Xyzw),
+        Format::DualQuaternion(QuaternionOrder::Wxyz),
+        Format::ExpCoords,
+        Format::TranslationQuaternion,
     ]);
     all
 }
@@ -156,6 +161,26 @@ fn check_convention(
                 max_abs(values) <= 1.0 + slack,
                 "{what}: 4×4 entry beyond 1: {values:?}"
             );
+        }
+        // From a rotation format: translation 0.
+        Format::DualQuaternion(order) => {
+            let w = match order {
+                QuaternionOrder::Xyzw => values[3],
+                QuaternionOrder::Wxyz => values[0],
+            };
+            assert!(w >= 0.0, "{what}: real part not canonical: {values:?}");
+            assert_eq!(values[4..], [0.0; 4], "{what}: dual part of no translation");
+        }
+        Format::ExpCoords => {
+            assert!(
+                norm(&values[..3]) <= PI * (1.0 + slack),
+                "{what}: rotation vector longer than a half turn: {values:?}"
+            );
+            assert_eq!(values[3..], [0.0; 3], "{what}: exp coords of no translation");
+        }
+        Format::TranslationQuaternion => {
+            assert_eq!(values[..3], [0.0; 3], "{what}: translation");
+            assert!(values[6] >= 0.0, "{what}: quaternion not canonical: {values:?}");
         }
     }
 }
@@ -297,6 +322,9 @@ fn convert<T: Number>(
         return;
     }
     let n = input.len() / si;
+    if from.is_transform() && to.is_transform() {
+        return convert_transforms::<T>(input, from, to, options, &what);
+    }
     // Each element read, then written (only "rodrigues" can fail to write:
     // a half turn), and its numbers within T's range.
     let scalar: Vec<Scalar> = wide
@@ -658,5 +686,48 @@ fn transform_points<T: Number>(m: &[T], p: &[T], layout: MatrixLayout) {
             assert_eq!(e.index(), Some(index), "{what}: {e} names the wrong element (first bad: {index}, {code})");
             assert_eq!(e.code(), code, "{what}: {e}");
         }
+    }
+}
+
+/// `convert` between two transform formats: each element is the object
+/// API's (`Format::read_transform`, then `write_transform`), rounded once to
+/// T, translation kept; a bad element is the first the object API refuses.
+fn convert_transforms<T: Number>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    what: &str,
+) {
+    let (si, so) = (from.stride(), to.stride());
+    let wide = widen(input);
+    let scalar: Vec<Result<Vec<T>, Error>> = wide
+        .chunks(si)
+        .map(|c| {
+            let tf = from.read_transform(c, options)?;
+            let mut written = vec![0.0; so];
+            to.write_transform(&tf, options, &mut written)?;
+            let narrow: Vec<T> = written.iter().map(|v| T::from_f64(*v)).collect();
+            if narrow.iter().any(|v| !v.is_finite()) {
+                return Err(Error::Float32Overflow { argument: "result" });
+            }
+            Ok(narrow)
+        })
+        .collect();
+    let first = scalar
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
+    match batch::convert(input, from, to, options) {
+        Ok(out) => {
+            assert!(first.is_none(), "{what}: accepted element {first:?}");
+            assert_eq!(out.len(), scalar.len() * so, "{what}: output length");
+            for (i, (chunk, truth)) in out.chunks(so).zip(&scalar).enumerate() {
+                let truth = truth.as_ref().unwrap();
+                assert_eq!(chunk, &truth[..], "{what}, element {i}: not the object API's numbers");
+                assert!(all_finite(&widen(chunk)), "{what}, element {i}: non-finite output");
+            }
+        }
+        Err(e) => check_batch_error(&e, first, what),
     }
 }

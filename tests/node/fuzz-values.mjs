@@ -328,7 +328,8 @@ const AXES = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZ
 const SEQUENCES = [...AXES, ...AXES.map((s) => s.toLowerCase())];
 export const FORMATS = ["quaternion", "quaternion-xyzw", "quaternion-wxyz", "matrix", "matrix-row-major", "matrix-column-major",
   "rotation-vector", "axis-angle", "modified-rodrigues", "rodrigues", ...SEQUENCES.map((s) => `euler-${s}`),
-  "matrix4", "matrix4-row-major", "matrix4-column-major"];
+  "matrix4", "matrix4-row-major", "matrix4-column-major", "dual-quaternion", "dual-quaternion-xyzw", "dual-quaternion-wxyz",
+  "exp-coords", "translation-quaternion"];
 const WORDS = [...SEQUENCES, ...FORMATS, "xyzw", "wxyz", "row-major", "column-major", "float64", "float32",
   "", " ", "ZYY", "XYZW", "euler-", "euler-ZYXX", "quat", "matrix ", "Quaternion", "__proto__", "constructor", "toString",
   "NaN", "1e308", "\u0000", "\uD800", "é", "ＺＹＸ", "zYx", "<script>", "%00", "a".repeat(300),
@@ -359,7 +360,7 @@ export function strideOf(format) {
   if (/^matrix4/.test(format)) return 16;
   if (/^quaternion/.test(format) || format === "axis-angle") return 4;
   if (/^matrix/.test(format)) return 9;
-  if (format === "dual-quaternion") return 8;
+  if (/^dual-quaternion/.test(format)) return 8;
   if (format === "translation-quaternion") return 7;
   if (format === "exp-coords") return 6;
   return 3;
@@ -371,13 +372,26 @@ function element(rng, format) {
   if (format.startsWith("quaternion")) return rng.chance(0.1) ? q.map((x) => x * rng.pick([1e-150, 1e150, 0])) : q;
   if (format.startsWith("matrix")) {
     let m = matrixOf(q);
-    if (format.startsWith("matrix4")) m = [[...m[0], 0], [...m[1], 0], [...m[2], 0], [0, 0, 0, 1]];
+    if (format.startsWith("matrix4")) {
+      const t = rng.chance(0.5) ? [0, 0, 0] : [rng.float() * 10, -rng.float(), rng.float() * 1e3];
+      m = [[...m[0], t[0]], [...m[1], t[1]], [...m[2], t[2]], [0, 0, 0, 1]];
+      if (format === "matrix4-column-major") m = [0, 1, 2, 3].map((c) => m.map((row) => row[c]));
+    }
     m = m.flat();
     return rng.chance(0.2) ? m.map((x) => x + (rng.float() - 0.5) * rng.pick([1e-12, 1e-3, 1])) : m;
   }
   if (format === "axis-angle") return [q[0], q[1], q[2], (rng.float() - 0.5) * rng.pick([1, 10, 720, 1e6])];
-  if (format === "dual-quaternion") return [...q, 0, 0, 0, 0];
-  if (format === "translation-quaternion") return [rng.float(), rng.float(), rng.float(), ...q];
+  const t = () => (rng.float() - 0.5) * rng.pick([1, 100, 1e6]);
+  if (format.startsWith("dual-quaternion")) {
+    // Real part, then the dual part ½·t·q (in the format's order), sometimes not quite unit.
+    const [x, y, z, w] = q, [tx, ty, tz] = [t(), t(), t()];
+    const dual = [0.5 * (tx * w + ty * z - tz * y), 0.5 * (ty * w + tz * x - tx * z), 0.5 * (tz * w + tx * y - ty * x), -0.5 * (tx * x + ty * y + tz * z)];
+    const k = rng.chance(0.2) ? rng.pick([2, 1e-3, 0]) : 1;
+    const real = format.endsWith("wxyz") ? [w, x, y, z] : q, dualOrdered = format.endsWith("wxyz") ? [dual[3], dual[0], dual[1], dual[2]] : dual;
+    return [...real.map((v) => v * k), ...dualOrdered];
+  }
+  if (format === "translation-quaternion") return [t(), t(), t(), ...q];
+  if (format === "exp-coords") return [...q.slice(0, 3).map((v) => v * rng.pick([1, 3, 1e-9])), t(), t(), t()];
   return Array.from({ length: strideOf(format) }, () => (rng.float() - 0.5) * rng.pick([0.1, 7, 360, 1e6]));
 }
 

@@ -112,7 +112,8 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
   const v64 = new Float64Array([1, 2, 3, -1, 0, 4, 0, 0, 1]);
   const bad = new Float64Array([0, 0, 0, 0]);
   const formats = ["matrix", "matrix-column-major", "rotation-vector", "axis-angle", "euler-ZYX", "euler-zxz", "quaternion-wxyz",
-    "modified-rodrigues", "rodrigues", "matrix4", "matrix4-column-major"];
+    "modified-rodrigues", "rodrigues", "matrix4", "matrix4-column-major", "dual-quaternion", "dual-quaternion-wxyz", "exp-coords",
+    "translation-quaternion"];
   const slerp = new Slerp([0, 1, 2], q64);
   const spline = new RotationSpline([0, 1, 2], q64);
   const times = new Float64Array([0, 0.5, 1.25, 2]);
@@ -161,6 +162,7 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
     "refused: unknown format": (i) => refuse(() => convert(q64, "quaternion", i % 2 ? "matrx" : "euler-ZZY")),
     "refused: freed WasmArray": () => { const w = new WasmArray(4); w.free(); refuse(() => convertInto(w, "quaternion", output, "matrix")); },
     "refused: same output as input": () => refuse(() => convertInto(input, "quaternion", input, "matrix")),
+    "refused: a dual quaternion with a zero real part": () => refuse(() => convert(new Float64Array(8), "dual-quaternion", "translation-quaternion")),
     "refused: a projection as a 4×4 transform": () => refuse(() => transformPoints(m4.subarray(0, 16), v64, { layout: "column-major" })),
     "refused: angular velocities of times not increasing": () => refuse(() => angularVelocities(q64, [0, 1, 1])),
     "refused: keyframe outside the times": () => refuse(() => new Slerp([1, 0], q64.subarray(0, 8))),

@@ -89,3 +89,5 @@ const moved: Float32Array = transformPoints(q64, q64); // error TS2322: Type 'Fl
 transformPoints(q64, q64, { out: new Float32Array(3) }); // error TS2322: Type 'Float32Array<ArrayBuffer>' is not assignable to type 'Float64Array<ArrayBufferLike>'
 transformPointsInto(WasmArray.from(q64), WasmArray.from(q64), new WasmArray(3, "float32")); // error TS2345: Argument of type 'WasmArray<"float32">' is not assignable to parameter of type 'WasmArray<"float64">'
 transformPointsInto(WasmArray.from(q64), WasmArray.from(q64), new WasmArray(3), { out: q64 }); // error TS2353: 'out' does not exist in type 'TransformPointsLayout'
+convert(q64, "translation-quaternion", "dual-quaternions"); // error TS2345: Argument of type '"dual-quaternions"' is not assignable to parameter of type 'Format'
+convert(q64, "exp-coordinates", "matrix4"); // error TS2345: Argument of type '"exp-coordinates"' is not assignable to parameter of type 'Format'

@@ -196,3 +196,14 @@ export function points(): number {
   transformPointsInto(new WasmArray(16), new WasmArray(3), new WasmArray(3));
   return moved32[0]! + moved64[0]! + same[0]! + output.array[0]!;
 }
+
+// Issue 15: the transform formats of convert (a ROS pose, gl-matrix quat2, scipy exp coords).
+export function transformFormats(): number {
+  const formats: Format[] = ["dual-quaternion", "dual-quaternion-xyzw", "dual-quaternion-wxyz", "exp-coords", "translation-quaternion"];
+  const pose = new Float64Array([1, 2, 3, 0, 0, 0, 1]);
+  const dq: Float64Array = convert(pose, "translation-quaternion", "dual-quaternion");
+  const twist: Float32Array = convert(new Float32Array(8), "dual-quaternion-wxyz", "exp-coords", { out: new Float32Array(6) });
+  const elements: Float64Array = convert(dq, "dual-quaternion", "matrix4-column-major");
+  convertInto(WasmArray.from(pose), "translation-quaternion", new WasmArray(16), "matrix4");
+  return formats.length + dq[0]! + twist[0]! + elements[0]!;
+}
