@@ -545,11 +545,10 @@ impl fmt::Display for Error {
             Error::UnknownFormat { format } => write!(
                 f,
                 "unknown format {}; use \"quaternion\" (x,y,z,w), \"quaternion-wxyz\", \
-                 \"matrix\" (row-major), \"matrix-column-major\", \"rotation-vector\", \
-                 \"axis-angle\", \"modified-rodrigues\", \"rodrigues\", \"euler-<SEQ>\" such as \
-                 \"euler-ZYX\", or for transforms \"matrix4\" (4×4, row-major), \"matrix4-column-major\", \
-                 \"dual-quaternion\" (x,y,z,w real then dual part), \"dual-quaternion-wxyz\", \
-                 \"exp-coords\" or \"translation-quaternion\" (x,y,z then x,y,z,w)",
+                 \"matrix\", \"matrix-column-major\", \"rotation-vector\", \"axis-angle\", \
+                 \"modified-rodrigues\", \"rodrigues\", \"euler-<SEQ>\" such as \"euler-ZYX\", \
+                 \"matrix4\" (4×4, row-major), \"matrix4-column-major\", \"dual-quaternion\" (or -wxyz), \
+                 \"exp-coords\" or \"translation-quaternion\"",
                 Quoted(format)
             ),
             Error::UnknownOption { option, value, allowed } => {
