@@ -94,6 +94,7 @@ fn the_batch_path_is_as_accurate_as_the_object_api_on_the_fixture() {
     let fixture: Fixture = read_fixture("rigid.json");
     let mut failures = Vec::new();
     let mut worst = (0.0_f64, 0.0_f64);
+    let mut rows = Vec::new();
     let mut checked = 0;
     for operation in [
         "from_exp_coords",
@@ -147,6 +148,7 @@ fn the_batch_path_is_as_accurate_as_the_object_api_on_the_fixture() {
                 })
                 .collect();
             let outputs = batch(&inputs, &path);
+            let mut path_worst = (0.0_f64, 0.0_f64);
             for (case, out) in cases.iter().zip(&outputs) {
                 let unit = ulp(case.scale);
                 let (rh, rl) = (&case.rotation_hi, &case.rotation_lo);
@@ -176,6 +178,7 @@ fn the_batch_path_is_as_accurate_as_the_object_api_on_the_fixture() {
                     }
                 };
                 worst = (worst.0.max(rotation), worst.1.max(translation));
+                path_worst = (path_worst.0.max(rotation), path_worst.1.max(translation));
                 checked += 1;
                 if rotation > ROTATION_BUDGET || translation > TRANSLATION_BUDGET_ULPS {
                     failures.push(format!(
@@ -184,7 +187,18 @@ fn the_batch_path_is_as_accurate_as_the_object_api_on_the_fixture() {
                     ));
                 }
             }
+            rows.push(format!(
+                "{:<55} {:>5} {:>12.2e} {:>8.2}",
+                path.join(" → "),
+                cases.len(),
+                path_worst.0,
+                path_worst.1
+            ));
         }
+    }
+    println!("{:<55} {:>5} {:>12} {:>8}", "formats", "cases", "rotation", "ulp");
+    for row in &rows {
+        println!("{row}");
     }
     println!(
         "batch transform formats: {checked} fixture elements, worst rotation {:e} rad, translation {} ulp",
