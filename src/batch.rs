@@ -16,6 +16,7 @@
 use crate::error::{finite, Error};
 
 pub use crate::format::{element_count, ConvertOptions, Element, Format};
+pub use crate::transform_points::{transform_points, transform_points_into};
 
 /// The element count of a pairwise operation: equal counts, or one side
 /// with exactly one element that is used for every element of the other.
@@ -272,6 +273,10 @@ fn convert_loop(
     rounding: f64,
     output: &mut [f64],
 ) -> Result<(), Error> {
+    if from.is_transform() && to.is_transform() {
+        // Rotation and translation: the translation is kept.
+        return crate::transform_formats::convert_transforms(input, from, to, options, output);
+    }
     if to.write_can_fail() {
         return convert_loop_fallible(input, from, to, options, rounding, output);
     }

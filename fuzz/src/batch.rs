@@ -1,4 +1,5 @@
-//! The batch kernels (`rotations::batch::*`, `rotations::sequence::*`) fed
+//! The batch kernels (`rotations::batch::*`, `rotations::sequence::*`,
+//! `transform_points` included) fed
 //! the fuzzer's bytes reinterpreted as `f64` or `f32`, against the scalar API
 //! element by element: the same success or failure (and the index of the
 //! first bad element), the same rotations, the output conventions, and no
@@ -15,7 +16,8 @@ use std::f64::consts::PI;
 use crate::check::*;
 use crate::Input;
 
-/// Every format: 8 named ones, the 24 Euler sequences and the two 4×4 ones.
+/// Every format: 8 named ones, the 24 Euler sequences, the two 4×4 ones
+/// and the other transform formats.
 pub fn formats() -> Vec<Format> {
     let mut all = vec![
         Format::Quaternion(QuaternionOrder::Xyzw),
@@ -31,6 +33,10 @@ pub fn formats() -> Vec<Format> {
     all.extend([
         Format::Matrix4(MatrixLayout::RowMajor),
         Format::Matrix4(MatrixLayout::ColumnMajor),
+        Format::DualQuaternion(QuaternionOrder::Xyzw),
+        Format::DualQuaternion(QuaternionOrder::Wxyz),
+        Format::ExpCoords,
+        Format::TranslationQuaternion,
     ]);
     all
 }
@@ -156,6 +162,26 @@ fn check_convention(
                 "{what}: 4×4 entry beyond 1: {values:?}"
             );
         }
+        // From a rotation format: translation 0.
+        Format::DualQuaternion(order) => {
+            let w = match order {
+                QuaternionOrder::Xyzw => values[3],
+                QuaternionOrder::Wxyz => values[0],
+            };
+            assert!(w >= 0.0, "{what}: real part not canonical: {values:?}");
+            assert_eq!(values[4..], [0.0; 4], "{what}: dual part of no translation");
+        }
+        Format::ExpCoords => {
+            assert!(
+                norm(&values[..3]) <= PI * (1.0 + slack),
+                "{what}: rotation vector longer than a half turn: {values:?}"
+            );
+            assert_eq!(values[3..], [0.0; 3], "{what}: exp coords of no translation");
+        }
+        Format::TranslationQuaternion => {
+            assert_eq!(values[..3], [0.0; 3], "{what}: translation");
+            assert!(values[6] >= 0.0, "{what}: quaternion not canonical: {values:?}");
+        }
     }
 }
 
@@ -233,7 +259,7 @@ pub fn run<T: Number>(data: &[u8]) {
     };
     let (a, b) = values.split_at(cut);
 
-    match op % 7 {
+    match op % 8 {
         0 => convert::<T>(&values, from, to, &options, None),
         1 => convert::<T>(&values, from, to, &options, Some(split as usize % 5)),
         2 => pairwise::<T>(
@@ -260,7 +286,23 @@ pub fn run<T: Number>(data: &[u8]) {
             |a, b| batch::slerp_quaternions(a, b, t),
         ),
         5 => continuous(&widen(&values)),
-        _ => unwrap(&widen(&values), options.unit),
+        6 => unwrap(&widen(&values), options.unit),
+        _ => {
+            let layout = if (op / 8) % 2 == 0 {
+                MatrixLayout::RowMajor
+            } else {
+                MatrixLayout::ColumnMajor
+            };
+            let mut matrices = a.to_vec();
+            if op >= 128 {
+                for chunk in matrices.chunks_exact_mut(16) {
+                    for (k, v) in last_row(layout).into_iter().zip([0.0, 0.0, 0.0, 1.0]) {
+                        chunk[k] = T::from_f64(v);
+                    }
+                }
+            }
+            transform_points::<T>(&matrices, b, layout)
+        }
     }
 }
 
@@ -280,6 +322,9 @@ fn convert<T: Number>(
         return;
     }
     let n = input.len() / si;
+    if from.is_transform() && to.is_transform() {
+        return convert_transforms::<T>(input, from, to, options, &what);
+    }
     // Each element read, then written (only "rodrigues" can fail to write:
     // a half turn), and its numbers within T's range.
     let scalar: Vec<Scalar> = wide
@@ -557,5 +602,132 @@ fn unwrap(values: &[f64], unit: AngleUnit) {
                 "refused {values:?}: {e}"
             );
         }
+    }
+}
+
+/// What one element of `transform_points` must give: its result in `f64`
+/// (three.js's order of operations), or the code of its error.
+fn transformed_point(m: &[f64], p: &[f64], layout: MatrixLayout, max: f64) -> Result<[f64; 3], &'static str> {
+    let at = |r: usize, c: usize| match layout {
+        MatrixLayout::RowMajor => m[4 * r + c],
+        MatrixLayout::ColumnMajor => m[4 * c + r],
+    };
+    if !all_finite(m) {
+        return Err("non-finite");
+    }
+    if [at(3, 0), at(3, 1), at(3, 2), at(3, 3)] != [0.0, 0.0, 0.0, 1.0] {
+        return Err("not-affine");
+    }
+    if !all_finite(p) {
+        return Err("non-finite");
+    }
+    let out: [f64; 3] =
+        std::array::from_fn(|r| at(r, 0) * p[0] + at(r, 1) * p[1] + at(r, 2) * p[2] + at(r, 3));
+    // (Rounded to T: beyond T's range is an overflow.)
+    if out.iter().any(|v| !(v.abs() <= max) || !v.is_finite()) {
+        return Err("overflow");
+    }
+    Ok(out)
+}
+
+/// `transform_points` against the element-wise formula: the same results
+/// to the bit (rounded once to T), the first bad element's error.
+fn transform_points<T: Number>(m: &[T], p: &[T], layout: MatrixLayout) {
+    let what = format!("transform_points ({layout:?})");
+    let result = batch::transform_points(m, p, layout);
+    if m.len() % 16 != 0 || p.len() % 3 != 0 {
+        let e = result.expect_err(&what);
+        check_error(&e);
+        assert_eq!(e.code(), "wrong-length", "{what}: {e}");
+        return;
+    }
+    let (wm, wp) = (widen(m), widen(p));
+    let (nm, np) = (m.len() / 16, p.len() / 3);
+    let Some(n) = paired(nm, np) else {
+        let e = result.expect_err(&what);
+        assert_eq!(e.code(), "length-mismatch", "{what}: {e}");
+        return;
+    };
+    let pick = |values: &'_ [f64], count: usize, stride: usize, i: usize| {
+        let k = if count == 1 { 0 } else { i };
+        values[k * stride..(k + 1) * stride].to_vec()
+    };
+    // One matrix for all: its own error is element 0's, points or not.
+    let single_matrix_error = if nm == 1 && np != 1 {
+        transformed_point(&wm, &[0.0; 3], layout, f64::MAX).err().filter(|c| *c != "overflow")
+    } else {
+        None
+    };
+    let scalar: Vec<Result<[f64; 3], &'static str>> = (0..n)
+        .map(|i| {
+            let r = transformed_point(&pick(&wm, nm, 16, i), &pick(&wp, np, 3, i), layout, f64::MAX)?;
+            if r.iter().any(|v| !T::from_f64(*v).is_finite()) {
+                return Err("overflow");
+            }
+            Ok(r)
+        })
+        .collect();
+    let first = match single_matrix_error {
+        Some(code) => Some((0, code)),
+        None => scalar.iter().enumerate().find_map(|(i, r)| r.err().map(|c| (i, c))),
+    };
+    match result {
+        Ok(out) => {
+            assert!(first.is_none(), "{what}: accepted a bad element {first:?}");
+            assert_eq!(out.len(), 3 * n, "{what}: output length");
+            for (i, (chunk, truth)) in out.chunks(3).zip(&scalar).enumerate() {
+                let truth = truth.unwrap().map(T::from_f64);
+                assert_eq!(chunk, &truth[..], "{what}, element {i}: not the formula's result");
+            }
+        }
+        Err(e) => {
+            check_error(&e);
+            let (index, code) = first.unwrap_or_else(|| panic!("{what}: refused valid input: {e}"));
+            assert_eq!(e.index(), Some(index), "{what}: {e} names the wrong element (first bad: {index}, {code})");
+            assert_eq!(e.code(), code, "{what}: {e}");
+        }
+    }
+}
+
+/// `convert` between two transform formats: each element is the object
+/// API's (`Format::read_transform`, then `write_transform`), rounded once to
+/// T, translation kept; a bad element is the first the object API refuses.
+fn convert_transforms<T: Number>(
+    input: &[T],
+    from: Format,
+    to: Format,
+    options: &ConvertOptions,
+    what: &str,
+) {
+    let (si, so) = (from.stride(), to.stride());
+    let wide = widen(input);
+    let scalar: Vec<Result<Vec<T>, Error>> = wide
+        .chunks(si)
+        .map(|c| {
+            let tf = from.read_transform(c, options)?;
+            let mut written = vec![0.0; so];
+            to.write_transform(&tf, options, &mut written)?;
+            let narrow: Vec<T> = written.iter().map(|v| T::from_f64(*v)).collect();
+            if narrow.iter().any(|v| !v.is_finite()) {
+                return Err(Error::Float32Overflow { argument: "result" });
+            }
+            Ok(narrow)
+        })
+        .collect();
+    let first = scalar
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| r.as_ref().err().map(|e| (i, e)));
+    match batch::convert(input, from, to, options) {
+        Ok(out) => {
+            assert!(first.is_none(), "{what}: accepted element {first:?}");
+            assert_eq!(out.len(), scalar.len() * so, "{what}: output length");
+            for (i, (chunk, truth)) in out.chunks(so).zip(&scalar).enumerate() {
+                let truth = truth.as_ref().unwrap();
+                assert_eq!(chunk, &truth[..], "{what}, element {i}: not the object API's numbers");
+                assert!(all_finite(&widen(chunk)), "{what}, element {i}: non-finite output");
+            }
+        }
+        Err(e) => check_batch_error(&e, first, what),
     }
 }
