@@ -16,10 +16,14 @@ export PATH="$HOME/.cargo/bin:$PATH"
 # Two builds of the same code: one with WebAssembly SIMD (+simd128, every
 # current browser and Node >= 16.4) and one without, for older engines; the
 # entry points pick at load time. Their JS glue must be identical (checked).
-cargo build --release --lib --target wasm32-unknown-unknown
-RUSTFLAGS="${RUSTFLAGS:-} -C target-feature=+simd128" \
+# LLVM's inline threshold 75 (-O3's is 250; -Os's is 75): 11 KB less wasm (4.6%),
+# the kernels unchanged (their helpers are #[inline(always)]); the same bits.
+inline="-C llvm-args=-inline-threshold=75"
+RUSTFLAGS="${RUSTFLAGS:-} $inline" \
+  cargo build --release --lib --target wasm32-unknown-unknown --target-dir target/wasm-pkg
+RUSTFLAGS="${RUSTFLAGS:-} $inline -C target-feature=+simd128" \
   cargo build --release --lib --target wasm32-unknown-unknown --target-dir target/simd
-baseline=target/wasm32-unknown-unknown/release/rotations.wasm
+baseline=target/wasm-pkg/wasm32-unknown-unknown/release/rotations.wasm
 simd=target/simd/wasm32-unknown-unknown/release/rotations.wasm
 version=$(sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
 

@@ -460,11 +460,15 @@ struct Quoted<'a>(&'a str);
 impl Quoted<'_> {
     /// The text without quotes (for messages that are not names).
     fn clipped(&self) -> String {
-        let mut text: String = self.0.chars().take(60).collect();
-        if self.0.chars().nth(60).is_some() {
-            text.push('…');
+        // The byte offset of the 61st character, if there is one.
+        match self.0.char_indices().nth(60) {
+            Some((end, _)) => {
+                let mut text = self.0.get(..end).unwrap_or_default().to_owned();
+                text.push('…');
+                text
+            }
+            None => self.0.to_owned(),
         }
-        text
     }
 }
 

@@ -67,14 +67,38 @@ fn paired<I, O>(
             touch(&in_pairs[ahead..(ahead + BLOCK).min(in_pairs.len())]);
         }
         if !pair(source, target) {
-            let [t0, t1] = target;
-            single(2 * k, &source[0], t0)?;
-            single(2 * k + 1, &source[1], t1)?;
+            singles(&mut single, 2 * k, source, target)?;
         }
     }
-    let base = 2 * in_pairs.len();
-    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
+    singles(&mut single, 2 * in_pairs.len(), in_rest, out_rest)
+}
+
+/// Runs `single` on each element of `sources` and `targets`, numbered from
+/// `base`: the general path of the pair loops, out of line, so that each
+/// kernel has one copy of it (not one per place it is called from).
+#[inline(never)]
+fn singles<I, O>(
+    single: &mut impl FnMut(usize, &I, &mut O) -> Result<(), Error>,
+    base: usize,
+    sources: &[I],
+    targets: &mut [O],
+) -> Result<(), Error> {
+    for (j, (source, target)) in sources.iter().zip(targets.iter_mut()).enumerate() {
         single(base + j, source, target)?;
+    }
+    Ok(())
+}
+
+/// [`singles`] of the two-input kernels, whose `single` reads its own
+/// inputs: each element of `targets`, numbered from `base`.
+#[inline(never)]
+fn singles_from<O>(
+    single: &impl Fn(usize, &mut O) -> Result<(), Error>,
+    base: usize,
+    targets: &mut [O],
+) -> Result<(), Error> {
+    for (j, target) in targets.iter_mut().enumerate() {
+        single(base + j, target)?;
     }
     Ok(())
 }
@@ -174,19 +198,13 @@ where
             let stage = carried.iter().zip(&outer);
             for (j, ((p, v), target)) in stage.zip(targets.iter_mut()).enumerate() {
                 if !last(p, v, target) {
-                    let k = block * BLOCK + j;
-                    let [t0, t1] = target;
-                    single(2 * k, t0)?;
-                    single(2 * k + 1, t1)?;
+                    singles_from(&single, 2 * (block * BLOCK + j), target)?;
                 }
             }
         }
         done = 2 * pairs.len();
     }
-    for (i, target) in output.iter_mut().enumerate().skip(done) {
-        single(i, target)?;
-    }
-    Ok(())
+    singles_from(&single, done, output.get_mut(done..).unwrap_or(&mut []))
 }
 
 /// The one-input form of [`staged_two`]: `first` runs on each pair of a
@@ -234,18 +252,11 @@ where
         let stage = carried.iter().zip(&outer).zip(sources);
         for (j, (((p, v), source), target)) in stage.zip(targets.iter_mut()).enumerate() {
             if !last(p, v, target) {
-                let k = block * BLOCK + j;
-                let [t0, t1] = target;
-                single(2 * k, &source[0], t0)?;
-                single(2 * k + 1, &source[1], t1)?;
+                singles(&mut single, 2 * (block * BLOCK + j), source, target)?;
             }
         }
     }
-    let base = 2 * in_pairs.len();
-    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
-        single(base + j, source, target)?;
-    }
-    Ok(())
+    singles(&mut single, 2 * in_pairs.len(), in_rest, out_rest)
 }
 
 /// True when every lane of `mask` is set (the two sign bits: one
@@ -512,17 +523,12 @@ fn paired_apart<I, O>(
     let mut k = 0;
     while k < in_pairs.len() {
         k += accepted_pairs(&in_pairs[k..], &mut out_pairs[k..], far, &mut pair);
-        if let (Some(source), Some([t0, t1])) = (in_pairs.get(k), out_pairs.get_mut(k)) {
-            single(2 * k, &source[0], t0)?;
-            single(2 * k + 1, &source[1], t1)?;
+        if let (Some(source), Some(target)) = (in_pairs.get(k), out_pairs.get_mut(k)) {
+            singles(&mut single, 2 * k, source, target)?;
             k += 1;
         }
     }
-    let base = 2 * in_pairs.len();
-    for (j, (source, target)) in in_rest.iter().zip(out_rest.iter_mut()).enumerate() {
-        single(base + j, source, target)?;
-    }
-    Ok(())
+    singles(&mut single, 2 * in_pairs.len(), in_rest, out_rest)
 }
 
 /// [`accepted_pairs`] of two inputs.
@@ -572,18 +578,14 @@ fn paired_two_apart<A, B, O>(
                 far,
                 &mut pair,
             );
-            if let Some([t0, t1]) = pairs.get_mut(k).filter(|_| k < n) {
-                single(2 * k, t0)?;
-                single(2 * k + 1, t1)?;
+            if let Some(target) = pairs.get_mut(k).filter(|_| k < n) {
+                singles_from(&single, 2 * k, target)?;
                 k += 1;
             }
         }
         done = 2 * n;
     }
-    for (i, target) in output.iter_mut().enumerate().skip(done) {
-        single(i, target)?;
-    }
-    Ok(())
+    singles_from(&single, done, output.get_mut(done..).unwrap_or(&mut []))
 }
 
 /// [`NearOneConstants`] hidden from the optimiser (`black_box`, once per

@@ -501,7 +501,10 @@ pub(crate) fn rotate_lanes<R: Real>(q: Quat<R>, v: [R; 3]) -> [R; 3] {
     let s = R::splat(2.0) / (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
     let uv = cross(u, v);
     let uuv = cross(u, uv);
-    [0, 1, 2].map(|k| v[k] + (uv[k] * q.w + uuv[k]) * s)
+    // Written out rather than with array `map`, which LLVM does not inline
+    // in the batch kernel at the package build's inline threshold.
+    let component = |k: usize| v[k] + (uv[k] * q.w + uuv[k]) * s;
+    [component(0), component(1), component(2)]
 }
 
 /// `a · b` (Hamilton) with the grouping of [`Quat::mul`]: `q · q⁻¹` and
