@@ -39,11 +39,14 @@ function readRows4(fn: string, argument: string, value: unknown[]): void {
   }
 }
 
+/** What `readMatrix4` read besides the 16 numbers: the layout code, orthonormalize (1 or 0), the tolerance. */
+export type Matrix4Read = [layout: number, orthonormalize: number, tolerance: number | undefined];
+
 /**
- * Reads the matrix and options of `fromMatrix4` and has the core write the
- * rotation (x, y, z, w) to the scratch area; throws the core's error.
+ * Reads the matrix and options of a `fromMatrix4`: the 16 numbers into
+ * `read[0…16]` (four rows: row-major, with the layout code `ROWS`).
  */
-export function rotationFromMatrix4(fn: string, matrix: unknown, options: unknown): void {
+export function readMatrix4(fn: string, matrix: unknown, options: unknown): Matrix4Read {
   let orthonormalize = 0, tolerance: number | undefined, layout = -1;
   if (options !== undefined) {
     const o = readOptions(fn, options, FROM_OPTIONS, "layout, orthonormalize, tolerance");
@@ -66,6 +69,15 @@ export function rotationFromMatrix4(fn: string, matrix: unknown, options: unknow
     readFixed(fn, "matrix", MATRIX4_EXPECTED, matrix, 16);
     if (layout < 0) layout = 0;
   }
+  return [layout, orthonormalize, tolerance];
+}
+
+/**
+ * Reads the matrix and options of `fromMatrix4` and has the core write the
+ * rotation (x, y, z, w) to the scratch area; throws the core's error.
+ */
+export function rotationFromMatrix4(fn: string, matrix: unknown, options: unknown): void {
+  const [layout, orthonormalize, tolerance] = readMatrix4(fn, matrix, options);
   const m = read;
   const status = glue.rotation_from_matrix4(
     m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!,

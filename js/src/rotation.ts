@@ -95,6 +95,16 @@ export function rotationOf(x: number, y: number, z: number, w: number): Rotation
   return make(x, y, z, w);
 }
 
+/** True for a `Rotation` (crate use: classes that hold rotations, which this module does not import). */
+export function isRotation(value: unknown): value is Rotation {
+  return brand(value);
+}
+
+/** The canonical x, y, z, w a rotation holds, to read, never to change (crate use). */
+export function quaternionOf(r: Rotation): readonly number[] {
+  return held(r);
+}
+
 /** `value` as a `Rotation` argument, or the library's TypeError. */
 function rotationArgument(fn: string, argument: string, value: unknown): Rotation {
   if (brand(value)) return value;

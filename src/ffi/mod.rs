@@ -18,6 +18,7 @@ pub mod keyframes;
 pub mod matrix4;
 pub mod memory;
 pub mod numbers;
+pub mod rigid;
 pub mod rodrigues;
 pub mod rotation;
 pub mod scratch;
