@@ -207,9 +207,10 @@ pub fn rigid_compose(
     bty: f64,
     btz: f64,
 ) -> u32 {
-    put_result(transform(ax, ay, az, aw, atx, aty, atz).and_then(|a| {
-        transform(bx, by, bz, bw, btx, bty, btz).and_then(|b| a.compose(&b))
-    }))
+    put_result(
+        transform(ax, ay, az, aw, atx, aty, atz)
+            .and_then(|a| transform(bx, by, bz, bw, btx, bty, btz).and_then(|b| a.compose(&b))),
+    )
 }
 
 /// The inverse transform.
@@ -264,9 +265,11 @@ pub fn rigid_interpolate(
     btz: f64,
     t: f64,
 ) -> u32 {
-    put_result(transform(ax, ay, az, aw, atx, aty, atz).and_then(|a| {
-        transform(bx, by, bz, bw, btx, bty, btz).and_then(|b| a.interpolate(&b, t))
-    }))
+    put_result(
+        transform(ax, ay, az, aw, atx, aty, atz).and_then(|a| {
+            transform(bx, by, bz, bw, btx, bty, btz).and_then(|b| a.interpolate(&b, t))
+        }),
+    )
 }
 
 /// 1 when `a` and `b` are within the tolerances, 0 when not, 2 for a bad
