@@ -1,7 +1,7 @@
 // The public API, the same from every entry point.
 export { Rotation } from "./rotation.js";
 export { RigidTransform } from "./rigid.js";
-export type { Matrix4LayoutOptions, DualQuaternionOptions, RigidEqualsOptions, RigidTransformJSON } from "./rigid.js";
+export type { Matrix4LayoutOptions, DualQuaternionOptions, RigidComponents, RigidEqualsOptions, RigidTransformJSON } from "./rigid.js";
 export { Slerp, RotationSpline } from "./keyframes.js";
 export {
   convert,

@@ -61,6 +61,19 @@ export type RigidTransformJSON = {
   rotation: Quaternion;
 };
 
+/**
+ * The parts of a `RigidTransform`, as `toComponents` gives them and `fromComponents` takes them.
+ *
+ * @example
+ * const { translation, rotation } = RigidTransform.fromTranslation([1, 2, 3]).toComponents();
+ */
+export type RigidComponents = {
+  /** Where the origin goes: `t`. @example [1, 2, 3] */
+  translation: Vec3;
+  /** The rotation `R`, which acts first. @example Rotation.identity() */
+  rotation: Rotation;
+};
+
 const DUAL_QUATERNION_EXPECTED = "an array of 8 numbers (the real part, then the dual part)";
 const EXP_COORDS_EXPECTED = "an array of 6 numbers (the rotation vector, then the translation part)";
 const ORDER = ["order"] as const;
@@ -319,7 +332,7 @@ export class RigidTransform {
    * @example
    * const { translation, rotation } = RigidTransform.fromTranslation([1, 2, 3]).toComponents(); // [1, 2, 3], the identity
    */
-  toComponents(): { translation: Vec3; rotation: Rotation } {
+  toComponents(): RigidComponents {
     const n = receiver("RigidTransform.toComponents", this);
     return { translation: [n[4]!, n[5]!, n[6]!], rotation: (this as RigidTransform).#rotation };
   }

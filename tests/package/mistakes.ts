@@ -80,3 +80,18 @@ r.reduce(r); // error TS2345: Argument of type 'Rotation' is not assignable to p
 const angle: string = r.swingTwist([0, 0, 1]).twistAngle; // error TS2322: Type 'number' is not assignable to type 'string'
 
 export { group, angle };
+
+// Issue 15: rigid transforms. Options are checked; values are immutable.
+import { RigidTransform } from "rotations";
+const tf = RigidTransform.identity();
+RigidTransform.fromMatrix4(q64, { layout: "col-major" }); // error TS2820: Type '"col-major"' is not assignable to type 'MatrixLayout | undefined'. Did you mean '"column-major"'?
+tf.toMatrix4({ translation: [1, 2, 3] }); // error TS2353: 'translation' does not exist in type 'Matrix4LayoutOptions'
+tf.toDualQuaternion({ order: "zyxw" }); // error TS2322: Type '"zyxw"' is not assignable to type 'QuaternionOrder | undefined'
+tf.equals(tf, 1e-9); // error TS2559: Type '1e-9' has no properties in common with type 'RigidEqualsOptions'
+tf.equals(tf, { tolerance: 1e-9 }); // error TS2353: 'tolerance' does not exist in type 'RigidEqualsOptions'
+RigidTransform.fromComponents([1, 2, 3], [0, 0, 0, 1]); // error TS2740: Type 'number[]' is missing the following properties from type 'Rotation'
+tf.compose(r); // error TS2345: Argument of type 'Rotation' is not assignable to parameter of type 'RigidTransform'
+new RigidTransform(); // error TS2673: Constructor of class 'RigidTransform' is private
+tf.translation = [1, 2, 3]; // error TS2540: Cannot assign to 'translation' because it is a read-only property.
+tf.translation[3]; // error TS2493: Tuple type 'Vec3' of length '3' has no element at index '3'.
+tf.free(); // error TS2339: Property 'free' does not exist on type 'RigidTransform'

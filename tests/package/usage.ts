@@ -180,3 +180,39 @@ export function geometry(): number {
   const reduced: Rotation = r.reduce(cube).reduce(undefined, d6).reduce(cube, new Float64Array([0, 0, 0, 1]));
   return twistAngle + parts.w + camera.w + gltf.w + cube.length + reduced.w;
 }
+
+// Issue 15: rigid transforms (x ↦ R x + t).
+import {
+  RigidTransform,
+  type DualQuaternionOptions,
+  type RigidComponents,
+  type Matrix4LayoutOptions,
+  type RigidEqualsOptions,
+  type RigidTransformJSON,
+} from "rotations";
+import { RigidTransform as InlineRigidTransform } from "rotations/inline";
+
+export function rigid(): number {
+  const r = Rotation.fromEuler("ZYX", [0.4, 0.2, 0.1]);
+  const pose: RigidTransform = RigidTransform.fromComponents({ x: 1, y: 2, z: 3 }, r);
+  const fromMatrix = RigidTransform.fromMatrix4(pose.toMatrix4({ layout: "column-major" }), { layout: "column-major", orthonormalize: false, tolerance: 1e-9 });
+  const fromRows = RigidTransform.fromMatrix4([[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]]);
+  const order: DualQuaternionOptions = { order: "wxyz" };
+  const dq: Float64Array = pose.toDualQuaternion(order);
+  const fromDq = RigidTransform.fromDualQuaternion(dq, order);
+  const log: Float64Array = pose.toExpCoords();
+  const fromLog = RigidTransform.fromExpCoords(log);
+  const layout: Matrix4LayoutOptions = { layout: "row-major" };
+  const m: Float64Array = pose.toMatrix4(layout);
+  const { translation, rotation }: RigidComponents = pose.toComponents();
+  const t: Vec3 = pose.translation;
+  const q: Rotation = pose.rotation;
+  const p: Vec3 = pose.compose(fromMatrix.inverse()).apply(new Float32Array([1, 0, 0]));
+  const mid: RigidTransform = pose.interpolate(RigidTransform.identity(), 0.5).pow(2);
+  const tolerances: RigidEqualsOptions = { rotationTolerance: 1e-9, translationTolerance: 1e-6 };
+  const same: boolean = pose.equals(fromDq, tolerances) && pose.equals(fromLog) && fromRows.equals(RigidTransform.fromTranslation([1, 2, 3]));
+  const json: RigidTransformJSON = pose.toJSON();
+  const text: string = pose.toString();
+  const inline: InlineRigidTransform = InlineRigidTransform.fromRotation(r);
+  return m[0]! + translation[0] + rotation.w + t[1] + q.w + p[2] + mid.translation[0] + Number(same) + json.rotation.w + text.length + inline.translation[0];
+}
