@@ -566,6 +566,7 @@ export class Values {
       case "order": return rng.pick(["xyzw", "wxyz"]);
       case "layout": return rng.pick(["row-major", "column-major"]);
       case "tolerance": return rng.pick([0, 1e-12, 1e-6, 1e-3, 1, -1, NaN]);
+      case "rotationTolerance": case "translationTolerance": return rng.pick([0, 1e-12, 1e-6, 1, -1, NaN, Infinity]);
       case "out": return new (rng.pick([Float64Array, Float32Array]))(rng.pick([0, 3, 4, 6, 8, 9, 12, 16, 18, 20, 27, 36]));
       default: return this.number()[0];
     }
@@ -829,6 +830,19 @@ export class Values {
       const format = name === "output" ? context.to ?? guess : context.from ?? guess;
       const n = context.count ?? (context.count = rng.pick([0, 1, 2, 5]));
       return make(Array.from({ length: n }, () => element(rng, format)).flat(), `${n} plausible ${format}`);
+    }
+    // Issue 15: RigidTransform's 8 dual-quaternion numbers, 6 exp coords, 16 numbers of a 4×4.
+    if (/dualQuaternion/.test(name)) {
+      const real = unitQuaternion(rng), t = element(rng, "rotation-vector");
+      // The dual part ½ t q_r (x, y, z, w), from t as a pure quaternion.
+      const [x, y, z, w] = real;
+      const dual = [0.5 * (t[0] * w + t[1] * z - t[2] * y), 0.5 * (t[1] * w + t[2] * x - t[0] * z), 0.5 * (t[2] * w + t[0] * y - t[1] * x), -0.5 * (t[0] * x + t[1] * y + t[2] * z)];
+      return make([...real, ...dual], "8 dual-quaternion numbers");
+    }
+    if (/expCoords/.test(name)) return make([...element(rng, "rotation-vector"), ...element(rng, "rotation-vector")], "6 exp coords");
+    if (/matrix/.test(name) && /fromMatrix4/.test(context.label ?? "")) {
+      const m = matrixOf(unitQuaternion(rng)), t = element(rng, "rotation-vector");
+      return make([...m[0], t[0], ...m[1], t[1], ...m[2], t[2], 0, 0, 0, 1], "16 numbers of a rigid 4×4 (row-major)");
     }
     if (/matrix|matrices/.test(name)) return make(matrixOf(unitQuaternion(rng)).flat(), "9 matrix numbers");
     if (/quaternion/.test(name)) return make(unitQuaternion(rng), "4 quaternion numbers");

@@ -86,6 +86,7 @@ const classOf = (x) => {
 };
 const fresh = {
   Rotation: () => Rotation.random(rng.u32()),
+  RigidTransform: () => mod.RigidTransform.fromComponents(Array.from({ length: 3 }, () => (rng.float() - 0.5) * 10), Rotation.random(rng.u32())),
   Slerp: () => new mod.Slerp([0, 1, 2.5], [0, 0, 0, 1, 0, 0.6, 0, 0.8, 0.6, 0, 0, 0.8]),
   RotationSpline: () => new mod.RotationSpline([0, 1, 2.5, 3], [0, 0, 0, 1, 0, 0.6, 0, 0.8, 0.6, 0, 0, 0.8, 0, 0, 1, 0]),
   WasmArray: () => {
@@ -120,7 +121,8 @@ function refill() {
     const make = fresh[name];
     if (!make) continue;
     while (pool[name].length < 6) pool[name].push(make());
-    if (rng.chance(0.02)) {
+    // (A class without free(), such as RigidTransform, a plain JS value: none to free.)
+    if (rng.chance(0.02) && typeof classes.get(name).prototype.free === "function") {
       // Free one: it becomes a freed instance to pass around.
       const old = pool[name][rng.int(pool[name].length)];
       try {
@@ -156,6 +158,15 @@ function inspect(value, path, problems, depth = 0) {
       else if (value.w !== q.w || value.x !== q.x || value.y !== q.y || value.z !== q.z) problems.push(`${path} is a Rotation whose getters disagree with toQuaternion()`);
     } catch (e) {
       problems.push(`${path} is a Rotation whose toQuaternion() throws ${e?.constructor?.name}: ${e?.message}`);
+    }
+    harvest(value);
+  } else if (mod.RigidTransform && value instanceof mod.RigidTransform) {
+    // A transform: a finite translation and a usable rotation (checked as above).
+    try {
+      inspect(value.translation, `${path}.translation`, problems, depth + 1);
+      inspect(value.rotation, `${path}.rotation`, problems, depth + 1);
+    } catch (e) {
+      problems.push(`${path} is a RigidTransform whose translation or rotation throws ${e?.constructor?.name}: ${e?.message}`);
     }
     harvest(value);
   } else if (classOf(value)) {

@@ -105,7 +105,7 @@ test(`${COUNT} Rotations made and used without any free()`, async () => {
 
 test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe sampling, refused input)`, async () => {
   const { convert, composeQuaternions, rotateVectors, slerpQuaternions, continuousQuaternions, unwrapEulerAngles, randomQuaternions, alignVectors, angularVelocities,
-    WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, Slerp, RotationSpline, Rotation } = mod;
+    WasmArray, convertInto, composeQuaternionsInto, rotateVectorsInto, slerpQuaternionsInto, Slerp, RotationSpline, Rotation, RigidTransform } = mod;
   const q64 = new Float64Array([0, 0, 0, 1, 0, Math.SQRT1_2, 0, Math.SQRT1_2, 0.5, 0.5, 0.5, 0.5]);
   const q32 = Float32Array.from(q64);
   const v64 = new Float64Array([1, 2, 3, -1, 0, 4, 0, 0, 1]);
@@ -156,6 +156,17 @@ test(`${COUNT} small batch calls (every batch function, WasmArray, keyframe samp
     "refused: same output as input": () => refuse(() => convertInto(input, "quaternion", input, "matrix")),
     "refused: angular velocities of times not increasing": () => refuse(() => angularVelocities(q64, [0, 1, 1])),
     "refused: keyframe outside the times": () => refuse(() => new Slerp([1, 0], q64.subarray(0, 8))),
+    // Issue 15: RigidTransforms are JS values too (no free()); every constructor and operation.
+    "RigidTransform: made and used": (i) => {
+      const tf = RigidTransform.fromComponents([i % 5, 1, 2], Rotation.fromRotationVector([0.1, 0.2, (i % 10) / 10]));
+      const m = RigidTransform.fromMatrix4(tf.toMatrix4({ layout: "column-major" }), { layout: "column-major" });
+      const d = RigidTransform.fromDualQuaternion(tf.toDualQuaternion());
+      const e = RigidTransform.fromExpCoords(tf.toExpCoords());
+      const t = RigidTransform.fromTranslation({ x: 1, y: i % 3, z: 0 }).compose(RigidTransform.fromRotation(tf.rotation));
+      checksum += tf.compose(m.inverse()).apply([1, 2, 3])[0] + d.interpolate(e, 0.3).pow(0.5).translation[1] + t.translation[2]
+        + Number(tf.equals(RigidTransform.identity(), { translationTolerance: 1e-9 })) + tf.toComponents().translation[0] + tf.toString().length;
+    },
+    "refused: RigidTransform of a zero dual quaternion": () => refuse(() => RigidTransform.fromDualQuaternion([0, 0, 0, 0, 1, 0, 0, 0])),
   };
   // Every exported function is exercised here or in another phase.
   const elsewhere = new Set(["init", "initSync", "default", "Rotation", "WasmArray", "Slerp", "RotationSpline"]);
