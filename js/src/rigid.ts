@@ -39,7 +39,8 @@ export type DualQuaternionOptions = {
  * The tolerances of `RigidTransform.equals`.
  *
  * @example
- * a.equals(b, { rotationTolerance: 1e-9, translationTolerance: 1e-6 });
+ * const a = RigidTransform.identity(), b = RigidTransform.fromTranslation([0, 0, 1e-9]);
+ * a.equals(b, { rotationTolerance: 1e-9, translationTolerance: 1e-6 }); // true
  */
 export type RigidEqualsOptions = {
   /** The largest geodesic angle between the rotations, in radians (default 1e-12). @example ({ rotationTolerance: 1e-9 }) */
