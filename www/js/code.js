@@ -3,6 +3,7 @@
 import { FORMATS } from "./formats.js";
 import { exactNumber } from "./numbers.js";
 import { davenportAxes } from "./davenport-axes.js";
+import { poseCode } from "./pose-code.js";
 
 function show(x) {
   if (typeof x === "number") return exactNumber(x);
@@ -14,10 +15,11 @@ function show(x) {
 
 /**
  * source: { kind, values, orthonormalize }; ab: { a: {format, values}, b: ..., t };
- * rotation: the current Rotation (for the answers).
+ * rotation: the current Rotation (for the answers); pose: the pose card's PosePanel.forCode()
+ * (null while its translation is zero: no RigidTransform lines then).
  */
-export function codeFor({ source, ctx, ab, rotation }) {
-  const lines = ['import { Rotation } from "rotations";', ""];
+export function codeFor({ source, ctx, ab, rotation, pose = null }) {
+  const lines = [`import { Rotation${pose ? ", RigidTransform" : ""} } from "rotations";`, ""];
   if (source.kind === "slerp" || source.kind === "difference" || source.kind === "composition") {
     lines.push(`const a = ${FORMATS[ab.a.format].code(ab.a.values, ctx)};`);
     lines.push(`const b = ${FORMATS[ab.b.format].code(ab.b.values, ctx)};`);
@@ -45,5 +47,6 @@ export function codeFor({ source, ctx, ab, rotation }) {
   if (columns) calls.push(['r.toMatrixArray("column-major")', rotation.toMatrixArray("column-major")]);
   calls.push([`r.toMatrix4(${columns ? '{ layout: "column-major" }' : ""})`, rotation.toMatrix4(columns ? { layout: "column-major" } : {})]);
   for (const [call, answer] of calls) lines.push(`${call}; // ${show(answer)}`);
+  if (pose) lines.push("", ...poseCode(pose, ctx));
   return lines.join("\n") + "\n";
 }

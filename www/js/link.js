@@ -1,5 +1,6 @@
 // The page state in the URL hash, e.g.
 //   #units=deg&order=xyzw&seq=ZYX&from=euler&r=90,0,0&a=rotvec:0,0,0&b=rotvec:0,0,90&t=0.5&vec=1,0,0
+// (and tr=1,2,3: the pose card's translation, only when it is not zero)
 // decodeLink reads a hash defensively: anything it does not recognise is an
 // error (a LinkError with a readable reason), never a partial state, and no
 // part of the hash is ever used as markup or code.
@@ -12,7 +13,7 @@ export const MAX_LINK_LENGTH = 4096;
 const COUNTS = { quat: 4, matrix: 9, axis: 4, rotvec: 3, euler: 3, mrp: 3, davenport: 3, matrix4: 16 };
 export const SOURCE_KINDS = [...Object.keys(COUNTS), "slerp", "difference", "composition"];
 export const AB_FORMATS = ["rotvec", "quat", "euler", "axis"];
-const KEYS = ["units", "order", "seq", "from", "r", "ortho", "a", "b", "t", "vec", "digits", "layout", "dav", "davorder"];
+const KEYS = ["units", "order", "seq", "from", "r", "ortho", "a", "b", "t", "vec", "digits", "layout", "dav", "davorder", "tr"];
 export const LAYOUTS = ["row-major", "column-major"];
 
 export class LinkError extends Error {}
@@ -100,6 +101,7 @@ export function decodeLink(hash) {
     out.t = t;
   }
   if (raw.has("vec")) out.vec = numbers("vec", raw.get("vec"), 3);
+  if (raw.has("tr")) out.translation = numbers("tr", raw.get("tr"), 3);
   if (raw.has("digits")) {
     const text = raw.get("digits");
     const n = /^[1-9][0-9]?$/.test(text) ? Number(text) : NaN;
@@ -121,6 +123,7 @@ export function encodeLink(s) {
   if (s.ortho) parts.push("ortho=1");
   parts.push(`a=${s.a.format}:${join(s.a.values)}`, `b=${s.b.format}:${join(s.b.values)}`);
   parts.push(`t=${join([s.t])}`, `vec=${join(s.vec)}`);
+  if (s.translation !== undefined && s.translation.some((x) => x !== 0)) parts.push(`tr=${join(s.translation)}`);
   // Display and Davenport settings: only where they differ from the defaults.
   if (s.digits !== undefined && s.digits !== DEFAULT_DIGITS) parts.push(`digits=${s.digits}`);
   if (s.layout !== undefined && s.layout !== LAYOUTS[0]) parts.push(`layout=${s.layout}`);

@@ -11,6 +11,7 @@ import { View3D } from "./view3d.js";
 import { GimbalView } from "./gimbal.js";
 import { SlerpPanel } from "./slerp.js";
 import { VectorPanel } from "./vector.js";
+import { PosePanel } from "./pose.js";
 import { showLock, showLockDemo } from "./lock.js";
 import { PRESETS } from "./presets.js";
 import { codeFor } from "./code.js";
@@ -36,7 +37,7 @@ function defaults(units) {
     r: deg ? [30, 20, 10] : ["pi/6", "pi/9", "pi/18"],
     a: { format: "rotvec", values: [0, 0, 0] },
     b: { format: "rotvec", values: deg ? [60, -40, 90] : ["pi/3", "-2pi/9", "pi/2"] },
-    t: 0, vec: [1, 0, 0], ...SETTINGS_DEFAULTS,
+    t: 0, vec: [1, 0, 0], translation: [0, 0, 0], ...SETTINGS_DEFAULTS,
   };
 }
 
@@ -102,7 +103,11 @@ function start() {
   });
   const slerpView = new View3D(byId("slerp-view"), { getRotation: () => ghosts.slerpPoint(), getGhosts: () => ghosts.ab() });
   const gimbal = new GimbalView(byId("gimbal"), byId("gimbal-legend"));
-  const vector = new VectorPanel({ getRotation: () => app.current, onChange: scheduleLink });
+  const vector = new VectorPanel({ getRotation: () => app.current, onChange: () => { pose.update(); scheduleLink(); } });
+  const pose = new PosePanel({
+    getCtx: () => ctx, getRotation: () => app.current, onChange: scheduleLink,
+    getPoint: () => (byId("vec-error").hidden ? vector.value : null),
+  });
   const slerp = new SlerpPanel({
     getCtx: () => ctx,
     getCurrent: () => app.current,
@@ -127,6 +132,7 @@ function start() {
     say(byId("euler-alt"), otherSolutionText(app.current, ctx.seq, ctx.units === "deg"));
     gimbal.show(ctx.seq, app.current.toEuler(ctx.seq).angles);
     vector.update();
+    pose.update();
     if (!byId("code").hidden) showCode();
     scheduleLink();
   }
@@ -205,7 +211,7 @@ function start() {
   function linkState() {
     const ab = slerp.state();
     const { kind, values, orthonormalize } = app.source;
-    return { ...ctx, from: kind, r: values, ortho: !!orthonormalize, a: ab.a, b: ab.b, t: ab.t, vec: vector.value };
+    return { ...ctx, from: kind, r: values, ortho: !!orthonormalize, a: ab.a, b: ab.b, t: ab.t, vec: vector.value, translation: pose.value };
   }
 
   /** The address bar shows the page's state (replaced, so Back does not step through edits). */
@@ -242,6 +248,7 @@ function start() {
     }
     let problem = slerp.load(s);
     vector.fill(s.vec);
+    pose.fill(s.translation);
     if (FORMATS[s.from]) {
       setCurrent(Rotation.identity(), { kind: "quat", values: ctx.order === "xyzw" ? [0, 0, 0, 1] : [1, 0, 0, 0] });
       const panel = panels[s.from];
@@ -295,7 +302,7 @@ function start() {
   // --- copy as code
   // The code box shows the JS (Copy as code) or a snippet for another library, and follows edits.
   const CODE = {
-    js: ["JavaScript that reproduces the current conversion", () => codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current })],
+    js: ["JavaScript that reproduces the current conversion", () => codeFor({ source: app.source, ctx, ab: slerp.state(), rotation: app.current, pose: pose.forCode() })],
     three: ["three.js code for the current rotation", () => threeSnippet(app.current, ctx.seq)],
     ros: ["ROS (tf2) code for the current rotation", () => rosSnippet(app.current)],
     scipy: ["numpy and scipy code for the current rotation", () => scipySnippet(app.current, ctx.seq)],
