@@ -103,9 +103,11 @@ function start() {
   });
   const slerpView = new View3D(byId("slerp-view"), { getRotation: () => ghosts.slerpPoint(), getGhosts: () => ghosts.ab() });
   const gimbal = new GimbalView(byId("gimbal"), byId("gimbal-legend"));
-  const vector = new VectorPanel({ getRotation: () => app.current, onChange: () => { pose.update(); scheduleLink(); } });
+  // The pose card's translation or point changed: the code box and the link follow.
+  const poseChanged = () => { if (!byId("code").hidden) showCode(); scheduleLink(); };
+  const vector = new VectorPanel({ getRotation: () => app.current, onChange: () => { pose.update(); poseChanged(); } });
   const pose = new PosePanel({
-    getCtx: () => ctx, getRotation: () => app.current, onChange: scheduleLink,
+    getCtx: () => ctx, getRotation: () => app.current, onChange: poseChanged,
     getPoint: () => (byId("vec-error").hidden ? vector.value : null),
   });
   const slerp = new SlerpPanel({

@@ -92,7 +92,7 @@ test("phone-width pass: at 320, 390 and 768 px, with 9 and 17 digits and in ever
       if (await page.locator("#copy-three").count()) await page.locator("#copy-three").click();
       const faults = await page.evaluate(layoutFaults);
       assert.deepEqual(faults, [], `at ${width} px, ${hash || "the default state"}`);
-      for (const id of ALL_PANELS) assert.ok(await page.locator(`#${id}`).isVisible(), id);
+      for (const id of [...ALL_PANELS, "pose", "panel-translation"]) assert.ok(await page.locator(`#${id}`).isVisible(), id);
       noProblems(page);
       await page.close();
     }
