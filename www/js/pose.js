@@ -81,7 +81,7 @@ export class PosePanel {
     for (const [id, output] of Object.entries(this.outputs)) {
       const status = byId(`pose-${id}-copied`);
       byId(`pose-${id}-copy`).addEventListener("click", () => {
-        const values = this.transform() && output.last;
+        const values = !this.input.inError && output.last;
         if (!values) {
           status.textContent = NO_VALUE;
           return;
@@ -131,7 +131,7 @@ export class PosePanel {
       try {
         values = pose && output.values(pose, ctx);
       } catch (err) {
-        problems.push(withoutFunction(err.message ?? err));
+        problems.push(`${output.what}: ${withoutFunction(err.message ?? err)}`);
       }
       byId(`pose-${id}`).replaceChildren(...(values ? tables[id](values) : [el("tr", {}, el("td", {}, "—"))]));
       output.last = values;
@@ -141,7 +141,7 @@ export class PosePanel {
     try {
       moved = pose && point && pose.apply(point);
     } catch (err) {
-      problems.push(withoutFunction(err.message ?? err));
+      problems.push(`R v + t: ${withoutFunction(err.message ?? err)}`);
     }
     byId("pose-point").textContent = moved ? formatTuple(moved) : "—";
     say(this.error, problems.length ? `The pose could not be shown in full: ${problems.join("; ")}` : "");

@@ -53,6 +53,9 @@ test("anything unexpected is a LinkError with a reason", () => {
     "#a=quat:1,2,3": /needs 4 numbers/,
     "#t=-0.5": /t must be in \[0, 1\]/,
     "#vec=1,2,3,4": /vec needs 3 numbers/,
+    "#tr=1e400,0,0": /tr\[0\] is not a finite decimal number: "1e400"/,
+    "#tr=0,abc,0": /tr\[1\] is not a finite decimal number: "abc"/,
+    "#tr=1,2": /tr needs 3 numbers/,
   };
   for (const [hash, reason] of Object.entries(cases)) {
     assert.throws(() => decodeLink(hash), (e) => e instanceof LinkError && reason.test(e.message), hash);

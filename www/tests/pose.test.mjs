@@ -157,7 +157,7 @@ test("a refused translation (1e400, text): the page's message, the library's bes
   // Too large to transform a point: the card says so, in its own box.
   const huge = await open(env, "#from=euler&r=30,20,10&tr=1e308,1e308,1e308&vec=1e308,1e308,1e308");
   assert.equal(await text(huge, "#pose-point"), "—");
-  assert.match(await text(huge, "#pose-error"), /^The pose could not be shown in full: the transformed point overflows a 64-bit float/);
+  assert.match(await text(huge, "#pose-error"), /^The pose could not be shown in full: R v \+ t: the transformed point overflows a 64-bit float/);
   assert.equal(await shown(huge, "#link-error"), false, "the link itself was fine");
   noProblems(page);
   noProblems(huge);

@@ -143,6 +143,9 @@ const CRAFTED = [
   '{"units":"deg","from":"euler"}', "[".repeat(5000) + "]".repeat(5000), '{"a":'.repeat(3000) + "1" + "}".repeat(3000),
   "units=" + "%7B".repeat(3000), "x".repeat(MAX_LINK_LENGTH), "units=deg&" + "x".repeat(MAX_LINK_LENGTH),
   "units=deg&".repeat(100000), "\u202eunits=deg", "units=d\u200beg", "ｕｎｉｔｓ=deg", "units=DEG", "UNITS=deg",
+  // The pose card's translation (issue 15): refused like any number, accepted when finite.
+  "tr=1e400,0,0", "tr=<script>,0,0", "tr=__proto__", "tr=1,2", "tr=NaN,0,0", "tr=1,2,3&tr=1,2,3",
+  "from=euler&r=1,2,3&tr=1,2,3", "from=euler&r=1,2,3&tr=1e308,1e308,1e308&vec=1e308,1e308,1e308",
 ];
 
 /** Random hashes: junk over a hostile alphabet, and a valid link mutated. */
