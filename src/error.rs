@@ -469,6 +469,35 @@ impl fmt::Display for Count {
     }
 }
 
+/// A number written as JavaScript prints it ([`js_number`]), as a
+/// `Display` argument: the text is made and dropped in one place, not at
+/// every message that writes a number.
+pub(crate) struct Js(pub(crate) f64);
+
+impl fmt::Display for Js {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&js_number(self.0))
+    }
+}
+
+/// [`crate::number_text::fixed`] as a `Display` argument.
+struct Fixed(f64, u8);
+
+impl fmt::Display for Fixed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::number_text::fixed(self.0, self.1))
+    }
+}
+
+/// [`crate::number_text::exponential`] as a `Display` argument.
+struct Exponential(f64, Option<u8>);
+
+impl fmt::Display for Exponential {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::number_text::exponential(self.0, self.1))
+    }
+}
+
 /// Writes a string in double quotes (what `{:?}` does, without its escaping
 /// tables), cut to 60 characters so that a huge argument cannot make a huge message.
 struct Quoted<'a>(&'a str);
@@ -500,7 +529,7 @@ impl fmt::Display for Error {
             Error::NonFinite { argument, value } => write!(
                 f,
                 "{argument} is {}; every number must be finite",
-                js_number(*value)
+                Js(*value)
             ),
             Error::ZeroLength { argument } => write!(
                 f,
@@ -525,20 +554,20 @@ impl fmt::Display for Error {
                 write!(
                     f,
                     "not a rotation: det = {} ({kind}); rotations have det = +1",
-                    crate::number_text::fixed(*determinant, 3)
+                    Fixed(*determinant, 3)
                 )
             }
             Error::NotOrthogonal { error, tolerance } => write!(
                 f,
                 "not orthogonal (max |RRᵀ - I| = {} > tolerance {}); \
                  pass {{ orthonormalize: true }} for the nearest rotation",
-                crate::number_text::exponential(*error, Some(1)),
-                crate::number_text::exponential(*tolerance, None)
+                Exponential(*error, Some(1)),
+                Exponential(*tolerance, None)
             ),
             Error::InvalidTolerance { value } => write!(
                 f,
                 "tolerance is {}; give a finite number >= 0",
-                js_number(*value)
+                Js(*value)
             ),
             Error::UnknownSequence { sequence, reason } => write!(
                 f,
@@ -597,16 +626,16 @@ impl fmt::Display for Error {
             Error::NotIncreasing { argument, index, value, previous } => write!(
                 f,
                 "{argument}[{index}] = {} is not after {argument}[{}] = {}; times must be strictly increasing",
-                js_number(*value),
+                Js(*value),
                 index - 1,
-                js_number(*previous)
+                Js(*previous)
             ),
             Error::OutOfRange { argument, value, min, max } => write!(
                 f,
                 "{argument} = {} is outside [{}, {}]; give a value in that range",
-                js_number(*value),
-                js_number(*min),
-                js_number(*max)
+                Js(*value),
+                Js(*min),
+                Js(*max)
             ),
             Error::Empty { argument, needs } => write!(f, "{argument} is empty; give {needs}"),
             Error::Undefined { what } => write!(f, "{what}"),
@@ -614,12 +643,12 @@ impl fmt::Display for Error {
                 write!(f, "{argument} could not be read (it threw: {}); pass plain numbers", Quoted(message).clipped())
             }
             Error::NotWholeNumber { argument, value } => {
-                write!(f, "{argument} is {}; give a whole number", js_number(*value))
+                write!(f, "{argument} is {}; give a whole number", Js(*value))
             }
             Error::OutOfMemory { bytes } => write!(
                 f,
                 "{} MB could not be allocated; convert fewer rotations at a time",
-                crate::number_text::fixed(*bytes as f64 / 1e6, 1)
+                Fixed(*bytes as f64 / 1e6, 1)
             ),
             Error::NoRodriguesVector { distance } => {
                 if *distance == 0.0 {
@@ -628,7 +657,7 @@ impl fmt::Display for Error {
                     write!(
                         f,
                         "a rotation {} rad from a half turn has a Rodrigues vector (axis·tan(θ/2)) beyond 1.8e308; ",
-                        crate::number_text::exponential(*distance, Some(1))
+                        Exponential(*distance, Some(1))
                     )?;
                 }
                 write!(f, "use a rotation vector or modified Rodrigues parameters")
@@ -639,14 +668,14 @@ impl fmt::Display for Error {
                  90° {} {} rad (more than the tolerance {} rad); give a second axis \
                  perpendicular to the first and to the third (the first and third may make any angle)",
                 if *deviation < 0.0 { "+" } else { "−" },
-                crate::number_text::exponential(deviation.abs(), Some(1)),
-                crate::number_text::exponential(*tolerance, None)
+                Exponential(deviation.abs(), Some(1)),
+                Exponential(*tolerance, None)
             ),
             Error::FarFromRotation { largest } => write!(
                 f,
                 "not orthogonal: an entry is {} (a rotation's entries lie in [-1, 1]), so RRᵀ overflows \
                  and the matrix is far from every rotation; pass {{ orthonormalize: true }} for the nearest rotation",
-                js_number(*largest)
+                Js(*largest)
             ),
             Error::TooManyInfiniteWeights { first, second } => write!(
                 f,
@@ -667,10 +696,10 @@ impl fmt::Display for Error {
                 write!(
                     f,
                     "the last row of the 4×4 matrix is ({}, {}, {}, {}), not (0, 0, 0, 1)",
-                    js_number(row[0]),
-                    js_number(row[1]),
-                    js_number(row[2]),
-                    js_number(row[3])
+                    Js(row[0]),
+                    Js(row[1]),
+                    Js(row[2]),
+                    Js(row[3])
                 )?;
                 match (transposed, layout) {
                     (false, _) => f.write_str(
@@ -707,22 +736,22 @@ impl fmt::Display for Error {
                     f,
                     "not a rotation with scale: the normalised columns of the 3×3 part have det = {} \
                      ({kind}); a rotation times positive scales has det > 0",
-                    crate::number_text::fixed(*determinant, 3)
+                    Fixed(*determinant, 3)
                 )
             }
             Error::Shear { error, tolerance } => write!(
                 f,
                 "the 3×3 part has a shear: its normalised columns are not orthogonal \
                  (max |cᵢ·cⱼ| = {} > tolerance {}); pass {{ orthonormalize: true }} for the nearest rotation",
-                crate::number_text::exponential(*error, Some(1)),
-                crate::number_text::exponential(*tolerance, None)
+                Exponential(*error, Some(1)),
+                Exponential(*tolerance, None)
             ),
             Error::ParallelDirections { angle } => write!(
                 f,
                 "forward and up are {} (the angle between them is {} rad); \
                  give an up direction that is not along forward",
                 if *angle > std::f64::consts::FRAC_PI_2 { "opposite" } else { "parallel" },
-                js_number(*angle)
+                Js(*angle)
             ),
             Error::SameAxis { forward_axis, up_axis } => write!(
                 f,
@@ -750,7 +779,7 @@ impl fmt::Display for Error {
             Error::InvalidNamedTolerance { argument, value } => write!(
                 f,
                 "{argument} is {}; give a finite number >= 0",
-                js_number(*value)
+                Js(*value)
             ),
             Error::AtIndex { index, error } => write!(f, "element {index}: {error}"),
         }
