@@ -472,7 +472,7 @@ impl fmt::Display for Count {
 /// A number written as JavaScript prints it ([`js_number`]), as a
 /// `Display` argument: the text is made and dropped in one place, not at
 /// every message that writes a number.
-pub(crate) struct Js(pub(crate) f64);
+struct Js(f64);
 
 impl fmt::Display for Js {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -12,7 +12,7 @@ use std::fmt;
 
 use glam::DQuat;
 
-use crate::error::{check_named_tolerance, finite, Error, Js};
+use crate::error::{check_named_tolerance, finite, js_number, Error};
 use crate::matrix::{Matrix3, MatrixLayout, MatrixOptions};
 use crate::matrix4::{read_matrix4, Matrix4};
 use crate::norm;
@@ -381,13 +381,13 @@ impl fmt::Display for RigidTransform {
         write!(
             f,
             "RigidTransform(translation=[{}, {}, {}], rotation=Rotation(w={}, x={}, y={}, z={}))",
-            Js(x),
-            Js(y),
-            Js(z),
-            Js(q.w),
-            Js(q.x),
-            Js(q.y),
-            Js(q.z)
+            js_number(x),
+            js_number(y),
+            js_number(z),
+            js_number(q.w),
+            js_number(q.x),
+            js_number(q.y),
+            js_number(q.z)
         )
     }
 }
