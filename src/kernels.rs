@@ -631,20 +631,36 @@ fn quaternions_to_matrices<T: Element>(
             true
         },
         |i, source, target| {
-            let q = order.read(load(source));
-            let raw = DQuat::from_xyzw(q.x, q.y, q.z, q.w);
-            // The plain case needs no normalisation: the matrix formula divides by |q|².
-            let m = if plain_norm(raw) {
-                matrix_of_quaternion(raw)
-            } else {
-                Rotation::from_quaternion(q)
-                    .map_err(|e| e.at_index(i))?
-                    .to_matrix()
-            };
-            store(target, matrix_out(m, column_major));
+            store(
+                target,
+                quaternion_matrix(load(source), order, column_major, i)?,
+            );
             Ok(())
         },
     )
+}
+
+/// The general path of [`quaternions_to_matrices`] for element `i`: one
+/// function for every element type (it runs only for the elements the pair
+/// loop declines, so sharing it costs no speed).
+#[inline(never)]
+fn quaternion_matrix(
+    values: [f64; 4],
+    order: QuaternionOrder,
+    column_major: bool,
+    i: usize,
+) -> Result<[f64; 9], Error> {
+    let q = order.read(values);
+    let raw = DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+    // The plain case needs no normalisation: the matrix formula divides by |q|².
+    let m = if plain_norm(raw) {
+        matrix_of_quaternion(raw)
+    } else {
+        Rotation::from_quaternion(q)
+            .map_err(|e| e.at_index(i))?
+            .to_matrix()
+    };
+    Ok(matrix_out(m, column_major))
 }
 
 fn matrices_to_quaternions<T: Element>(
@@ -687,12 +703,27 @@ fn single_matrix<T: Element>(
     order: QuaternionOrder,
 ) -> impl Fn(usize, &[T; 9], &mut [T; 4]) -> Result<(), Error> + '_ {
     move |i, source, target| {
-        let m = matrix_in(load(source), column_major);
-        let r = Rotation::from_matrix_rounded(&m, options.matrix, rounding)
-            .map_err(|e| e.at_index(i))?;
-        store(target, r.to_quaternion_array(order));
+        let q = matrix_quaternion(load(source), options, rounding, column_major, order, i)?;
+        store(target, q);
         Ok(())
     }
+}
+
+/// The general path of [`single_matrix`] for element `i`, one function for
+/// every element type (as [`quaternion_matrix`]).
+#[inline(never)]
+fn matrix_quaternion(
+    values: [f64; 9],
+    options: &ConvertOptions,
+    rounding: f64,
+    column_major: bool,
+    order: QuaternionOrder,
+    i: usize,
+) -> Result<[f64; 4], Error> {
+    let m = matrix_in(values, column_major);
+    let r =
+        Rotation::from_matrix_rounded(&m, options.matrix, rounding).map_err(|e| e.at_index(i))?;
+    Ok(r.to_quaternion_array(order))
 }
 
 fn eulers_to_quaternions<T: Element>(
@@ -739,12 +770,28 @@ fn eulers_to_quaternions<T: Element>(
             true
         },
         |i, source, target| {
-            let angles = load(source).map(|a| unit.to_radians(a));
-            let r = Rotation::from_euler(sequence, angles).map_err(|e| e.at_index(i))?;
-            store(target, r.to_quaternion_array(order));
+            store(
+                target,
+                euler_quaternion(load(source), unit, sequence, order, i)?,
+            );
             Ok(())
         },
     )
+}
+
+/// The general path of [`eulers_to_quaternions`] for element `i`, one
+/// function for every element type (as [`quaternion_matrix`]).
+#[inline(never)]
+fn euler_quaternion(
+    angles: [f64; 3],
+    unit: AngleUnit,
+    sequence: EulerSequence,
+    order: QuaternionOrder,
+    i: usize,
+) -> Result<[f64; 4], Error> {
+    let angles = angles.map(|a| unit.to_radians(a));
+    let r = Rotation::from_euler(sequence, angles).map_err(|e| e.at_index(i))?;
+    Ok(r.to_quaternion_array(order))
 }
 
 fn quaternions_to_eulers<T: Element>(
