@@ -886,7 +886,10 @@ pub(crate) fn compose_loop<T: Element>(
             let rb = Rotation::from_dquat(qb).map_err(|e| e.at_index(i))?;
             ra.compose(&rb)
         };
-        store(target, r.to_quaternion_array(QuaternionOrder::Xyzw));
+        // (to_quaternion_array written out: this is the loop of a broadcast
+        // product, where its call cost 15%.)
+        let c = crate::rotation::canonical(r.unit());
+        store(target, [c.x, c.y, c.z, c.w]);
         Ok(())
     };
     // Two elements at a time, in lanes; the same operations as `single`.
