@@ -2,10 +2,11 @@
 # Builds the npm package into pkg/:
 #   pkg/dist/index.js     browser and bundler entry (wasm found by literal new URL, top-level await)
 #   pkg/dist/node.js      Node entry (wasm read and instantiated synchronously: require works)
-#   pkg/dist/inline.js    the wasm embedded as base64 (rotations/inline)
+#   pkg/dist/inline.js    the wasm embedded, gzip-compressed, as base64 (rotations/inline)
 #   pkg/dist/*.js, *.d.ts the TypeScript API (js/src) compiled with the pinned tsc
 #   pkg/dist/rotations.js wasm-bindgen's glue, as generated (nothing edits it)
-#   pkg/dist/rotations_bg.wasm, rotations_nosimd_bg.wasm
+#   pkg/dist/rotations_bg.wasm.gz, rotations_nosimd_bg.wasm.gz (the wasm gzip-compressed:
+#                         every file far below bundlers' asset-size hints; the entries gunzip them)
 # plus package.json, README.md and LICENSE.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,12 +38,15 @@ fi
 mkdir -p pkg/dist
 # -Oz: 1.8 KB (0.26 KB gzipped) smaller than -O3 and the same batch speed
 # (measured: every WasmArray column within 2%).
-node_modules/.bin/wasm-opt -Oz target/glue/rotations_bg.wasm -o pkg/dist/rotations_bg.wasm
-node_modules/.bin/wasm-opt -Oz target/glue-baseline/rotations_bg.wasm -o pkg/dist/rotations_nosimd_bg.wasm
+node_modules/.bin/wasm-opt -Oz target/glue/rotations_bg.wasm -o target/glue/rotations_opt.wasm
+node_modules/.bin/wasm-opt -Oz target/glue-baseline/rotations_bg.wasm -o target/glue/rotations_nosimd_opt.wasm
+# Shipped gzip-compressed (257 KB of SIMD wasm is over webpack's 244 KiB asset hint).
+node scripts/gzip-wasm.mjs target/glue/rotations_opt.wasm pkg/dist/rotations_bg.wasm.gz
+node scripts/gzip-wasm.mjs target/glue/rotations_nosimd_opt.wasm pkg/dist/rotations_nosimd_bg.wasm.gz
 cp target/glue/rotations.js target/glue/rotations.d.ts pkg/dist/
 
-# The inline entry's copy of the SIMD wasm.
-node scripts/write-inline-wasm.mjs pkg/dist/rotations_bg.wasm target/glue/rotations_inline
+# The inline entry's copy of the SIMD wasm (the .gz, base64).
+node scripts/write-inline-wasm.mjs pkg/dist/rotations_bg.wasm.gz target/glue/rotations_inline
 
 node_modules/.bin/tsc -p js/tsconfig.json
 cp target/glue/rotations_inline.js target/glue/rotations_inline.d.ts pkg/dist/

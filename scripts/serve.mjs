@@ -3,7 +3,8 @@
 //   node scripts/serve.mjs [root=www] [--port 8080] [--host 127.0.0.1]
 //
 // GET/HEAD only; serves files under root with their MIME type (.wasm as
-// application/wasm); refuses paths that leave root (.., encoded slashes,
+// application/wasm, .gz as application/gzip with no Content-Encoding: the
+// package's rotations_bg.wasm.gz is gunzipped by its loader); refuses paths that leave root (.., encoded slashes,
 // symlinks out of root) and dotfiles. Also importable: startServer({ root, port }).
 import { createServer } from "node:http";
 import { createReadStream } from "node:fs";
@@ -18,6 +19,7 @@ const TYPES = {
   ".css": "text/css; charset=utf-8",
   ".json": "application/json; charset=utf-8",
   ".wasm": "application/wasm",
+  ".gz": "application/gzip",
   ".svg": "image/svg+xml",
   ".png": "image/png",
   ".ico": "image/x-icon",

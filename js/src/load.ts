@@ -22,7 +22,7 @@ export function loadError(where: string, cause: unknown): Error {
   const reason = cause instanceof Error ? cause.message : String(cause);
   return new Error(
     `rotations: could not load the WebAssembly module from ${where} (${reason}). ` +
-      "It ships as rotations_bg.wasm (and rotations_nosimd_bg.wasm) next to the package's dist/index.js; " +
+      "It ships as rotations_bg.wasm.gz (and rotations_nosimd_bg.wasm.gz, gzip-compressed) next to the package's dist/index.js; " +
       'a bundler that does not emit new URL("…", import.meta.url) assets (esbuild; Rollup without ' +
       "@web/rollup-plugin-import-meta-assets) needs those files copied next to the bundle, or import " +
       '"rotations/inline", which embeds the wasm (README: "Using it in a web app").',

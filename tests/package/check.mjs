@@ -271,14 +271,14 @@ test("sequences: sign-continuous quaternions and unwrapped Euler angles", () => 
 
 test("the SIMD and baseline wasm builds compute the same bits", async () => {
   // The Node entry loaded the SIMD build (this Node supports it). A second copy
-  // of the package's dist/, whose rotations_bg.wasm is the baseline build,
+  // of the package's dist/, whose rotations_bg.wasm.gz is the baseline build,
   // loads that one through the same entry; compare.
   const dist = dirname(fileURLToPath(import.meta.resolve("rotations")));
   const copy = fileURLToPath(new URL("./baseline/", import.meta.url));
   cpSync(dist, join(copy, "dist"), { recursive: true });
   writeFileSync(join(copy, "package.json"), '{ "type": "module" }\n');
-  cpSync(join(dist, "rotations_nosimd_bg.wasm"), join(copy, "dist", "rotations_bg.wasm"));
-  assert.notDeepEqual(readFileSync(join(copy, "dist", "rotations_bg.wasm")), readFileSync(join(dist, "rotations_bg.wasm")));
+  cpSync(join(dist, "rotations_nosimd_bg.wasm.gz"), join(copy, "dist", "rotations_bg.wasm.gz"));
+  assert.notDeepEqual(readFileSync(join(copy, "dist", "rotations_bg.wasm.gz")), readFileSync(join(dist, "rotations_bg.wasm.gz")));
   const web = await import(new URL("./baseline/dist/node.js", import.meta.url));
   assert.notEqual(web.convert, convert);
   const q = randomQuaternions(2000, 11);

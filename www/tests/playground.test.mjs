@@ -23,11 +23,13 @@ const pixels = (page, id) => page.$eval(`#${id}`, (c) => c.toDataURL());
 
 test("the page loads its wasm with no console errors and shows every panel", async () => {
   const page = await env.context.newPage();
-  const wasm = page.waitForResponse((r) => r.url().endsWith("rotations_bg.wasm"));
+  const wasm = page.waitForResponse((r) => r.url().endsWith("rotations_bg.wasm.gz"));
   page.on("console", (m) => { if (["error", "warning"].includes(m.type())) assert.fail(m.text()); });
   await page.goto(env.url);
   await page.waitForSelector("html[data-ready=true]");
-  assert.equal((await wasm).headers()["content-type"], "application/wasm");
+  // The gzip file as it is: no Content-Encoding (the package gunzips it).
+  assert.equal((await wasm).headers()["content-type"], "application/gzip");
+  assert.equal((await wasm).headers()["content-encoding"], undefined);
   for (const id of ["panel-quat", "panel-matrix", "panel-axis", "panel-rotvec", "panel-euler"]) {
     assert.ok(await shown(page, `#${id}`), id);
   }
@@ -48,10 +50,10 @@ test("without WebAssembly SIMD the page loads the baseline wasm, under the same 
   page.on("console", (m) => { if (["error", "warning"].includes(m.type())) problems.push(m.text()); });
   page.on("pageerror", (e) => problems.push(e.message));
   const wasm = [];
-  page.on("response", (r) => { if (r.url().endsWith(".wasm")) wasm.push([r.url().split("/").pop(), r.headers()["content-type"]]); });
+  page.on("response", (r) => { if (r.url().endsWith(".wasm.gz")) wasm.push([r.url().split("/").pop(), r.headers()["content-type"]]); });
   await page.goto(env.url + "#units=deg&seq=ZYX&from=euler&r=90,0,0");
   await page.waitForSelector("html[data-ready=true]");
-  assert.deepEqual(wasm, [["rotations_nosimd_bg.wasm", "application/wasm"]]);
+  assert.deepEqual(wasm, [["rotations_nosimd_bg.wasm.gz", "application/gzip"]]);
   close(await fields(page, "panel-axis"), [0, 0, 1, 90]);
   assert.deepEqual(problems, []);
   await page.close();
@@ -59,11 +61,11 @@ test("without WebAssembly SIMD the page loads the baseline wasm, under the same 
 
 test("a wasm that cannot be loaded shows the package's message on the page", async () => {
   const page = await env.context.newPage();
-  await page.route(/rotations_bg\.wasm$/, (route) => route.fulfill({ status: 404, contentType: "text/plain", body: "gone" }));
+  await page.route(/rotations_bg\.wasm\.gz$/, (route) => route.fulfill({ status: 404, contentType: "text/plain", body: "gone" }));
   await page.goto(env.url);
   await page.waitForSelector("#fatal:not([hidden])");
   assert.match(await text(page, "#fatal"),
-    /^The rotations library could not be loaded: rotations: could not load the WebAssembly module from http:\/\/127\.0\.0\.1:\d+\/pkg\/rotations_bg\.wasm \(.*404/);
+    /^The rotations library could not be loaded: rotations: could not load the WebAssembly module from http:\/\/127\.0\.0\.1:\d+\/pkg\/rotations_bg\.wasm\.gz \(.*404/);
   assert.equal(await shown(page, "#loading"), false);
   assert.equal(await page.evaluate(() => document.documentElement.dataset.ready), undefined, "the page did not start");
   await page.close();
