@@ -29,8 +29,11 @@ simd=target/simd/wasm32-unknown-unknown/release/rotations.wasm
 version=$(sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
 
 rm -rf pkg target/glue target/glue-baseline
-wasm-bindgen --target web --out-dir target/glue --out-name rotations "$simd"
-wasm-bindgen --target web --out-dir target/glue-baseline --out-name rotations "$baseline"
+# --omit-default-module-path: the glue's own fallback `new URL('rotations_bg.wasm',
+# import.meta.url)` would name a file the package does not ship (it ships the .gz,
+# and the entries always pass the bytes), which bundlers then fail to resolve.
+wasm-bindgen --target web --omit-default-module-path --out-dir target/glue --out-name rotations "$simd"
+wasm-bindgen --target web --omit-default-module-path --out-dir target/glue-baseline --out-name rotations "$baseline"
 if ! cmp -s target/glue/rotations.js target/glue-baseline/rotations.js; then
   echo "build-pkg: the SIMD and baseline builds need different JS glue; cannot ship both" >&2
   exit 1

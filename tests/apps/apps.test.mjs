@@ -7,9 +7,10 @@
 // dev server command), opens it in headless Chromium and checks:
 //   - the page logs the README's yaw (the known conversion), exactly;
 //   - no console error or warning, no page error, no failed request;
-//   - the SIMD wasm was emitted where the bundler puts assets, byte for byte
-//     the package's, and that file is what the page fetched (as
-//     application/wasm); with WebAssembly SIMD reported missing, the page
+//   - the SIMD wasm (gzip-compressed, rotations_bg.wasm.gz) was emitted where
+//     the bundler puts assets, byte for byte the package's, and that file is
+//     what the page fetched (as the gzip file, with no Content-Encoding, or
+//     with Content-Encoding: gzip; the loader takes either); with WebAssembly SIMD reported missing, the page
 //     fetches the emitted fallback instead and logs the same (while the
 //     package ships a fallback; the README names it exactly then);
 //   - the build printed no warning.
@@ -29,7 +30,7 @@
 //             starts a dev server instead; { tagFrom } takes the page's script tag
 //             from another section. Without a README index.html the page is made
 //             from the section's `<script …></script>` code span.
-//   emitted   globs of the emitted { simd, fallback } wasm, or "none"
+//   emitted   globs of the emitted { simd, fallback } wasm (.wasm.gz), or "none"
 //   fetched   else: the URL path ends the page must fetch { simd, fallback } at
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
@@ -173,16 +174,16 @@ function glob(base, pattern) {
 }
 
 const WASM = {
-  simd: readFileSync(join(PACKAGE, "dist", "rotations_bg.wasm")),
-  fallback: existsSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm"))
-    ? readFileSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm"))
+  simd: readFileSync(join(PACKAGE, "dist", "rotations_bg.wasm.gz")),
+  fallback: existsSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm.gz"))
+    ? readFileSync(join(PACKAGE, "dist", "rotations_nosimd_bg.wasm.gz"))
     : null,
 };
 
 test("the README's web-app section names the no-SIMD fallback exactly when the package ships one", () => {
   const markdown = readFileSync(join(ROOT, "README.md"), "utf8");
   const text = markdown.slice(markdown.indexOf("<!-- web-app:begin -->"), markdown.indexOf("<!-- web-app:end -->"));
-  assert.equal(text.includes("rotations_nosimd_bg.wasm"), WASM.fallback !== null);
+  assert.equal(text.includes("rotations_nosimd_bg.wasm.gz"), WASM.fallback !== null);
 });
 
 /** The one file of the glob whose bytes are the package's wasm of that kind. */
@@ -233,7 +234,8 @@ async function openPage(url, { noSimd = false } = {}) {
     page.on("requestfailed", (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText ?? ""}`));
     page.on("response", (r) => {
       const path = new URL(r.url()).pathname;
-      if (path.endsWith(".wasm")) wasm.push({ path, status: r.status(), type: r.headers()["content-type"] });
+      const headers = r.headers();
+      if (path.endsWith(".wasm") || path.endsWith(".gz")) wasm.push({ path, status: r.status(), type: headers["content-type"], encoding: headers["content-encoding"] });
       else if (r.status() >= 400 && !path.endsWith("/favicon.ico")) problems.push(`HTTP ${r.status()}: ${r.url()}`);
     });
     await page.goto(url, { waitUntil: "load" });
@@ -261,7 +263,9 @@ function checkPage(result, wasmPath, what) {
     const [got] = result.wasm;
     assert.ok(typeof wasmPath === "string" ? got.path === wasmPath : wasmPath.test(got.path), `${what}: fetched ${got.path}, expected ${wasmPath}`);
     assert.equal(got.status, 200, `${what}: ${got.path} status`);
-    assert.equal(got.type, "application/wasm", `${what}: ${got.path} content type`);
+    // The gzip file as it is, or decoded by the browser (Content-Encoding: gzip): never wasm sent as something else.
+    assert.ok(got.encoding === "gzip" || /^application\/(x-)?gzip$/.test(got.type ?? ""),
+      `${what}: ${got.path} sent as the gzip file (content type ${got.type}, encoding ${got.encoding})`);
   }
 }
 
@@ -323,7 +327,7 @@ for (const name of APPS) {
     // Where the wasm went.
     let expected;
     if (spec.emitted === "none") {
-      assert.deepEqual(walk(dir).filter((f) => f.endsWith(".wasm") && !f.includes(`${sep}node_modules${sep}`)).map((f) => relative(dir, f)), [], "no .wasm file in the app");
+      assert.deepEqual(walk(dir).filter((f) => (f.endsWith(".wasm") || f.endsWith(".gz")) && !f.includes(`${sep}node_modules${sep}`)).map((f) => relative(dir, f)), [], "no .wasm file in the app");
       expected = { simd: null };
     } else if (spec.emitted) {
       const base = join(dir, spec.page.root ?? "");
