@@ -7,7 +7,8 @@ use rotations::{Error, EulerSequence, MatrixLayout, QuaternionOrder};
 
 use crate::Input;
 
-const NAMES: [&str; 9] = [
+/// Every accepted format name (the last entry, "euler-", takes a sequence after it).
+const NAMES: [&str; 19] = [
     "quaternion",
     "quaternion-xyzw",
     "quaternion-wxyz",
@@ -16,6 +17,16 @@ const NAMES: [&str; 9] = [
     "matrix-column-major",
     "rotation-vector",
     "axis-angle",
+    "modified-rodrigues",
+    "rodrigues",
+    "matrix4",
+    "matrix4-row-major",
+    "matrix4-column-major",
+    "dual-quaternion",
+    "dual-quaternion-xyzw",
+    "dual-quaternion-wxyz",
+    "exp-coords",
+    "translation-quaternion",
     "euler-",
 ];
 
@@ -32,7 +43,7 @@ fn is_sequence(text: &str) -> bool {
 }
 
 fn is_format(text: &str) -> bool {
-    NAMES[..8].contains(&text) || text.strip_prefix("euler-").is_some_and(is_sequence)
+    NAMES[..NAMES.len() - 1].contains(&text) || text.strip_prefix("euler-").is_some_and(is_sequence)
 }
 
 /// Builds a string from the input: raw, after a known prefix, or a known name edited.
@@ -131,7 +142,7 @@ pub fn run(data: &[u8]) {
                 Some(f),
                 "parse(name()) of {text:?}"
             );
-            assert!([3, 4, 9].contains(&f.stride()));
+            assert!([3, 4, 6, 7, 8, 9, 16].contains(&f.stride()));
         }
         Err(e) => {
             assert!(!is_format(&text), "Format::parse refused {text:?}: {e}");
