@@ -9,7 +9,7 @@ use super::rotation::{held, put_result};
 use super::scratch::write;
 use super::status::{fail, DONE};
 use crate::error::finite;
-use crate::{MatrixOptions, Rotation, DEFAULT_MATRIX_TOLERANCE};
+use crate::{Error, Matrix4, MatrixLayout, MatrixOptions, Rotation, DEFAULT_MATRIX_TOLERANCE};
 
 /// The layout code of [`rotation_from_matrix4`] for four rows.
 pub const ROWS: u32 = 2;
@@ -44,19 +44,36 @@ pub fn rotation_from_matrix4(
     let values = [
         m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15,
     ];
+    put_result(read_matrix4_export(
+        &values,
+        layout_code,
+        orthonormalize,
+        tolerance,
+        Rotation::from_matrix4_rows,
+        Rotation::from_matrix4,
+    ))
+}
+
+/// The reading shared by the 4×4 exports (of a rotation, of a rigid
+/// transform): the options from their codes, then the core's reader of four
+/// rows (`layout_code` [`ROWS`]) or of 16 numbers in a layout.
+pub(super) fn read_matrix4_export<T>(
+    values: &[f64; 16],
+    layout_code: u32,
+    orthonormalize: u32,
+    tolerance: Option<f64>,
+    rows: fn(&Matrix4, MatrixOptions) -> Result<T, Error>,
+    flat: fn(&[f64; 16], MatrixLayout, MatrixOptions) -> Result<T, Error>,
+) -> Result<T, Error> {
     let options = MatrixOptions {
         orthonormalize: orthonormalize != 0,
         tolerance: tolerance.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
     };
     if layout_code == ROWS {
-        let rows = std::array::from_fn(|r| std::array::from_fn(|c| values[4 * r + c]));
-        return put_result(Rotation::from_matrix4_rows(&rows, options));
+        let m = std::array::from_fn(|r| std::array::from_fn(|c| values[4 * r + c]));
+        return rows(&m, options);
     }
-    put_result(Rotation::from_matrix4(
-        &values,
-        layout(layout_code),
-        options,
-    ))
+    flat(values, layout(layout_code), options)
 }
 
 /// The 4×4 transform of a held rotation and a translation (finite), 16

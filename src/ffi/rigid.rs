@@ -6,13 +6,12 @@
 use wasm_bindgen::prelude::*;
 
 use super::codes::{layout, order};
-use super::matrix4::ROWS;
+use super::matrix4::read_matrix4_export;
 use super::rotation::held;
 use super::scratch::write;
 use super::status::{fail, DONE};
 use crate::{
-    Error, MatrixOptions, QuaternionOrder, RigidTransform, DEFAULT_EQUALS_TOLERANCE,
-    DEFAULT_MATRIX_TOLERANCE, DEFAULT_TRANSLATION_TOLERANCE,
+    Error, QuaternionOrder, RigidTransform, DEFAULT_EQUALS_TOLERANCE, DEFAULT_TRANSLATION_TOLERANCE,
 };
 
 /// A transform JS holds: its canonical unit quaternion (trusted as unit, as
@@ -100,18 +99,13 @@ pub fn rigid_from_matrix4(
     let values = [
         m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15,
     ];
-    let options = MatrixOptions {
-        orthonormalize: orthonormalize != 0,
-        tolerance: tolerance.unwrap_or(DEFAULT_MATRIX_TOLERANCE),
-    };
-    if layout_code == ROWS {
-        let rows = std::array::from_fn(|r| std::array::from_fn(|c| values[4 * r + c]));
-        return put_result(RigidTransform::from_matrix4_rows(&rows, options));
-    }
-    put_result(RigidTransform::from_matrix4(
+    put_result(read_matrix4_export(
         &values,
-        layout(layout_code),
-        options,
+        layout_code,
+        orthonormalize,
+        tolerance,
+        RigidTransform::from_matrix4_rows,
+        RigidTransform::from_matrix4,
     ))
 }
 
