@@ -466,6 +466,20 @@ SPECIAL_AXES = [
 ]
 
 
+def log_uniform(rng, lo, hi):
+    """10 to a power uniform in [lo, hi] (a float): magnitudes spread evenly over decades."""
+    return 10 ** rng.uniform(lo, hi)
+
+
+def random_axis(rng):
+    """A uniformly random unit axis in mpmath numbers (away from the zero vector)."""
+    while True:
+        v = [mpf(rng.gauss(0, 1)) for _ in range(3)]
+        n = mp.sqrt(sum(c * c for c in v))
+        if n > mpf("1e-3"):
+            return tuple(c / n for c in v)
+
+
 def rand_unit_vector(rng):
     while True:
         v = [rng.gauss(0.0, 1.0) for _ in range(3)]

@@ -42,6 +42,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import generate_accuracy_fixture as base  # noqa: E402
+from generate_accuracy_fixture import log_uniform, random_axis  # noqa: E402
 from exact_algebra import canonical, f64, qnormalize, quat_to_matrix, split_dd  # noqa: E402
 from mpmath import mp, mpf  # noqa: E402
 
@@ -53,18 +54,6 @@ GENERATOR = "scripts/generate_matrix4_fixture.py"
 PER_CATEGORY = 200
 CATEGORIES = ("uniform_scale", "per_axis_scale", "near_pi", "near_zero", "exactly_pi",
               "small_shear", "sheared", "to_matrix4")
-
-
-def log_uniform(rng, lo, hi):
-    return 10 ** rng.uniform(lo, hi)
-
-
-def random_axis(rng):
-    while True:
-        v = [mpf(rng.gauss(0, 1)) for _ in range(3)]
-        n = mp.sqrt(sum(c * c for c in v))
-        if n > mpf("1e-3"):
-            return tuple(c / n for c in v)
 
 
 def random_quaternion(rng):

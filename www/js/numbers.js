@@ -16,12 +16,6 @@ export function parseNumber(text) {
   return r.ok && !r.degreeSign ? r.value : null;
 }
 
-/** The fields that hold no finite number (text, or a number such as 1e400, 1/0, 0/0 that
- *  overflows or is undefined): the ones to mark when the library refuses the values. */
-export function invalidFields(values) {
-  return values.flatMap((v, i) => (typeof v === "number" && Number.isFinite(v) ? [] : [i]));
-}
-
 /** A strict decimal number (for the URL hash): a finite number or null. */
 export function parseDecimal(text) {
   if (typeof text !== "string" || text.length > 32 || !DECIMAL.test(text)) return null;
