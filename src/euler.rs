@@ -156,6 +156,33 @@ impl EulerSequence {
         self.axes[0] == self.axes[2]
     }
 
+    /// The other triple of angles of the same rotation: away from gimbal
+    /// lock, every rotation has two triples with the first and third angles
+    /// in [−π, π], and [`Rotation::to_euler`] gives one. From its `angles`, in
+    /// any unit (`half_turn`: π for radians, 180 for degrees): the first and
+    /// third moved by a half turn back into [−half, half], the middle `±h − b`
+    /// (Tait-Bryan, the sign of `b`) or `−b` (proper). At gimbal lock
+    /// infinitely many triples give the rotation, and this one is just one of them.
+    ///
+    /// ```
+    /// use rotations::EulerSequence;
+    /// let zyx = EulerSequence::parse("ZYX")?;
+    /// assert_eq!(zyx.other_angles([30.0, 20.0, 10.0], 180.0), [-150.0, 160.0, -170.0]);
+    /// let zyz = EulerSequence::parse("ZYZ")?;
+    /// assert_eq!(zyz.other_angles([30.0, 20.0, -10.0], 180.0), [-150.0, -20.0, 170.0]);
+    /// # Ok::<(), rotations::Error>(())
+    /// ```
+    pub fn other_angles(&self, angles: [f64; 3], half_turn: f64) -> [f64; 3] {
+        let flip = |a: f64| if a > 0.0 { a - half_turn } else { a + half_turn };
+        let b = angles[1];
+        let middle = if self.is_proper() {
+            -b
+        } else {
+            half_turn.copysign(b) - b
+        };
+        [flip(angles[0]), middle, flip(angles[2])]
+    }
+
     /// The middle angles at which this sequence is in gimbal lock.
     pub fn singular_middle_angles(&self) -> [f64; 2] {
         if self.is_proper() {

@@ -146,3 +146,29 @@ fn lock_distance_measures_how_near_lock_is() {
         assert!((e.lock_distance - FRAC_PI_2).abs() < 1e-15, "{s}");
     }
 }
+
+#[test]
+fn the_other_angles_give_the_same_rotation_in_every_sequence() {
+    // Deterministic angles away from lock, in radians and in degrees.
+    for (k, s) in EulerSequence::ALL.into_iter().enumerate() {
+        for i in 0..40 {
+            let t = (k * 40 + i) as f64;
+            let a = [
+                (t * 0.731).sin() * 3.0,
+                (t * 0.377).cos() * 1.3 + if s.is_proper() { 1.6 } else { 0.0 },
+                (t * 1.913).sin() * 3.0,
+            ];
+            let r = Rotation::from_euler(s, a).unwrap();
+            let e = r.to_euler(s);
+            assert!(!e.gimbal_lock);
+            let other = s.other_angles(e.angles, PI);
+            assert!(other.iter().all(|x| x.abs() <= PI), "{s}: {other:?}");
+            assert!((other[0] - e.angles[0]).abs() > 1.0, "{s}: a different triple");
+            let back = Rotation::from_euler(s, other).unwrap();
+            assert!(back.angle_to(&r) < 4e-15, "{s} {a:?}: {}", back.angle_to(&r));
+            let degrees = s.other_angles(e.angles.map(f64::to_degrees), 180.0);
+            let back = Rotation::from_euler(s, degrees.map(f64::to_radians)).unwrap();
+            assert!(back.angle_to(&r) < 4e-15, "{s} degrees");
+        }
+    }
+}

@@ -700,6 +700,27 @@ export class Rotation {
   }
 
   /**
+   * The other Euler angle triple of the same rotation. Away from gimbal lock every
+   * rotation has two triples with the first and third angles in [−π, π]; `toEuler`
+   * gives one, this the other: the first and third a half turn away, the middle
+   * `±π − b` (Tait-Bryan) or `−b` (proper). `null` at gimbal lock (`toEuler`'s
+   * `gimbalLock`), where infinitely many triples give the rotation.
+   *
+   * @example
+   * Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true })
+   *   .toEulerAlternative("ZYX", { degrees: true }); // [-150, 160, -170] (to rounding)
+   */
+  toEulerAlternative(sequence: Sequence, options?: AngleOptions): Vec3 | null {
+    const F = "toEulerAlternative";
+    const r = receiver(F, this);
+    const degrees = options === undefined ? 0 : degreesFlag(F, options);
+    const code = sequenceOf(F, sequence);
+    glue.rotation_to_euler_alternative(r.#q[0]!, r.#q[1]!, r.#q[2]!, r.#q[3]!, code, degrees);
+    const s = scratch();
+    return s[3] === 1 ? null : [s[0]!, s[1]!, s[2]!];
+  }
+
+  /**
    * Davenport angles about three axes (scipy's `as_davenport`), in the order given:
    * axes and order as in `fromDavenport`. The first and third angles lie in [−π, π];
    * the middle one in [−λ, π − λ] when λ ≥ 0 and in [−(π − |λ|), |λ|] when λ < 0 (the

@@ -146,6 +146,27 @@ pub fn rotation_to_euler(x: f64, y: f64, z: f64, w: f64, code: u32, degrees: u32
     ]);
 }
 
+/// The other Euler angle triple ([`crate::EulerSequence::other_angles`] of
+/// `to_euler`'s angles, in the unit of `degrees`) and the gimbal-lock flag (1
+/// or 0) to the scratch area.
+#[wasm_bindgen]
+pub fn rotation_to_euler_alternative(x: f64, y: f64, z: f64, w: f64, code: u32, degrees: u32) {
+    let unit = unit(degrees);
+    let sequence = sequence(code);
+    let e = held(x, y, z, w).to_euler(sequence);
+    let half_turn = match unit {
+        crate::AngleUnit::Degrees => 180.0,
+        crate::AngleUnit::Radians => std::f64::consts::PI,
+    };
+    let other = sequence.other_angles(e.angles.map(|a| unit.from_radians(a)), half_turn);
+    write(&[
+        other[0],
+        other[1],
+        other[2],
+        if e.gimbal_lock { 1.0 } else { 0.0 },
+    ]);
+}
+
 /// `a · b` (b acts first).
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]

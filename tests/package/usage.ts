@@ -44,6 +44,8 @@ export async function main(): Promise<number> {
   const q: Quaternion = r.toQuaternion();
   const m: Matrix3 = r.toMatrix();
   const e: Euler = r.toEuler("zyz");
+  const other: Vec3 | null = r.toEulerAlternative("ZYX", { degrees: true });
+  if (other !== null) other[0].toFixed();
   const v: Vec3 = r.apply([1, 0, 0]);
   const a: AxisAngle = r.toAxisAngle({ degrees: true });
   const lock: boolean = e.gimbalLock;

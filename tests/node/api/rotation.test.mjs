@@ -4,7 +4,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { Rotation, randomQuaternions } from "../../../pkg/dist/node.js";
-import { close, isProper, rangeError, SEQUENCES, typeError } from "./common.mjs";
+import { close, isProper, rangeError, SEQUENCES, typeError, typeErrorStarting } from "./common.mjs";
 
 const wxyz = (r) => {
   const q = r.toQuaternion();
@@ -246,4 +246,23 @@ test("issue 13: a matrix with an entry of 1e308 is not called singular", () => {
   assert.ok(Rotation.fromMatrix(m, { orthonormalize: true }).angleTo(Rotation.identity()) < 1e-15);
   // A huge reflection is still a reflection.
   assert.throws(() => Rotation.fromMatrix([[1e308, 0, 0], [0, 1, 0], [0, 0, -1]]), { name: "RangeError", message: /^fromMatrix: not a rotation: det = .* \(a reflection\)/ });
+});
+
+test("toEulerAlternative: the other triple of the same rotation in every sequence, null at gimbal lock, bad input typed", () => {
+  const zyx = Rotation.fromEuler("ZYX", [30, 20, 10], { degrees: true });
+  close(zyx.toEulerAlternative("ZYX", { degrees: true }), [-150, 160, -170], 1e-12);
+  for (const name of SEQUENCES) {
+    for (let i = 0; i < 20; i++) {
+      const a = [Math.sin(i * 0.7) * 3, Math.cos(i * 0.4) + (isProper(name) ? 1.6 : 0), Math.sin(i * 1.9) * 3];
+      const r = Rotation.fromEuler(name, a);
+      const other = r.toEulerAlternative(name);
+      assert.ok(other !== null, name);
+      assert.ok(Math.abs(other[0] - r.toEuler(name).angles[0]) > 1, `${name}: a different triple`);
+      assert.ok(Rotation.fromEuler(name, other).angleTo(r) < 1e-14, `${name}: the same rotation`);
+    }
+  }
+  assert.equal(Rotation.fromEuler("ZYX", [10, 90, 0], { degrees: true }).toEulerAlternative("ZYX"), null);
+  assert.equal(Rotation.fromEuler("zyz", [10, 0, 5], { degrees: true }).toEulerAlternative("zyz"), null);
+  typeErrorStarting(() => zyx.toEulerAlternative("ZZY"), "toEulerAlternative: unknown sequence");
+  typeErrorStarting(() => zyx.toEulerAlternative("ZYX", { degrees: "yes" }), "toEulerAlternative: ");
 });
