@@ -173,7 +173,13 @@ impl EulerSequence {
     /// # Ok::<(), rotations::Error>(())
     /// ```
     pub fn other_angles(&self, angles: [f64; 3], half_turn: f64) -> [f64; 3] {
-        let flip = |a: f64| if a > 0.0 { a - half_turn } else { a + half_turn };
+        let flip = |a: f64| {
+            if a > 0.0 {
+                a - half_turn
+            } else {
+                a + half_turn
+            }
+        };
         let b = angles[1];
         let middle = if self.is_proper() {
             -b

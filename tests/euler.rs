@@ -163,9 +163,16 @@ fn the_other_angles_give_the_same_rotation_in_every_sequence() {
             assert!(!e.gimbal_lock);
             let other = s.other_angles(e.angles, PI);
             assert!(other.iter().all(|x| x.abs() <= PI), "{s}: {other:?}");
-            assert!((other[0] - e.angles[0]).abs() > 1.0, "{s}: a different triple");
+            assert!(
+                (other[0] - e.angles[0]).abs() > 1.0,
+                "{s}: a different triple"
+            );
             let back = Rotation::from_euler(s, other).unwrap();
-            assert!(back.angle_to(&r) < 4e-15, "{s} {a:?}: {}", back.angle_to(&r));
+            assert!(
+                back.angle_to(&r) < 4e-15,
+                "{s} {a:?}: {}",
+                back.angle_to(&r)
+            );
             let degrees = s.other_angles(e.angles.map(f64::to_degrees), 180.0);
             let back = Rotation::from_euler(s, degrees.map(f64::to_radians)).unwrap();
             assert!(back.angle_to(&r) < 4e-15, "{s} degrees");
