@@ -67,6 +67,7 @@ playground: www-pkg
 test-browser: www-pkg
 	scripts/setup.sh node
 	scripts/setup.sh browser
+	scripts/setup.sh python
 	node --test --test-concurrency=1 www/tests/*.test.mjs
 
 ## make bench: accuracy (mpmath truth) and speed (Node and native) against scipy, three.js,

@@ -14,7 +14,7 @@ Categories: "random" (steps up to 3 rad), "tiny_steps" (1e-12 rad and 1e-9),
 "near_half_turn" (π − 1e-3 … π − 1e-12), "sign_flips" (samples negated at
 random), "unnormalised" (samples scaled by 1e-150 … 1e150 and off unit norm).
 
-Run: /work/main/bench/.venv/bin/python scripts/generate_angular_velocity_fixture.py
+Run: bench/.venv/bin/python scripts/generate_angular_velocity_fixture.py
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 the reference for the order of Rotation.rotationGroup and for Rotation.reduce.
 
 Run with a Python that has scipy (for reference checks only: nothing of scipy is
-copied into the crate), e.g.  /work/main/bench/.venv/bin/python
+copied into the crate), e.g.  bench/.venv/bin/python
 scripts/generate_groups_fixture.py.  Deterministic (fixed seed).
 """
 import json

@@ -6,6 +6,9 @@
 #   scripts/setup.sh node      the npm dev tools of package.json (npm ci)
 #   scripts/setup.sh browser   Debian's chromium for the browser tests
 #   scripts/setup.sh fuzz      cargo-fuzz (libFuzzer driver) for scripts/fuzz.sh
+#   scripts/setup.sh python    the Python venv bench/.venv with bench/requirements.txt
+#                              (mpmath, numpy, scipy: the benchmark's peers, and the
+#                              browser tests' checks of the numpy and scipy snippets)
 #   scripts/setup.sh all       all of the above (the default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,6 +48,27 @@ setup_browser() {
   fi
 }
 
+setup_python() {
+  local venv=bench/.venv
+  if [ ! -x "$venv/bin/python" ]; then
+    echo "setup: creating the Python venv $venv"
+    if ! python3 -m venv "$venv" 2>/dev/null; then
+      # Debian's python3 keeps venv in a separate package.
+      rm -rf "$venv"
+      as_root apt-get update -qq
+      as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv >/dev/null
+      python3 -m venv "$venv"
+    fi
+  fi
+  # Reinstall when the requirements changed since the last install.
+  local stamp="$venv/.requirements.installed"
+  if ! cmp -s bench/requirements.txt "$stamp"; then
+    echo "setup: installing bench/requirements.txt into $venv"
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r bench/requirements.txt
+    cp bench/requirements.txt "$stamp"
+  fi
+}
+
 # cargo-fuzz, pinned; it runs on stable Rust with RUSTC_BOOTSTRAP=1 (scripts/fuzz.sh).
 CARGO_FUZZ_VERSION=0.13.2
 
@@ -60,6 +84,7 @@ case "${1:-all}" in
   node) setup_node ;;
   browser) setup_browser ;;
   fuzz) setup_fuzz ;;
-  all) setup_rust; setup_node; setup_browser; setup_fuzz ;;
-  *) echo "usage: $0 [rust|node|browser|fuzz|all]" >&2; exit 2 ;;
+  python) setup_python ;;
+  all) setup_rust; setup_node; setup_browser; setup_fuzz; setup_python ;;
+  *) echo "usage: $0 [rust|node|browser|fuzz|python|all]" >&2; exit 2 ;;
 esac

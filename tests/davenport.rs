@@ -353,7 +353,7 @@ fn gimbal_lock_sets_the_third_angle_to_zero_with_the_tight_threshold() {
 }
 
 // ---------------------------------------------------------------------------
-// scipy 1.17.1's values (run of /work/main/bench/.venv/bin/python:
+// scipy 1.17.1's values (run of bench/.venv/bin/python:
 // Rotation.from_davenport(axes, order, angles).as_quat() and
 // Rotation.from_rotvec(v).as_davenport(axes, order)).
 

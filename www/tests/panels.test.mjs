@@ -5,12 +5,14 @@ import assert from "node:assert/strict";
 import { execFile } from "node:child_process";
 import { promisify } from "node:util";
 import * as THREE from "three";
-import { launch, open, fields, texts, type, typeAll, close } from "./browser.mjs";
+import { join } from "node:path";
+import { launch, open, fields, texts, type, typeAll, close, ROOT } from "./browser.mjs";
 import { decodeLink, encodeLink, LinkError } from "../js/link.js";
 import { copyText } from "../js/copy.js";
 import { Rotation } from "../../pkg/dist/node.js";
 
-const PYTHON = "/work/venv/bin/python";
+// The venv of scripts/setup.sh python (make test-browser makes it): numpy and scipy.
+const PYTHON = join(ROOT, "bench", ".venv", "bin", "python");
 let env;
 
 before(async () => {

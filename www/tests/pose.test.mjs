@@ -14,7 +14,8 @@ import { launch, open, fields, texts, type, typeAll, close, ROOT } from "./brows
 import { decodeLink, encodeLink, LinkError } from "../js/link.js";
 import { RigidTransform, Rotation } from "../../pkg/dist/node.js";
 
-const PYTHON = "/work/venv/bin/python";
+// The venv of scripts/setup.sh python (make test-browser makes it): numpy and scipy.
+const PYTHON = join(ROOT, "bench", ".venv", "bin", "python");
 let env;
 
 before(async () => {
