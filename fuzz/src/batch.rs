@@ -597,8 +597,14 @@ fn unwrap(values: &[f64], unit: AngleUnit) {
         }
         Err(e) => {
             check_error(&e);
+            // Refused: a wrong length or a non-finite angle, or (documented on
+            // unwrap_euler_angles) a jump between frames beyond f64 — only possible
+            // when an angle is above half of f64::MAX, where whole turns are meaningless.
             assert!(
-                values.len() % 3 != 0 || !all_finite(values),
+                values.len() % 3 != 0
+                    || !all_finite(values)
+                    || (max_abs(values) > 0.5 * f64::MAX
+                        && e.to_string().contains("unwrapped angle overflows")),
                 "refused {values:?}: {e}"
             );
         }
